@@ -1,0 +1,35 @@
+#pragma once
+// A small "--name value" / "--flag" parser for the sub-commands. Unknown options are errors.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace imu::cli {
+
+class Args {
+public:
+    // valueOptions take one value ("--out FILE"); flags take none ("--json").
+    Args(const std::vector<std::string>& argv, std::set<std::string> valueOptions,
+         std::set<std::string> flags);
+
+    bool ok() const { return error_.empty(); }
+    const std::string& error() const { return error_; }
+
+    bool has(const std::string& name) const;
+    std::optional<std::string> value(const std::string& name) const;
+    std::string valueOr(const std::string& name, const std::string& fallback) const;
+    // Numeric options: on a malformed number sets error() and returns the fallback.
+    double number(const std::string& name, double fallback);
+    long integer(const std::string& name, long fallback);
+    const std::vector<std::string>& positional() const { return positional_; }
+
+private:
+    std::map<std::string, std::string> values_;
+    std::set<std::string> flagsSeen_;
+    std::vector<std::string> positional_;
+    std::string error_;
+};
+
+}  // namespace imu::cli

@@ -1,0 +1,5 @@
+#pragma once
+
+namespace imu {
+const char* versionString();
+}  // namespace imu
