@@ -1,0 +1,67 @@
+#pragma once
+// Truth trajectories: analytic attitude and body rate at any time (exact to rounding).
+//   auto traj = makeTrajectory(ProfileKind::Tumble, ProfileOptions{});
+//   TruthState s = traj->at(1.25);
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "sim/truth_state.hpp"
+
+namespace imu::sim {
+
+enum class ProfileKind { Static, RateTable, Tumble, Drive, OneAxis };
+
+// "static", "ratetable", "tumble", "drive", "oneaxis".
+std::optional<ProfileKind> parseProfileKind(std::string_view name);
+const char* profileName(ProfileKind kind);
+
+// Where the board is for the profiles that do not move (all but drive, which starts here).
+// Default: Hanoi, 21.0285 N 105.8542 E, 10 m.
+struct SitePosition {
+    double latDeg = 21.0285;
+    double lonDeg = 105.8542;
+    double altM = 10.0;
+};
+
+struct ProfileOptions {
+    SitePosition site;
+    // static: the orientation (rad, aerospace Z-Y-X). Also the starting/base orientation of
+    // oneaxis.
+    double rollRad = 0, pitchRad = 0, yawRad = 0;
+
+    // ratetable (paper section V): yaw(t) = yaw0 + A (1 - cos(w t)), from 0 to 2A, peak rate A w.
+    double rateTableSpanRad = 60.0 * 3.14159265358979323846 / 180.0;       // 2A
+    double rateTablePeakRateRadS = 10.0 * 3.14159265358979323846 / 180.0;  // A w
+
+    // tumble: Euler angles roll = wr t, pitch = P sin(wp t), yaw = Y sin(wy t) + wy2 t; see .cpp.
+    // speedScale multiplies every rate (1 = a ~45 deg/s calibration dance, full sphere in < 60 s).
+    double tumbleSpeedScale = 1.0;
+
+    // oneaxis: constant rate about one body axis (0 = x, 1 = y, 2 = z) starting from the
+    // roll/pitch/yaw above; rotates full turns (a level 360 deg turn with axis 2).
+    int oneAxisIndex = 2;
+    double oneAxisRateRadS = 30.0 * 3.14159265358979323846 / 180.0;
+
+    // drive: a square loop with rounded corners, level, heading = course. Each side: a straight at
+    // cruise speed, then a 90 deg turn (yaw rate a raised cosine) at turn speed. Starts from rest.
+    double driveCruiseSpeedMps = 6.0;
+    double driveTurnSpeedMps = 4.0;
+    double driveStraightS = 15.0;
+    double driveTurnS = 6.0;
+    double driveStartRampS = 5.0;      // 0 -> cruise speed
+    double driveInitialCourseRad = 0;  // 0 = north
+    bool driveTurnRight = true;
+};
+
+class Trajectory {
+  public:
+    virtual ~Trajectory() = default;
+    virtual TruthState at(double t) const = 0;
+    virtual ProfileKind kind() const = 0;
+};
+
+std::unique_ptr<Trajectory> makeTrajectory(ProfileKind kind, const ProfileOptions& options = {});
+
+}  // namespace imu::sim
