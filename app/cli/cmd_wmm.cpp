@@ -1,0 +1,67 @@
+// imustation-cli wmm: the World Magnetic Model field at a place and date.
+#include <cstdio>
+#include <numbers>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "geo/wmm.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: imustation-cli wmm --lat DEG --lon DEG [--alt M] --date YYYY-MM-DD\n"
+    "                          [--model-dir DIR]\n"
+    "World Magnetic Model (WMM2025, valid 2025-01-01 to 2030-01-01) at a geodetic position.\n"
+    "  --lat DEG        geodetic latitude, -90..90 (north positive)\n"
+    "  --lon DEG        longitude (east positive)\n"
+    "  --alt M          height above the WGS84 ellipsoid in metres (default 0)\n"
+    "  --date DATE      YYYY-MM-DD\n"
+    "  --model-dir DIR  folder with wmm2025.wmm and wmm2025.wmm.cof (default: searched;\n"
+    "                   also $IMUSTATION_MAGNETIC_PATH)\n"
+    "Prints one 'name value unit' per line: declination, inclination (deg, east/down\n"
+    "positive), horizontal H, north X, east Y, down Z, total F (nT).\n";
+
+int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "imustation-cli wmm: %s\n", message.c_str());
+    return code;
+}
+
+int runWmm(const std::vector<std::string>& argv) {
+    using namespace imu::cli;
+    Args args(argv, {"lat", "lon", "alt", "date", "model-dir"}, {});
+    for (const char* required : {"lat", "lon", "date"})
+        if (args.ok() && !args.has(required))
+            return fail(kExitUsage, std::string("missing --") + required + " (see --help)");
+    const double lat = args.number("lat", 0);
+    const double lon = args.number("lon", 0);
+    const double alt = args.number("alt", 0);
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    if (!args.positional().empty())
+        return fail(kExitUsage, "unexpected argument '" + args.positional().front() + "'");
+    if (lat < -90 || lat > 90)
+        return fail(kExitUsage, "--lat " + *args.value("lat") + " is out of range -90..90");
+    if (lon < -360 || lon > 360)
+        return fail(kExitUsage, "--lon " + *args.value("lon") + " is out of range -360..360");
+    const auto date = imu::geo::parseIsoDate(*args.value("date"));
+    if (!date) return fail(kExitUsage, "--date: " + date.error());
+
+    const auto model = imu::geo::WorldMagneticModel::load(args.valueOr("model-dir", ""));
+    if (!model) return fail(kExitInput, model.error());
+    const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, *date);
+    if (!field) return fail(kExitUsage, field.error());
+
+    constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+    std::printf("declination %.2f deg\n", field->declinationRad * kRadToDeg);
+    std::printf("inclination %.2f deg\n", field->inclinationRad * kRadToDeg);
+    std::printf("horizontal %.1f nT\n", field->horizontalNt);
+    std::printf("north %.1f nT\n", field->northNt);
+    std::printf("east %.1f nT\n", field->eastNt);
+    std::printf("down %.1f nT\n", field->downNt);
+    std::printf("total %.1f nT\n", field->totalNt);
+    return kExitOk;
+}
+
+const imu::cli::Registration reg{"wmm", "World Magnetic Model field at a place and date", kUsage,
+                                 &runWmm};
+
+}  // namespace
