@@ -47,7 +47,14 @@ int runWmm(const std::vector<std::string>& argv) {
 
     const auto model = imu::geo::WorldMagneticModel::load(args.valueOr("model-dir", ""));
     if (!model) return fail(kExitInput, model.error());
-    const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, *date);
+    const double year = imu::geo::decimalYear(*date);
+    if (year < model->minYear() || year > model->maxYear()) {
+        char range[96];
+        std::snprintf(range, sizeof range, " (%.3f) is outside %s's validity %.1f to %.1f", year,
+                      model->name().c_str(), model->minYear(), model->maxYear());
+        return fail(kExitUsage, "--date " + *args.value("date") + range);
+    }
+    const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, year);
     if (!field) return fail(kExitUsage, field.error());
 
     constexpr double kRadToDeg = 180.0 / std::numbers::pi;

@@ -2,6 +2,7 @@
 
 #include <GeographicLib/MagneticModel.hpp>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -31,6 +32,12 @@ bool hasModelFiles(const fs::path& dir, const std::string& name) {
 std::string yearText(double y) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3f", y);
+    return buf;
+}
+
+std::string numberText(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
     return buf;
 }
 
@@ -120,15 +127,14 @@ Result<MagneticField> WorldMagneticModel::field(const GeodeticPosition& where,
         !std::isfinite(where.heightM) || !std::isfinite(decimalYear))
         return R::failure("position and date must be finite numbers");
     if (std::abs(where.latDeg) > 90)
-        return R::failure("latitude " + std::to_string(where.latDeg) +
-                          " deg is out of range -90..90");
+        return R::failure("latitude " + numberText(where.latDeg) + " deg is out of range -90..90");
     if (decimalYear < minYear() || decimalYear > maxYear())
         return R::failure("date " + yearText(decimalYear) + " is outside the validity of " + name_ +
                           " (" + yearText(minYear()) + " to " + yearText(maxYear()) + ")");
     if (where.heightM < minHeightM() || where.heightM > maxHeightM())
-        return R::failure("height " + std::to_string(where.heightM) + " m is outside " + name_ +
-                          "'s range (" + std::to_string(minHeightM()) + " to " +
-                          std::to_string(maxHeightM()) + " m)");
+        return R::failure("height " + numberText(where.heightM) + " m is outside " + name_ +
+                          "'s range (" + numberText(minHeightM()) + " to " +
+                          numberText(maxHeightM()) + " m)");
     try {
         // GeographicLib returns east, north and up.
         double east = 0, north = 0, up = 0;

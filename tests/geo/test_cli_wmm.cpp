@@ -67,8 +67,8 @@ TEST(CliWmm, BadInputIsAUsageError) {
         {"wmm --lat abc --lon 0 --date 2026-01-01", "not a number"},
         {"wmm --lat 10 --lon 0 --date 2026-02-30", "out of range 1..28"},
         {"wmm --lat 10 --lon 0 --date 13/12/2026", "YYYY-MM-DD"},
-        {"wmm --lat 10 --lon 0 --date 2031-01-01", "outside the validity"},
-        {"wmm --lat 10 --lon 0 --date 2024-12-31", "outside the validity"},
+        {"wmm --lat 10 --lon 0 --date 2031-01-01", "validity 2025.0 to 2030.0"},
+        {"wmm --lat 10 --lon 0 --date 2024-12-31", "validity 2025.0 to 2030.0"},
         {"wmm --lat 10 --lon 0", "missing --date"},
         {"wmm --lat 10 --lon 0 --date 2026-01-01 --bogus 1", "unknown option --bogus"},
     };
