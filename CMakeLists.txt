@@ -37,7 +37,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
 # Rooms are added only once they exist, so each can grow on its own.
-foreach(room core firmware app ui bench)
+foreach(room core firmware app ui bench resources)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
