@@ -1,5 +1,5 @@
 imu_add_test(test_firmware
-  SOURCES test_drivers.cpp test_nmea.cpp test_param_storage.cpp
+  SOURCES test_drivers.cpp test_nmea.cpp test_param_storage.cpp test_host_port.cpp
   LIBS imufirmware)
 
 # The portable firmware headers must compile without exceptions and RTTI (the bare-metal build).

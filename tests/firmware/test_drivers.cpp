@@ -273,3 +273,23 @@ TEST(SensorDrivers, RecoversAndReconfiguresAfterTheChipComesBack) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Hmc5883lDriver, ContinuousModeUpdatesWithTheTruth) {
+    Board board;
+    drivers::Hmc5883lConfig config;
+    config.singleMeasurement = false;
+    drivers::Hmc5883l<double> mag(board.bus, config);
+    ASSERT_TRUE(mag.init());
+    EXPECT_EQ(board.hmc.peek(0x02), 0x00);
+    board.hmc.setTruth({20.0, -10.0, 40.0});
+    drivers::MagSample<double> sample;
+    ASSERT_EQ(mag.read(sample), ReadStatus::Ok);
+    EXPECT_NEAR(sample.field.x(), 20.0, 0.1);
+    EXPECT_NEAR(sample.field.y(), -10.0, 0.1);
+    EXPECT_NEAR(sample.field.z(), 40.0, 0.1);
+    EXPECT_EQ(board.hmc.peek(0x02), 0x00);  // still continuous
+}
+
+}  // namespace
