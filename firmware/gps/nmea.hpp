@@ -70,7 +70,7 @@ class NmeaParser {
     // Returns true when the byte completed a good sentence that updated the fix.
     bool feed(uint8_t byte, uint64_t nowUs) {
         if (byte == '$') {
-            if (state_ != State::Idle) ++counters_.truncated;
+            if (state_ == State::InSentence) ++counters_.truncated;
             state_ = State::InSentence;
             length_ = 0;
             return false;
