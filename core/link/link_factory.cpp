@@ -1,0 +1,21 @@
+#include "link/link_factory.hpp"
+
+#include "link/serial_link.hpp"
+#include "link/tcp_link.hpp"
+#include "link/udp_link.hpp"
+
+namespace imu::link {
+
+std::unique_ptr<Link> makeLink(const LinkSpec& spec) {
+    switch (spec.kind) {
+        case LinkKind::Serial:
+            return std::make_unique<SerialLink>(spec.path, spec.autoBaud ? 115200 : spec.baud);
+        case LinkKind::Tcp:
+            return std::make_unique<TcpLink>(spec.host, spec.port);
+        case LinkKind::Udp:
+            return std::make_unique<UdpLink>(spec.host, spec.port);
+    }
+    return nullptr;
+}
+
+}  // namespace imu::link

@@ -1,0 +1,135 @@
+#include "link/link_spec.hpp"
+
+#include <charconv>
+
+namespace imu::link {
+namespace {
+
+constexpr int kMaxBaud = 12'000'000;
+
+std::optional<int> parseNumber(std::string_view text) {
+    int value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc() || ptr != end) return std::nullopt;
+    return value;
+}
+
+LinkSpecResult failure(std::string_view spec, const std::string& why) {
+    return {std::nullopt, why + " in '" + std::string(spec) + "'"};
+}
+
+std::optional<int> parsePort(std::string_view text) {
+    const auto port = parseNumber(text);
+    if (!port || *port < 1 || *port > 65535) return std::nullopt;
+    return port;
+}
+
+LinkSpecResult parseSerial(std::string_view spec, std::string_view rest) {
+    LinkSpec out;
+    out.kind = LinkKind::Serial;
+    std::string_view path = rest;
+    std::string_view baud = "auto";
+    // The last ':' starts the baud field unless what follows looks like part of a path
+    // (/dev/serial/by-path/pci-0000:00:14.0-usb-0:2:1.0-port0 has colons of its own).
+    if (const auto colon = rest.rfind(':'); colon != std::string_view::npos) {
+        const std::string_view tail = rest.substr(colon + 1);
+        if (tail.find_first_of("/._") == std::string_view::npos) {
+            path = rest.substr(0, colon);
+            baud = tail;
+        }
+    }
+    if (path.empty()) return failure(spec, "missing serial port path");
+    if (baud == "auto") {
+        out.autoBaud = true;
+    } else {
+        const auto rate = parseNumber(baud);
+        if (!rate || *rate <= 0 || *rate > kMaxBaud) {
+            return failure(spec, "bad baud rate '" + std::string(baud) +
+                                     "' (expected a positive number or 'auto')");
+        }
+        out.baud = *rate;
+    }
+    out.path = std::string(path);
+    return {out, {}};
+}
+
+// Splits "HOST:PORT" / "[v6]:PORT" / "PORT" into host (possibly empty) and port text.
+bool splitHostPort(std::string_view text, std::string_view& host, std::string_view& port) {
+    if (text.starts_with('[')) {
+        const auto close = text.find(']');
+        if (close == std::string_view::npos || close + 1 >= text.size() || text[close + 1] != ':') {
+            return false;
+        }
+        host = text.substr(1, close - 1);
+        port = text.substr(close + 2);
+        return !host.empty();
+    }
+    const auto colon = text.rfind(':');
+    if (colon == std::string_view::npos) {
+        host = {};
+        port = text;
+        return true;
+    }
+    host = text.substr(0, colon);
+    port = text.substr(colon + 1);
+    return !host.empty() && host.find(':') == std::string_view::npos;
+}
+
+LinkSpecResult parseNetwork(std::string_view spec, std::string_view rest, LinkKind kind) {
+    const char* name = kind == LinkKind::Tcp ? "TCP" : "UDP";
+    std::string_view host, portText;
+    if (!splitHostPort(rest, host, portText)) {
+        return failure(spec, std::string("bad ") + name + " address (expected HOST:PORT)");
+    }
+    if (kind == LinkKind::Tcp && host.empty()) {
+        return failure(spec, "missing TCP host (expected tcp:HOST:PORT)");
+    }
+    const auto port = parsePort(portText);
+    if (!port) {
+        return failure(spec, std::string("bad ") + name + " port '" + std::string(portText) +
+                                 "' (expected 1..65535)");
+    }
+    LinkSpec out;
+    out.kind = kind;
+    out.host = std::string(host);
+    out.port = *port;
+    return {out, {}};
+}
+
+}  // namespace
+
+LinkSpecResult parseLinkSpec(std::string_view text) {
+    if (text.empty()) return {std::nullopt, "empty link specification"};
+    if (text.starts_with('/')) return parseSerial(text, text);
+    const auto colon = text.find(':');
+    if (colon == std::string_view::npos) {
+        return failure(text, "missing link type (expected serial:, tcp: or udp:)");
+    }
+    const std::string_view scheme = text.substr(0, colon);
+    const std::string_view rest = text.substr(colon + 1);
+    if (scheme == "serial") return parseSerial(text, rest);
+    if (scheme == "tcp") return parseNetwork(text, rest, LinkKind::Tcp);
+    if (scheme == "udp") return parseNetwork(text, rest, LinkKind::Udp);
+    return failure(text,
+                   "unknown link type '" + std::string(scheme) + "' (expected serial, tcp or udp)");
+}
+
+std::string toString(const LinkSpec& spec) {
+    auto hostPort = [&] {
+        const bool v6 = spec.host.find(':') != std::string::npos;
+        return (v6 ? "[" + spec.host + "]" : spec.host) + ":" + std::to_string(spec.port);
+    };
+    switch (spec.kind) {
+        case LinkKind::Serial:
+            return "serial:" + spec.path + ":" +
+                   (spec.autoBaud ? std::string("auto") : std::to_string(spec.baud));
+        case LinkKind::Tcp:
+            return "tcp:" + hostPort();
+        case LinkKind::Udp:
+            return spec.host.empty() ? "udp:" + std::to_string(spec.port) : "udp:" + hostPort();
+    }
+    return {};
+}
+
+}  // namespace imu::link

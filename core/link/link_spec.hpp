@@ -1,0 +1,36 @@
+#pragma once
+// Link specifications as typed by the user (command line, connection dialog):
+//   serial:/dev/ttyUSB0:921600   serial:/dev/ttyUSB0:auto   serial:/dev/ttyUSB0 (= auto)
+//   /dev/ttyUSB0[:BAUD|:auto]    tcp:HOST:PORT   udp:PORT (listen)   udp:HOST:PORT (send to)
+// HOST may be a name, an IPv4 address or a bracketed IPv6 address ([::1]).
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace imu::link {
+
+enum class LinkKind { Serial, Tcp, Udp };
+
+struct LinkSpec {
+    LinkKind kind{LinkKind::Serial};
+    std::string path;  // serial
+    std::string host;  // tcp; udp send-to (empty: udp listen)
+    int port{0};       // tcp, udp
+    int baud{0};       // serial; 0 with autoBaud
+    bool autoBaud{false};
+
+    bool operator==(const LinkSpec&) const = default;
+};
+
+struct LinkSpecResult {
+    std::optional<LinkSpec> spec;
+    std::string error;  // set when spec is empty, e.g. "bad TCP port '0' in 'tcp:host:0' ..."
+    explicit operator bool() const { return spec.has_value(); }
+};
+
+LinkSpecResult parseLinkSpec(std::string_view text);
+
+// The canonical text of a spec; parseLinkSpec(toString(s)) == s.
+std::string toString(const LinkSpec& spec);
+
+}  // namespace imu::link
