@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "estimation/imu_sample.hpp"
+#include "io/csv_lines.hpp"
 #include "math/frames.hpp"
 #include "math/quaternion.hpp"
 
@@ -38,18 +39,14 @@ class ImuCsvReader {
     explicit ImuCsvReader(std::istream& in);
     // Next good row; false at end of input. For MagOnly rows gyro/accel are zero and invalid.
     bool next(ImuSample<double>& sample);
-    ImuCsvLayout layout() const { return layout_; }
+    ImuCsvLayout layout() const;
     const CsvDiagnostics& diagnostics() const { return diag_; }
 
   private:
-    bool parseHeader(const std::vector<std::string>& fields);
-    std::istream& in_;
-    ImuCsvLayout layout_ = ImuCsvLayout::Unknown;
-    std::vector<int> columnTarget_;  // per CSV column: index into t,gx..mz (0..9)
-    std::vector<std::string> columnNames_;
-    std::size_t line_ = 0;
-    bool sawData_ = false;
+    detail::TableReader table_;
     CsvDiagnostics diag_;
+    std::vector<double> values_;
+    std::vector<bool> present_;
 };
 
 struct ImuCsvData {

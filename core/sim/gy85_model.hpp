@@ -103,6 +103,7 @@ class Gy85Model {
     quat::Mat3<double> softIronInverse_;
     quat::Vec3<double> gyroBias_;
     quat::Vec3<double> lastMagTrue_ = quat::Vec3<double>::Zero();
+    std::array<std::int16_t, 3> lastMag_{};
     Rng gyroRng_, accelRng_, magRng_;
     long sampleIndex_ = 0;
 };

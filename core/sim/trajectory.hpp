@@ -36,7 +36,8 @@ struct ProfileOptions {
     double rateTablePeakRateRadS = 10.0 * 3.14159265358979323846 / 180.0;  // A w
 
     // tumble: Euler angles roll = wr t, pitch = P sin(wp t), yaw = Y sin(wy t) + wy2 t; see .cpp.
-    // speedScale multiplies every rate (1 = a ~45 deg/s calibration dance, full sphere in < 60 s).
+    // speedScale multiplies every rate (1 = a dance of up to ~100 deg/s: roll 72 deg/s, pitch +-85
+    // deg every 13 s, yaw wandering; about 96% of 100 equal-area cells of directions in 60 s).
     double tumbleSpeedScale = 1.0;
 
     // oneaxis: constant rate about one body axis (0 = x, 1 = y, 2 = z) starting from the
