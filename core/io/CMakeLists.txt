@@ -1,3 +1,4 @@
-target_sources(imucore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} /
-               csv_lines.cpp ${CMAKE_CURRENT_SOURCE_DIR} / imu_csv.cpp ${CMAKE_CURRENT_SOURCE_DIR} /
-               sim_csv.cpp)
+target_sources(imucore PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/csv_lines.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/imu_csv.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim_csv.cpp)

@@ -1,5 +1,6 @@
-target_sources(imucore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} /
-               trajectory.cpp ${CMAKE_CURRENT_SOURCE_DIR} /
-               gy85_model.cpp ${CMAKE_CURRENT_SOURCE_DIR} /
-               gps_fix.cpp ${CMAKE_CURRENT_SOURCE_DIR} / simulator.cpp ${CMAKE_CURRENT_SOURCE_DIR} /
-               truth_json.cpp)
+target_sources(imucore PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/trajectory.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gy85_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gps_fix.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulator.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/truth_json.cpp)
