@@ -152,10 +152,15 @@ bool TableReader::next(CsvDiagnostics& diag, std::vector<double>& values,
         }
         std::vector<std::string> fields = line.fields;
         if (layout_ < 0) {
+            // An exact field count first; then one less for a trailing comma.
             std::size_t n = fields.size();
-            if (n > 1 && fields.back().empty()) --n;
             for (std::size_t l = 0; l < layouts_.size(); ++l)
                 if (layouts_[l].size() == n) layout_ = static_cast<int>(l);
+            if (layout_ < 0 && n > 1 && fields.back().empty()) {
+                --n;
+                for (std::size_t l = 0; l < layouts_.size(); ++l)
+                    if (layouts_[l].size() == n) layout_ = static_cast<int>(l);
+            }
             if (layout_ < 0) {
                 diag.add(where + "expected " + layoutList() + " but found " + std::to_string(n) +
                          " fields");
