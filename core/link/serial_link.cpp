@@ -1,5 +1,6 @@
 #include "link/serial_link.hpp"
 
+#include <fcntl.h>
 #include <libserialport.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -20,6 +21,14 @@ std::string spError(const std::string& what) {
 bool pathExists(const std::string& path) {
     struct stat st {};
     return ::stat(path.c_str(), &st) == 0;
+}
+
+bool isTerminal(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return false;
+    const bool tty = ::isatty(fd) == 1;
+    ::close(fd);
+    return tty;
 }
 
 constexpr auto kPresenceCheckInterval = std::chrono::milliseconds(250);
@@ -43,7 +52,13 @@ bool SerialLink::open() {
     if (!pathExists(path) && identity_) {
         if (auto moved = findSameDevice(*identity_, listSerialPorts())) path = moved->name;
     }
-    const bool ok = isPseudoTerminal(path) ? openTermiosPath(path) : openLibserialport(path);
+    bool ok = isPseudoTerminal(path) ? openTermiosPath(path) : openLibserialport(path);
+    if (!ok && port_ == nullptr && isTerminal(path)) {
+        // A tty libserialport does not know (gadget serial, some virtual ports): plain termios.
+        const std::string libserialportError = lastError();
+        ok = openTermiosPath(path);
+        if (!ok) setError(libserialportError + "; termios: " + lastError());
+    }
     if (!ok) {
         setState(LinkState::Closed);
         return false;
