@@ -1,0 +1,386 @@
+#pragma once
+// The paper's 10-state attitude EKF (Hue et al., section III, Table II), header-only,
+// fixed-size, no heap, no exceptions. Conventions: see ekf_jacobians.hpp.
+//
+// Table II's gain (k9) is printed without its inverse; this implements
+// K = P H^T (H P H^T + R)^-1 as sequential scalar updates (the three axes of a sensor are
+// independent), each with a Joseph-form covariance update. After each sensor the quaternion is
+// renormalised and P projected through the normalisation Jacobian, so P never carries variance
+// along the (meaningless) norm direction.
+#include <Eigen/LU>
+#include <cmath>
+
+#include "estimation/attitude_init.hpp"
+#include "estimation/ekf_jacobians.hpp"
+#include "estimation/ekf_params.hpp"
+#include "estimation/ekf_state.hpp"
+#include "estimation/imu_sample.hpp"
+#include "math/euler.hpp"
+
+namespace imu {
+
+template <typename T>
+class Ekf {
+  public:
+    using Vec3 = quat::Vec3<T>;
+    using Quat = quat::Quat<T>;
+    using Vec4 = Eigen::Matrix<T, 4, 1>;
+    using StateVector = ekf::StateVector<T>;
+    using StateMatrix = ekf::StateMatrix<T>;
+
+    explicit Ekf(const EkfParams<T>& params = EkfParams<T>{}) : params_(params) {}
+
+    const EkfParams<T>& params() const { return params_; }
+    void setParams(const EkfParams<T>& params) { params_ = params; }
+
+    // Forgets the attitude (the next step() initialises again); keeps an external magnetic
+    // reference.
+    void reset() {
+        const bool keepRef = state_.magReferenceExternal;
+        const Vec3 ref = state_.magReference;
+        state_ = EkfState<T>{};
+        status_ = EkfStatus<T>{};
+        if (keepRef) setMagneticReference(ref);
+    }
+
+    // Earth magnetic field, NED, uT (e.g. from the WMM at the current position). Without it the
+    // reference is taken from the data: north = magnetic north, dip and strength averaged over
+    // the first params().magReferenceSamples samples.
+    void setMagneticReference(const Vec3& magNed) {
+        if (!magNed.allFinite() || !(magNed.norm() > T(0))) return;
+        state_.magReference = magNed;
+        state_.hasMagReference = true;
+        state_.magReferenceFixed = true;
+        state_.magReferenceExternal = true;
+    }
+
+    // TRIAD initialisation from one accelerometer + magnetometer sample. False (and nothing
+    // changes) when the accelerometer reading is unusable.
+    bool initialise(const Vec3& accel, const Vec3& mag, bool magUsable = true) {
+        magUsable = magUsable && mag.allFinite() && mag.norm() > T(0);
+        const InitialAttitude<T> init = attitudeFromAccelMag<T>(accel, mag, magUsable);
+        if (!init.ok) return false;
+        Quat q = init.q;
+        if (magUsable && state_.magReferenceExternal) {
+            // Turn the magnetic-north attitude to the reference's north (declination).
+            const Vec3 m = quat::rotateBodyToEarth(q, mag);
+            const T headingData = std::atan2(m[1], m[0]);
+            const T headingRef = std::atan2(state_.magReference[1], state_.magReference[0]);
+            const T turn = headingRef - headingData;
+            q = quat::multiply(Quat(std::cos(turn / T(2)), T(0), T(0), std::sin(turn / T(2))), q);
+        }
+        initialise(q);
+        if (magUsable && !state_.magReferenceFixed) {
+            state_.magReferenceSum.setZero();
+            state_.magReferenceCount = 0;
+            accumulateMagReference(mag);
+        }
+        return true;
+    }
+
+    // Explicit initial attitude (body-to-earth NED) and gyro bias (rad/s).
+    void initialise(const Quat& q, const Vec3& gyroBias = Vec3::Zero()) {
+        state_.x.setZero();
+        const Quat qn = q.normalized();
+        state_.x.template segment<4>(ekf::kQ) = qn;
+        state_.x.template segment<3>(ekf::kB) = gyroBias;
+        state_.P.setZero();
+        const T sq = params_.initialAttitudeSigma;
+        state_.P.template block<4, 4>(ekf::kQ, ekf::kQ) =
+            sq * sq * (Eigen::Matrix<T, 4, 4>::Identity() - qn * qn.transpose());
+        const T sw = params_.initialRateSigma, sb = params_.initialBiasSigma;
+        state_.P.template block<3, 3>(ekf::kW, ekf::kW).diagonal().setConstant(sw * sw);
+        state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().setConstant(sb * sb);
+        state_.initialised = true;
+    }
+
+    bool initialised() const { return state_.initialised; }
+
+    // Propagates the state dt seconds (k4, k5, k8). Negative or non-finite dt: counted, nothing
+    // done, false. dt above maxDt: counted and clamped.
+    bool predict(T dt) {
+        if (!state_.initialised) return false;
+        if (!std::isfinite(dt) || dt < T(0)) {
+            ++status_.counters.badTime;
+            return false;
+        }
+        if (dt == T(0)) return true;
+        if (dt > params_.maxDt) {
+            ++status_.counters.longDt;
+            dt = params_.maxDt;
+        }
+        ++status_.counters.predictions;
+        StateVector& x = state_.x;
+        StateMatrix& P = state_.P;
+        const Quat q = x.template segment<4>(ekf::kQ);
+        const ekf::RotationStep<T> step = ekf::rotationStep<T>(x.template segment<3>(ekf::kW), dt);
+        const ekf::TransitionBlocks<T> phi = ekf::transitionBlocks(q, step);
+
+        x.template segment<4>(ekf::kQ) = phi.dqdq * q;
+
+        // P = Phi P Phi^T using Phi = [[A B 0], [0 I 0], [0 0 I]]: only the q rows and columns
+        // change.
+        const Eigen::Matrix<T, 4, ekf::kStateSize> rows =
+            phi.dqdq * P.template topRows<4>() + phi.dqdw * P.template middleRows<3>(ekf::kW);
+        P.template topRows<4>() = rows;
+        const Eigen::Matrix<T, ekf::kStateSize, 4> cols =
+            P.template leftCols<4>() * phi.dqdq.transpose() +
+            P.template middleCols<3>(ekf::kW) * phi.dqdw.transpose();
+        P.template leftCols<4>() = cols;
+
+        const Quat qn = x.template segment<4>(ekf::kQ);
+        const T qa = params_.attitudeRandomWalk * params_.attitudeRandomWalk * dt / T(4);
+        P.template block<4, 4>(ekf::kQ, ekf::kQ) +=
+            qa * (Eigen::Matrix<T, 4, 4>::Identity() - qn * qn.transpose());
+        const T qw = params_.rateRandomWalk * params_.rateRandomWalk * dt;
+        const T qb = params_.biasRandomWalk * params_.biasRandomWalk * dt;
+        for (int i = 0; i < 3; ++i) {
+            P(ekf::kW + i, ekf::kW + i) += qw;
+            P(ekf::kB + i, ekf::kB + i) += qb;
+        }
+        symmetrise();
+        return true;
+    }
+
+    // Gyroscope, rad/s, body FRD: z = w + b.
+    bool updateGyro(const Vec3& z) {
+        if (!state_.initialised) return verdict(status_.gyro, SensorVerdict::NotInitialised);
+        if (!z.allFinite()) {
+            ++status_.counters.nonFinite;
+            return verdict(status_.gyro, SensorVerdict::NotFinite);
+        }
+        const StateVector x0 = state_.x;
+        const Vec3 y = z - ekf::gyroModel<T>(x0);
+        status_.gyroInnovation = y;
+        const T r = params_.gyroNoise * params_.gyroNoise;
+        StateMatrix& P = state_.P;
+        for (int i = 0; i < 3; ++i) {
+            const int w = ekf::kW + i, b = ekf::kB + i;
+            const T innov =
+                y[i] - ((state_.x[w] - x0[w]) + (state_.x[b] - x0[b]));  // relinearised at x0
+            const StateVector pht = P.col(w) + P.col(b);
+            const T s = pht[w] + pht[b] + r;
+            const StateVector k = pht / s;
+            state_.x += k * innov;
+            const StateMatrix a = P - k * pht.transpose();
+            const StateVector ah = a.col(w) + a.col(b);
+            P = a - ah * k.transpose() + (r * k) * k.transpose();
+        }
+        finishUpdate();
+        return verdict(status_.gyro, SensorVerdict::Used);
+    }
+
+    // Accelerometer, m/s^2 specific force, body FRD: z = T(q) [0 0 -g]. De-weighted smoothly
+    // as | |a| - g | grows, skipped above accelRejectThreshold.
+    bool updateAccel(const Vec3& z) {
+        if (!state_.initialised) return verdict(status_.accel, SensorVerdict::NotInitialised);
+        if (!z.allFinite()) {
+            ++status_.counters.nonFinite;
+            return verdict(status_.accel, SensorVerdict::NotFinite);
+        }
+        const T e = std::abs(z.norm() - params_.gravity);
+        const T ratio = e / params_.accelDeweightScale;
+        status_.accelWeight = T(1) / (T(1) + ratio * ratio);
+        if (e > params_.accelRejectThreshold) {
+            status_.accelWeight = T(0);
+            ++status_.counters.accelRejected;
+            return verdict(status_.accel, SensorVerdict::LinearAccel);
+        }
+        const T r = params_.accelNoise * params_.accelNoise / status_.accelWeight;
+        const Vec3 ref(T(0), T(0), -params_.gravity);
+        if (!vectorUpdate(z, ref, r, params_.accelInnovationThreshold, status_.accelInnovation,
+                          status_.accelInnovationWeight)) {
+            ++status_.counters.accelRejected;
+            return verdict(status_.accel, SensorVerdict::InnovationGate);
+        }
+        return verdict(status_.accel, SensorVerdict::Used);
+    }
+
+    // Magnetometer, uT, body FRD, calibrated: z = T(q) m_earth. Skipped when the field strength
+    // or the dip angle departs from the reference (nearby iron).
+    bool updateMag(const Vec3& z) {
+        if (!state_.initialised) return verdict(status_.mag, SensorVerdict::NotInitialised);
+        if (!z.allFinite()) {
+            ++status_.counters.nonFinite;
+            return verdict(status_.mag, SensorVerdict::NotFinite);
+        }
+        if (!state_.hasMagReference) return verdict(status_.mag, SensorVerdict::NoReference);
+        const Vec3& ref = state_.magReference;
+        const T refNorm = ref.norm();
+        const T zNorm = z.norm();
+        status_.magNormRatio = zNorm / refNorm;
+        const Quat q = state_.x.template segment<4>(ekf::kQ);
+        const Vec3 downBody = ekf::earthToBody<T>(q, Vec3(T(0), T(0), T(1)));
+        const T dipMeasured = std::asin(clampUnit(z.dot(downBody) / (zNorm + T(1e-30))));
+        const T dipReference = std::asin(clampUnit(ref[2] / refNorm));
+        status_.magDipError = dipMeasured - dipReference;
+        if (std::abs(status_.magNormRatio - T(1)) > params_.magNormTolerance) {
+            ++status_.counters.magRejected;
+            return verdict(status_.mag, SensorVerdict::NormMismatch);
+        }
+        if (std::abs(status_.magDipError) > params_.magDipTolerance) {
+            ++status_.counters.magRejected;
+            return verdict(status_.mag, SensorVerdict::DipMismatch);
+        }
+        if (!state_.magReferenceFixed) accumulateMagReference(z);
+        const T r = params_.magNoise * params_.magNoise;
+        if (!vectorUpdate(z, state_.magReference, r, params_.magInnovationThreshold,
+                          status_.magInnovation, status_.magInnovationWeight)) {
+            ++status_.counters.magRejected;
+            return verdict(status_.mag, SensorVerdict::InnovationGate);
+        }
+        return verdict(status_.mag, SensorVerdict::Used);
+    }
+
+    // One sample: initialises on the first usable one, then predicts by the time stamp
+    // difference and applies the valid sensors. Bad time stamps never crash: non-finite t is
+    // counted and ignored, a backwards step restarts the time base, long gaps are clamped.
+    void step(const ImuSample<T>& s) {
+        ++status_.counters.steps;
+        if (!state_.initialised) {
+            if (s.accelValid && s.accel.allFinite()) {
+                initialise(s.accel, s.mag, s.magValid);
+                if (std::isfinite(s.t)) {
+                    state_.lastTime = s.t;
+                    state_.hasTime = true;
+                }
+            }
+            return;
+        }
+        const EkfState<T> before = state_;
+        if (!std::isfinite(s.t)) {
+            ++status_.counters.badTime;
+        } else if (!state_.hasTime) {
+            state_.lastTime = s.t;
+            state_.hasTime = true;
+        } else {
+            const T dt = s.t - state_.lastTime;
+            state_.lastTime = s.t;
+            if (dt < T(0)) {
+                ++status_.counters.negativeDt;
+            } else {
+                predict(dt);
+            }
+        }
+        if (s.gyroValid) {
+            updateGyro(s.gyro);
+        } else {
+            status_.gyro = SensorVerdict::NotPresent;
+        }
+        if (s.accelValid) {
+            updateAccel(s.accel);
+        } else {
+            status_.accel = SensorVerdict::NotPresent;
+        }
+        if (s.magValid) {
+            updateMag(s.mag);
+        } else {
+            status_.mag = SensorVerdict::NotPresent;
+        }
+        if (!state_.x.allFinite() || !state_.P.diagonal().allFinite()) {
+            state_ = before;
+            ++status_.counters.divergenceResets;
+        }
+    }
+
+    // Body-to-earth (NED) attitude, unit, scalar part >= 0.
+    Quat attitude() const { return quat::normalized<T>(state_.x.template segment<4>(ekf::kQ)); }
+    Euler<T> euler() const { return quat::toEuler(attitude()); }
+    Vec3 rate() const { return state_.x.template segment<3>(ekf::kW); }      // rad/s, body
+    Vec3 gyroBias() const { return state_.x.template segment<3>(ekf::kB); }  // rad/s, body
+    const Vec3& magneticReference() const { return state_.magReference; }
+
+    const EkfState<T>& state() const { return state_; }
+    void setState(const EkfState<T>& s) { state_ = s; }
+    const EkfStatus<T>& status() const { return status_; }
+
+  private:
+    static bool verdict(SensorVerdict& slot, SensorVerdict v) {
+        slot = v;
+        return v == SensorVerdict::Used;
+    }
+
+    static T clampUnit(T v) { return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v); }
+
+    // Sequential scalar updates of z = T(q) ref, linearised once at the prior state (equal to
+    // the batch update with a diagonal R).
+    bool vectorUpdate(const Vec3& z, const Vec3& ref, T r, T softThreshold, Vec3& innovationOut,
+                      T& weightOut) {
+        const StateVector x0 = state_.x;
+        const Quat q0 = x0.template segment<4>(ekf::kQ);
+        const ekf::Mat34<T> h = ekf::earthToBodyJacobian<T>(q0, ref);
+        const Vec3 y = z - ekf::earthToBody<T>(q0, ref);
+        innovationOut = y;
+        weightOut = T(1);
+        StateMatrix& P = state_.P;
+        if (softThreshold > T(0) || params_.innovationGate > T(0)) {
+            const quat::Mat3<T> s = h * P.template block<4, 4>(ekf::kQ, ekf::kQ) * h.transpose() +
+                                    r * quat::Mat3<T>::Identity();
+            const T d2 = y.dot(s.inverse() * y);
+            if (params_.innovationGate > T(0) && d2 > params_.innovationGate) return false;
+            if (softThreshold > T(0) && d2 > softThreshold) {
+                weightOut = softThreshold / d2;
+                r /= weightOut;
+            }
+        }
+        for (int i = 0; i < 3; ++i) {
+            const Vec4 hi = h.row(i).transpose();
+            const Vec4 dq = state_.x.template segment<4>(ekf::kQ) - q0;
+            const T innov = y[i] - hi.dot(dq);
+            const StateVector pht = P.template leftCols<4>() * hi;
+            const T s = hi.dot(pht.template head<4>()) + r;
+            const StateVector k = pht / s;
+            state_.x += k * innov;
+            const StateMatrix a = P - k * pht.transpose();
+            const StateVector ah = a.template leftCols<4>() * hi;
+            P = a - ah * k.transpose() + (r * k) * k.transpose();
+        }
+        finishUpdate();
+        return true;
+    }
+
+    // Renormalises q and projects P through d(q/|q|)/dq = (I - u u^T) / |q|.
+    void finishUpdate() {
+        StateMatrix& P = state_.P;
+        const Quat q = state_.x.template segment<4>(ekf::kQ);
+        const T n = q.norm();
+        if (!(n > T(0))) return;  // caught by the divergence guard in step()
+        const Quat u = q / n;
+        state_.x.template segment<4>(ekf::kQ) = u;
+        const Eigen::Matrix<T, 4, 4> j =
+            (Eigen::Matrix<T, 4, 4>::Identity() - u * u.transpose()) / n;
+        const Eigen::Matrix<T, 4, ekf::kStateSize> rows = j * P.template topRows<4>();
+        P.template topRows<4>() = rows;
+        const Eigen::Matrix<T, ekf::kStateSize, 4> cols = P.template leftCols<4>() * j.transpose();
+        P.template leftCols<4>() = cols;
+        symmetrise();
+    }
+
+    void symmetrise() {
+        StateMatrix& P = state_.P;
+        for (int i = 0; i < ekf::kStateSize; ++i)
+            for (int j = i + 1; j < ekf::kStateSize; ++j) {
+                const T m = (P(i, j) + P(j, i)) / T(2);
+                P(i, j) = m;
+                P(j, i) = m;
+            }
+    }
+
+    // Running earth-frame average of the field: north stays magnetic north (east part dropped).
+    void accumulateMagReference(const Vec3& magBody) {
+        const Vec3 m = quat::rotateBodyToEarth<T>(attitude(), magBody);
+        state_.magReferenceSum += m;
+        ++state_.magReferenceCount;
+        const Vec3 mean = state_.magReferenceSum / T(state_.magReferenceCount);
+        state_.magReference = Vec3(std::sqrt(mean[0] * mean[0] + mean[1] * mean[1]), T(0), mean[2]);
+        state_.hasMagReference = true;
+        if (state_.magReferenceCount >= params_.magReferenceSamples)
+            state_.magReferenceFixed = true;
+    }
+
+    EkfParams<T> params_;
+    EkfState<T> state_;
+    EkfStatus<T> status_;
+};
+
+}  // namespace imu

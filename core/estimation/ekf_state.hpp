@@ -1,0 +1,101 @@
+#pragma once
+// The EKF's complete mutable state (save / restore / compare) and its read-only status.
+#include <cstdint>
+
+#include "estimation/ekf_jacobians.hpp"
+
+namespace imu {
+
+// Everything the filter needs to continue from where it was: copy it out, copy it back.
+template <typename T>
+struct EkfState {
+    ekf::StateVector<T> x{ekf::StateVector<T>::Zero()};    // [q, w, b]
+    ekf::StateMatrix<T> P{ekf::StateMatrix<T>::Zero()};    // covariance of x
+    quat::Vec3<T> magReference{quat::Vec3<T>::Zero()};     // earth field, NED, uT
+    quat::Vec3<T> magReferenceSum{quat::Vec3<T>::Zero()};  // earth-frame average in progress
+    int magReferenceCount{0};
+    bool magReferenceFixed{false};     // external or averaging finished
+    bool magReferenceExternal{false};  // set by setMagneticReference()
+    bool hasMagReference{false};
+    bool initialised{false};
+    bool hasTime{false};
+    T lastTime{0};  // s
+
+    bool operator==(const EkfState& o) const {
+        return x == o.x && P == o.P && magReference == o.magReference &&
+               magReferenceSum == o.magReferenceSum && magReferenceCount == o.magReferenceCount &&
+               magReferenceFixed == o.magReferenceFixed &&
+               magReferenceExternal == o.magReferenceExternal &&
+               hasMagReference == o.hasMagReference && initialised == o.initialised &&
+               hasTime == o.hasTime && lastTime == o.lastTime;
+    }
+};
+
+// Why a sensor was not used on the last step.
+enum class SensorVerdict : std::uint8_t {
+    Used,
+    NotPresent,      // sample flagged invalid
+    NotFinite,       // NaN / inf in the reading
+    LinearAccel,     // | |a| - g | above accelRejectThreshold
+    NormMismatch,    // | |m| / |m_ref| - 1 | above magNormTolerance
+    DipMismatch,     // dip angle off the reference by more than magDipTolerance
+    InnovationGate,  // chi-square gate
+    NoReference,     // magnetic reference unknown (filter not initialised)
+    NotInitialised,
+};
+
+inline const char* toString(SensorVerdict v) {
+    switch (v) {
+        case SensorVerdict::Used:
+            return "used";
+        case SensorVerdict::NotPresent:
+            return "no sample";
+        case SensorVerdict::NotFinite:
+            return "not finite";
+        case SensorVerdict::LinearAccel:
+            return "linear acceleration";
+        case SensorVerdict::NormMismatch:
+            return "field strength off reference";
+        case SensorVerdict::DipMismatch:
+            return "dip angle off reference";
+        case SensorVerdict::InnovationGate:
+            return "innovation gate";
+        case SensorVerdict::NoReference:
+            return "no magnetic reference";
+        case SensorVerdict::NotInitialised:
+            return "not initialised";
+    }
+    return "?";
+}
+
+// Counters since construction or reset().
+struct EkfCounters {
+    std::uint32_t steps{0};
+    std::uint32_t predictions{0};
+    std::uint32_t badTime{0};     // non-finite time stamp or dt
+    std::uint32_t negativeDt{0};  // time went backwards (time base restarted)
+    std::uint32_t longDt{0};      // dt above maxDt (clamped)
+    std::uint32_t nonFinite{0};   // readings with NaN / inf
+    std::uint32_t accelRejected{0};
+    std::uint32_t magRejected{0};
+    std::uint32_t divergenceResets{0};  // state became non-finite and was restored
+};
+
+// Read-only view of what the filter did on the last step (for a GUI or a log).
+template <typename T>
+struct EkfStatus {
+    T accelWeight{0};  // 1 = full weight, -> 0 when de-weighted for linear acceleration (norm)
+    T accelInnovationWeight{1};  // < 1 when the innovation test de-weighted the accelerometer
+    T magInnovationWeight{1};    // < 1 when the innovation test de-weighted the magnetometer
+    SensorVerdict gyro{SensorVerdict::NotInitialised};
+    SensorVerdict accel{SensorVerdict::NotInitialised};
+    SensorVerdict mag{SensorVerdict::NotInitialised};
+    quat::Vec3<T> gyroInnovation{quat::Vec3<T>::Zero()};   // rad/s
+    quat::Vec3<T> accelInnovation{quat::Vec3<T>::Zero()};  // m/s^2
+    quat::Vec3<T> magInnovation{quat::Vec3<T>::Zero()};    // uT
+    T magNormRatio{0};                                     // |m| / |m_ref|
+    T magDipError{0};                                      // rad, measured dip minus reference dip
+    EkfCounters counters;
+};
+
+}  // namespace imu
