@@ -192,7 +192,8 @@ void SyntheticSource::step(double t, double now) {
     if (t >= nextGps_) {
         nextGps_ += 1.0 / settings_.gpsRateHz;
         GpsInput g;
-        g.timeS = 1.7e9 + t;
+        g.timeS = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                      .count();
         g.fixType = settings_.gpsFix ? 3 : 1;
         g.satellites = settings_.gpsFix ? 9 : 2;
         g.hdop = settings_.gpsFix ? 0.9 : -1;

@@ -1,0 +1,9 @@
+# GUI tests: need the Qt build (IMU_BUILD_GUI) and a display (./scripts/test runs ctest under
+# xvfb-run); without DISPLAY they fall back to the offscreen platform.
+if(NOT TARGET imuui)
+  return()
+endif()
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+imu_add_test(test_ui SOURCES test_main_window.cpp test_widgets.cpp LIBS imuui Qt6::Test)
+target_compile_definitions(test_ui PRIVATE
+  IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/main-window.png")

@@ -1,0 +1,21 @@
+#pragma once
+// One QApplication for the whole test executable (gtest_main owns main()).
+#include <QApplication>
+#include <QStandardPaths>
+
+inline QApplication& qtApp() {
+    static int argc = 1;
+    static char name[] = "test_ui";
+    static char* argv[] = {name, nullptr};
+    static QApplication* app = [] {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM",
+                    qEnvironmentVariableIsEmpty("DISPLAY") ? "offscreen" : "xcb");
+        QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's
+        auto* a = new QApplication(argc, argv);
+        QApplication::setOrganizationName(QStringLiteral("imustation-test"));
+        QApplication::setApplicationName(QStringLiteral("imustation-test"));
+        return a;
+    }();
+    return *app;
+}

@@ -1,0 +1,29 @@
+# imuui: the Qt widgets of the ground station. Qt3D is used by attitude_view_3d.cpp only.
+if(NOT IMU_BUILD_GUI)
+  return()
+endif()
+
+set(CMAKE_AUTOMOC ON)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Gui PrintSupport 3DCore 3DRender 3DExtras 3DInput Test)
+# Debian ships QCustomPlot twice: the "QCustomPlot" config is the Qt5 build (libQCustomPlot.so,
+# links Qt5::Widgets); the Qt6 build has its own config and target.
+find_package(QCustomPlotQt6 REQUIRED)
+
+add_library(imuui STATIC
+  artificial_horizon.cpp
+  attitude_panel.cpp
+  attitude_view_3d.cpp
+  connection_toolbar.cpp
+  gps_panel.cpp
+  heading_indicator.cpp
+  link_status_bar.cpp
+  main_window.cpp
+  message_inspector.cpp
+  parameter_editor.cpp
+  plot_panel.cpp
+  screenshot.cpp)
+target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(imuui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
+target_link_libraries(imuui
+  PUBLIC imucore Qt6::Widgets Qt6::Gui QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput)

@@ -1,0 +1,197 @@
+#include "ui/attitude_view_3d.hpp"
+
+#include <QMatrix3x3>
+#include <QQuaternion>
+#include <QVBoxLayout>
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QConeMesh>
+#include <Qt3DExtras/QCuboidMesh>
+#include <Qt3DExtras/QCylinderMesh>
+#include <Qt3DExtras/QExtrudedTextMesh>
+#include <Qt3DExtras/QForwardRenderer>
+#include <Qt3DExtras/QOrbitCameraController>
+#include <Qt3DExtras/QPhongMaterial>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QRenderSettings>
+
+#include "math/quaternion.hpp"
+
+namespace imu::ui {
+namespace {
+
+// The one place where NED meets the scene. Qt3D's scene is Y-up and right-handed; we put
+// x = east, y = up, z = south (north is -z, into the screen):
+//   scene = kSceneFromNed * ned.
+// The board's geometry is built in body FRD coordinates, so its transform is
+// kSceneFromNed * R(q) (body to NED, then NED to scene).
+const quat::Mat3<double> kSceneFromNed = (quat::Mat3<double>() << 0, 1, 0,  // x = east
+                                          0, 0, -1,                         // y = -down
+                                          -1, 0, 0)                         // z = -north
+                                             .finished();
+
+QQuaternion toQQuaternion(const quat::Mat3<double>& m) {
+    QMatrix3x3 qm;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) qm(r, c) = float(m(r, c));
+    return QQuaternion::fromRotationMatrix(qm);
+}
+
+// Positions in the helper below are in the parent's coordinates.
+Qt3DCore::QEntity* addBox(Qt3DCore::QEntity* parent, QVector3D size, QVector3D at, QColor color,
+                          float shininess = 20) {
+    auto* e = new Qt3DCore::QEntity(parent);
+    auto* mesh = new Qt3DExtras::QCuboidMesh();
+    mesh->setXExtent(size.x());
+    mesh->setYExtent(size.y());
+    mesh->setZExtent(size.z());
+    auto* material = new Qt3DExtras::QPhongMaterial();
+    material->setDiffuse(color);
+    material->setAmbient(color.darker(250));
+    material->setShininess(shininess);
+    auto* t = new Qt3DCore::QTransform();
+    t->setTranslation(at);
+    e->addComponent(mesh);
+    e->addComponent(material);
+    e->addComponent(t);
+    return e;
+}
+
+// An arrow along +axis (unit vector in the parent's coordinates) from the origin.
+void addArrow(Qt3DCore::QEntity* parent, QVector3D axis, float length, QColor color) {
+    auto* material = new Qt3DExtras::QPhongMaterial();
+    material->setDiffuse(color);
+    material->setAmbient(color.darker(200));
+    // Qt3D cylinders and cones run along their local +y.
+    const QQuaternion along = QQuaternion::rotationTo(QVector3D(0, 1, 0), axis);
+    auto* shaft = new Qt3DCore::QEntity(parent);
+    auto* shaftMesh = new Qt3DExtras::QCylinderMesh();
+    shaftMesh->setRadius(0.025f);
+    shaftMesh->setLength(length);
+    auto* shaftT = new Qt3DCore::QTransform();
+    shaftT->setRotation(along);
+    shaftT->setTranslation(axis * (length / 2));
+    shaft->addComponent(shaftMesh);
+    shaft->addComponent(material);
+    shaft->addComponent(shaftT);
+    auto* tip = new Qt3DCore::QEntity(parent);
+    auto* tipMesh = new Qt3DExtras::QConeMesh();
+    tipMesh->setBottomRadius(0.07f);
+    tipMesh->setLength(0.2f);
+    auto* tipT = new Qt3DCore::QTransform();
+    tipT->setRotation(along);
+    tipT->setTranslation(axis * (length + 0.1f));
+    tip->addComponent(tipMesh);
+    tip->addComponent(material);
+    tip->addComponent(tipT);
+}
+
+// The GY-85 board in body FRD coordinates: x forward, y right, z down (so "up" is -z).
+void buildBoard(Qt3DCore::QEntity* board) {
+    const float thickness = 0.06f;
+    addBox(board, {2.2f, 1.5f, thickness}, {0, 0, 0}, QColor(20, 120, 45), 5);
+    const float top = -thickness / 2;
+    // Chips: gyro (ITG-3205), accelerometer (ADXL345), magnetometer (HMC5883L), regulator.
+    addBox(board, {0.32f, 0.32f, 0.08f}, {0.45f, -0.35f, top - 0.04f}, QColor(25, 25, 28));
+    addBox(board, {0.28f, 0.22f, 0.06f}, {0.45f, 0.35f, top - 0.03f}, QColor(35, 35, 40));
+    addBox(board, {0.26f, 0.26f, 0.06f}, {-0.15f, 0.0f, top - 0.03f}, QColor(30, 30, 34));
+    addBox(board, {0.2f, 0.12f, 0.07f}, {-0.35f, 0.5f, top - 0.035f}, QColor(50, 50, 55));
+    // A row of gold pads and a black pin header along the back edge.
+    addBox(board, {0.12f, 1.3f, 0.14f}, {-0.98f, 0, top - 0.07f}, QColor(15, 15, 15));
+    for (int i = 0; i < 8; ++i) {
+        const float y = -0.56f + i * 0.16f;
+        addBox(board, {0.03f, 0.03f, 0.32f}, {-0.98f, y, top - 0.16f}, QColor(212, 175, 55), 80);
+    }
+    // A white silk-screen arrow near the front edge marks the forward direction.
+    addBox(board, {0.35f, 0.04f, 0.005f}, {0.85f, 0, top - 0.003f}, QColor(235, 235, 235));
+    // Body axes: X red forward, Y green right, Z blue down.
+    addArrow(board, {1, 0, 0}, 1.6f, QColor(220, 40, 40));
+    addArrow(board, {0, 1, 0}, 1.3f, QColor(40, 200, 60));
+    addArrow(board, {0, 0, 1}, 1.0f, QColor(50, 90, 230));
+}
+
+// Ground grid and north marker, in scene coordinates (y up, north -z).
+void buildGround(Qt3DCore::QEntity* root) {
+    const float y = -1.3f, half = 5.0f, step = 0.5f;
+    const QColor line(150, 160, 175);
+    for (float v = -half; v <= half + 1e-3f; v += step) {
+        const bool axis = std::abs(v) < 1e-3f;
+        const float w = axis ? 0.025f : 0.01f;
+        addBox(root, {2 * half, 0.003f, w}, {0, y, v}, axis ? QColor(200, 205, 215) : line);
+        addBox(root, {w, 0.003f, 2 * half}, {v, y, 0}, axis ? QColor(200, 205, 215) : line);
+    }
+    addArrow(root, {0, 0, -1}, half - 0.6f, QColor(240, 170, 30));
+    auto* text = new Qt3DCore::QEntity(root);
+    auto* mesh = new Qt3DExtras::QExtrudedTextMesh();
+    mesh->setText(QStringLiteral("N"));
+    mesh->setDepth(0.05f);
+    auto* material = new Qt3DExtras::QPhongMaterial();
+    material->setDiffuse(QColor(240, 170, 30));
+    auto* t = new Qt3DCore::QTransform();
+    t->setScale(0.9f);
+    t->setRotationX(-90);
+    t->setTranslation({-0.3f, y + 0.01f, -half - 0.4f});
+    text->addComponent(mesh);
+    text->addComponent(material);
+    text->addComponent(t);
+}
+
+}  // namespace
+
+AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
+    window_ = new Qt3DExtras::Qt3DWindow();
+    window_->defaultFrameGraph()->setClearColor(QColor(38, 46, 60));
+    // Render only when something changed: at rest the view costs nothing.
+    window_->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+
+    auto* root = new Qt3DCore::QEntity();
+    const auto addLight = [root](QVector3D direction, float intensity) {
+        auto* e = new Qt3DCore::QEntity(root);
+        auto* light = new Qt3DRender::QDirectionalLight();
+        light->setWorldDirection(direction);
+        light->setIntensity(intensity);
+        e->addComponent(light);
+    };
+    addLight({-0.4f, -1.0f, -0.5f}, 1.0f);
+    addLight({0.6f, 0.3f, 0.8f}, 0.45f);
+
+    auto* board = new Qt3DCore::QEntity(root);
+    boardTransform_ = new Qt3DCore::QTransform();
+    board->addComponent(boardTransform_);
+    buildBoard(board);
+    buildGround(root);
+    setAttitude(quat::identity<double>());
+
+    auto* camera = window_->camera();
+    camera->lens()->setPerspectiveProjection(40.0f, 16.0f / 9.0f, 0.1f, 100.0f);
+    resetCamera();
+    auto* controller = new Qt3DExtras::QOrbitCameraController(root);
+    controller->setCamera(camera);
+    controller->setLinearSpeed(8.0f);
+    controller->setLookSpeed(180.0f);
+    window_->setRootEntity(root);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    QWidget* container = QWidget::createWindowContainer(window_, this);
+    container->setMinimumSize(200, 150);
+    container->setFocusPolicy(Qt::StrongFocus);
+    layout->addWidget(container);
+}
+
+void AttitudeView3D::resetCamera() {
+    auto* camera = window_->camera();
+    // From south-east and above, looking north at the board.
+    camera->setPosition(QVector3D(2.8f, 2.6f, 4.6f));
+    camera->setUpVector(QVector3D(0, 1, 0));
+    camera->setViewCenter(QVector3D(0, -0.2f, 0));
+}
+
+void AttitudeView3D::setAttitude(const quat::Quat<double>& qNed) {
+    boardTransform_->setRotation(
+        toQQuaternion(kSceneFromNed * quat::toRotationMatrix(quat::normalized(qNed))));
+}
+
+}  // namespace imu::ui

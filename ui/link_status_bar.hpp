@@ -1,0 +1,26 @@
+#pragma once
+// Link health at a glance: bytes/s, frames/s, loss, checksum errors, heartbeat age, recording.
+#include <QStatusBar>
+
+#include "vehicle/link_health.hpp"
+
+class QLabel;
+
+namespace imu::ui {
+
+class LinkStatusBar : public QStatusBar {
+    Q_OBJECT
+  public:
+    explicit LinkStatusBar(QWidget* parent = nullptr);
+    // heartbeatAgeS < 0: no heartbeat yet.
+    void refresh(const vehicle::LinkHealth& h, double heartbeatAgeS, const QString& lastText);
+
+  private:
+    QLabel* rates_;
+    QLabel* loss_;
+    QLabel* heartbeat_;
+    QLabel* recording_;
+    QLabel* text_;
+};
+
+}  // namespace imu::ui

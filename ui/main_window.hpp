@@ -1,0 +1,90 @@
+#pragma once
+// The ground station window: the 3D view in the middle, every panel in a dock the user can move,
+// the layout remembered with QSettings. One 30 Hz timer reads the vehicle and refreshes what is
+// visible; the GUI thread never touches the link.
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vehicle/telemetry_source.hpp"
+#include "vehicle/vehicle.hpp"
+
+class QTimer;
+
+namespace imu::ui {
+
+class AttitudePanel;
+class AttitudeView3D;
+class ConnectionToolbar;
+class GpsPanel;
+class LinkStatusBar;
+class MessageInspector;
+class ParameterEditor;
+class PlotPanel;
+
+// Makes the source for a connection spec ("synthetic:100", "tcp:host:port", ...), or says why not.
+using SourceFactory = std::function<std::unique_ptr<vehicle::TelemetrySource>(
+    const std::string& spec, vehicle::Vehicle& vehicle, std::string& error)>;
+
+struct FrameStats {
+    std::vector<double> refreshMs;   // time spent in one display refresh
+    std::vector<double> intervalMs;  // time between two refreshes
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    static constexpr int kDisplayIntervalMs = 33;
+
+    MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    bool connectTo(const QString& spec, QString* error = nullptr);
+    void disconnectSource();
+
+    AttitudePanel* attitudePanel() const { return attitude_; }
+    GpsPanel* gpsPanel() const { return gps_; }
+    ParameterEditor* parameterEditor() const { return params_; }
+    MessageInspector* messageInspector() const { return inspector_; }
+    const std::vector<PlotPanel*>& plots() const { return plots_; }
+    unsigned long refreshCount() const { return refreshes_; }
+    FrameStats& frameStats() { return stats_; }
+    void setRecordFrameStats(bool on) { recordStats_ = on; }
+
+  protected:
+    void closeEvent(QCloseEvent* e) override;
+
+  private:
+    void buildDocks();
+    void tick();
+    void saveLayout();
+    void restoreLayout();
+    double chooseDeclination(const vehicle::VehicleSnapshot& s, QString& source) const;
+
+    vehicle::Vehicle& vehicle_;
+    SourceFactory factory_;
+    std::unique_ptr<vehicle::TelemetrySource> source_;
+    QString spec_;
+    ConnectionToolbar* toolbar_;
+    LinkStatusBar* statusBar_;
+    AttitudeView3D* view3d_;
+    AttitudePanel* attitude_ = nullptr;
+    GpsPanel* gps_ = nullptr;
+    MessageInspector* inspector_ = nullptr;
+    ParameterEditor* params_ = nullptr;
+    std::vector<PlotPanel*> plots_;
+    QTimer* timer_;
+    QElapsedTimer sinceLast_;
+    unsigned long refreshes_ = 0;
+    bool recordStats_ = false;
+    FrameStats stats_;
+    std::atomic<bool> modelReady_{false};
+    std::thread modelLoader_;
+};
+
+}  // namespace imu::ui
