@@ -39,7 +39,9 @@ TEST(SeriesBuffer, DecimationKeepsSpikesAndBoundsPoints) {
     double maxValue = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
         maxValue = std::max(maxValue, out[i].value);
-        if (i > 0) EXPECT_GE(out[i].t, out[i - 1].t);
+        if (i > 0) {
+            EXPECT_GE(out[i].t, out[i - 1].t);
+        }
     }
     EXPECT_DOUBLE_EQ(maxValue, 100.0);
 }
