@@ -110,6 +110,7 @@ class Ekf {
             dt = params_.maxDt;
         }
         ++status_.counters.predictions;
+        state_.lastDt = dt;
         StateVector& x = state_.x;
         StateMatrix& P = state_.P;
         const Quat q = x.template segment<4>(ekf::kQ);
@@ -184,12 +185,17 @@ class Ekf {
         if (e > params_.accelRejectThreshold) {
             status_.accelWeight = T(0);
             ++status_.counters.accelRejected;
+            trackOutlier(state_.accelOutlierTime, true, params_.accelRecoveryS);
             return verdict(status_.accel, SensorVerdict::LinearAccel);
         }
         const T r = params_.accelNoise * params_.accelNoise / status_.accelWeight;
         const Vec3 ref(T(0), T(0), -params_.gravity);
-        if (!vectorUpdate(z, ref, r, params_.accelInnovationThreshold, status_.accelInnovation,
-                          status_.accelInnovationWeight)) {
+        const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold,
+                                       status_.accelInnovation, status_.accelInnovationWeight);
+        trackOutlier(state_.accelOutlierTime,
+                     !used || status_.accelWeight * status_.accelInnovationWeight < T(0.5),
+                     params_.accelRecoveryS);
+        if (!used) {
             ++status_.counters.accelRejected;
             return verdict(status_.accel, SensorVerdict::InnovationGate);
         }
@@ -220,12 +226,16 @@ class Ekf {
         }
         if (std::abs(status_.magDipError) > params_.magDipTolerance) {
             ++status_.counters.magRejected;
+            trackOutlier(state_.magOutlierTime, true, params_.magRecoveryS);
             return verdict(status_.mag, SensorVerdict::DipMismatch);
         }
         if (!state_.magReferenceFixed) accumulateMagReference(z);
         const T r = params_.magNoise * params_.magNoise;
-        if (!vectorUpdate(z, state_.magReference, r, params_.magInnovationThreshold,
-                          status_.magInnovation, status_.magInnovationWeight)) {
+        const bool used = vectorUpdate(z, state_.magReference, r, params_.magInnovationThreshold,
+                                       status_.magInnovation, status_.magInnovationWeight);
+        trackOutlier(state_.magOutlierTime, !used || status_.magInnovationWeight < T(0.5),
+                     params_.magRecoveryS);
+        if (!used) {
             ++status_.counters.magRejected;
             return verdict(status_.mag, SensorVerdict::InnovationGate);
         }
@@ -298,6 +308,25 @@ class Ekf {
     static bool verdict(SensorVerdict& slot, SensorVerdict v) {
         slot = v;
         return v == SensorVerdict::Used;
+    }
+
+    // Counts how long a sensor has been an outlier; past `limit` seconds the attitude and bias
+    // uncertainty go back to their initial values (a soft re-initialisation).
+    void trackOutlier(T& outlierTime, bool outlier, T limit) {
+        if (!outlier) {
+            outlierTime = T(0);
+            return;
+        }
+        outlierTime += state_.lastDt;
+        if (!(limit > T(0)) || outlierTime < limit) return;
+        outlierTime = T(0);
+        ++status_.counters.recoveries;
+        StateMatrix& P = state_.P;
+        const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
+        const T sq = params_.initialAttitudeSigma, sb = params_.initialBiasSigma;
+        P.template block<4, 4>(ekf::kQ, ekf::kQ) +=
+            sq * sq * (Eigen::Matrix<T, 4, 4>::Identity() - u * u.transpose());
+        for (int i = 0; i < 3; ++i) P(ekf::kB + i, ekf::kB + i) += sb * sb;
     }
 
     static T clampUnit(T v) { return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v); }

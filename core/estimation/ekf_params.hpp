@@ -62,6 +62,12 @@ struct EkfParams {
     T magInnovationThreshold{T(16)};
     // Hard: chi-square threshold above which the sensor is skipped; 0 disables.
     T innovationGate{T(0)};
+    // Recovery (after xioTechnologies/Fusion): when the accelerometer (or magnetometer) has been
+    // rejected or de-weighted below half weight for this long, s, the attitude and bias
+    // uncertainty are raised back to their initial sigmas so a filter that went wrong (e.g. a
+    // wrong bias learned during an accelerating start) listens to the sensors again. 0 disables.
+    T accelRecoveryS{T(5)};
+    T magRecoveryS{T(10)};
 
     // --- Time step handling ---
     // Largest dt integrated in one prediction, s. Longer gaps are counted and clamped.

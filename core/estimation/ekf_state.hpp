@@ -19,7 +19,10 @@ struct EkfState {
     bool hasMagReference{false};
     bool initialised{false};
     bool hasTime{false};
-    T lastTime{0};  // s
+    T lastTime{0};          // s
+    T lastDt{0};            // s, of the last prediction
+    T accelOutlierTime{0};  // s the accelerometer has been rejected / below half weight
+    T magOutlierTime{0};    // s the magnetometer has been rejected / below half weight
 
     bool operator==(const EkfState& o) const {
         return x == o.x && P == o.P && magReference == o.magReference &&
@@ -79,6 +82,7 @@ struct EkfCounters {
     std::uint32_t accelRejected{0};
     std::uint32_t magRejected{0};
     std::uint32_t divergenceResets{0};  // state became non-finite and was restored
+    std::uint32_t recoveries{0};        // uncertainty raised after a long rejection (see EkfParams)
 };
 
 // Read-only view of what the filter did on the last step (for a GUI or a log).

@@ -1,0 +1,65 @@
+// Accuracy table: EKF, Madgwick and Mahony on the same simulated GY-85 data, per profile.
+// Magnetometer: the simulator's calibrated stream (true iron removed); magnetic reference: the
+// simulator's earth field (what the WMM gives at the site). Scored after a 10 s settling time.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "estimation/accuracy.hpp"
+#include "estimation/filter_runner.hpp"
+#include "sim/simulator.hpp"
+
+namespace {
+
+using namespace imu;
+
+struct Profile {
+    sim::ProfileKind kind;
+    double durationS;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::uint64_t seed = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1;
+    const double settleS = 10.0;
+    const Profile profiles[] = {{sim::ProfileKind::Static, 120.0},
+                                {sim::ProfileKind::RateTable, 120.0},
+                                {sim::ProfileKind::Tumble, 120.0},
+                                {sim::ProfileKind::Drive, 180.0}};
+    std::printf(
+        "Attitude accuracy on the simulated GY-85, 100 Hz, seed %llu, settle %.0f s "
+        "(errors in deg)\n\n",
+        static_cast<unsigned long long>(seed), settleS);
+    for (const auto& p : profiles) {
+        sim::SimConfig config;
+        config.durationS = p.durationS;
+        sim::Simulator simulator(p.kind, config, seed);
+        std::vector<ImuSample<double>> samples;
+        std::vector<estimation::AttitudeRecord> truth;
+        sim::SimStep step;
+        while (simulator.next(step)) {
+            samples.push_back(step.imuMagCalibrated);
+            truth.push_back({step.truth.t, step.truth.attitude});
+        }
+        std::vector<estimation::AccuracyRow> rows;
+        for (auto kind : {estimation::FilterKind::Ekf, estimation::FilterKind::Madgwick,
+                          estimation::FilterKind::Mahony}) {
+            estimation::RunOptions options;
+            options.kind = kind;
+            options.magneticReference = config.earthFieldNedUt;
+            const auto run = estimation::runFilter(samples, options);
+            rows.push_back(
+                {std::string(sim::profileName(p.kind)) + " " + estimation::filterName(kind),
+                 estimation::compareAttitudes(truth, run.records, settleS)});
+        }
+        std::printf("%s", estimation::formatAccuracyTable(rows).c_str());
+        std::printf("(%zu samples, %.0f s; roll/yaw skipped near +-90 deg pitch: %zu)\n\n",
+                    samples.size(), p.durationS, rows.front().report.nearGimbalLock);
+    }
+    std::printf(
+        "targets: static <= 0.1 deg (aim 0.03 roll/pitch RMS, 0.3 yaw RMS); "
+        "ratetable <= 0.5 deg RMS\n");
+    return 0;
+}
