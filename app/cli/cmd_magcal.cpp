@@ -1,0 +1,299 @@
+// imustation-cli magcal: magnetometer calibration from a recorded dance (the paper's min/max
+// S/B, the ellipsoid fit, coverage, residuals and a verdict with its reason).
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "args.hpp"
+#include "calibration/hmc5883l_scale.hpp"
+#include "calibration/mag_calibration.hpp"
+#include "command.hpp"
+#include "geo/wmm.hpp"
+#include "io/imu_csv.hpp"
+
+namespace {
+
+namespace cal = imu::calibration;
+using Eigen::Vector3d;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+const char* kUsage =
+    "usage: imustation-cli magcal --in FILE [--method minmax|ellipsoid|both]\n"
+    "                             [--lat DEG --lon DEG [--alt M] --date YYYY-MM-DD]\n"
+    "                             [--counts --gain GN] [--json] [--model-dir DIR]\n"
+    "Calibrates the magnetometer from samples taken while turning the board through every\n"
+    "orientation. Input: CSV t,mx,my,mz or t,gx,gy,gz,ax,ay,az,mx,my,mz (uT; '-' is stdin).\n"
+    "  --method M     minmax: the paper's per-axis S and B (eq. 1-3); ellipsoid: hard iron and\n"
+    "                 full soft iron; both (default): both, the verdict judges the ellipsoid\n"
+    "  --lat/--lon/--alt/--date  location and date: the field strength and dip are checked\n"
+    "                 against the World Magnetic Model\n"
+    "  --counts       mx,my,mz are raw HMC5883L counts (-4096 = overflow, rejected and counted)\n"
+    "  --gain GN      HMC5883L gain 0..7 for --counts (1370 1090 820 660 440 390 330 230 LSB/G)\n"
+    "  --json         one JSON object on stdout\n"
+    "Exit code 0 when the verdict is good, 1 when it is not, 2 usage, 3 unreadable input.\n";
+
+int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "imustation-cli magcal: %s\n", message.c_str());
+    return code;
+}
+
+std::string vec(const Vector3d& v, const char* fmt = "%.4f") {
+    std::string out;
+    char buf[64];
+    for (int i = 0; i < 3; ++i) {
+        std::snprintf(buf, sizeof buf, fmt, v[i]);
+        out += (i ? " " : "") + std::string(buf);
+    }
+    return out;
+}
+
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) continue;
+        out += c;
+    }
+    return out + "\"";
+}
+std::string jsonNumber(double v) {
+    if (!std::isfinite(v)) return "null";
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+std::string jsonVec(const Vector3d& v) {
+    return "[" + jsonNumber(v[0]) + "," + jsonNumber(v[1]) + "," + jsonNumber(v[2]) + "]";
+}
+std::string jsonMat(const Eigen::Matrix3d& m) {
+    return "[" + jsonVec(m.row(0).transpose()) + "," + jsonVec(m.row(1).transpose()) + "," +
+           jsonVec(m.row(2).transpose()) + "]";
+}
+
+std::string jsonQuality(const cal::MagQuality& q) {
+    std::string s = "{\"field_ut\":" + jsonNumber(q.fieldStrengthMicroTesla) +
+                    ",\"residual_rms_ut\":" + jsonNumber(q.residualRmsMicroTesla) +
+                    ",\"residual_rms_percent\":" + jsonNumber(100 * q.residualRmsRelative) +
+                    ",\"predicted_heading_error_rms_deg\":" +
+                    jsonNumber(q.predictedHeadingError.rmsRad * kDeg) +
+                    ",\"predicted_heading_error_max_deg\":" +
+                    jsonNumber(q.predictedHeadingError.maxAbsRad * kDeg) +
+                    ",\"inclination_used_deg\":" + jsonNumber(q.inclinationUsedRad * kDeg);
+    if (q.fieldDeviation)
+        s += ",\"field_deviation_percent\":" + jsonNumber(100 * *q.fieldDeviation);
+    if (q.dip)
+        s += ",\"dip\":{\"median_deg\":" + jsonNumber(q.dip->medianRad * kDeg) +
+             ",\"spread_deg\":" + jsonNumber(q.dip->spreadRad * kDeg) +
+             ",\"samples\":" + std::to_string(q.dip->samples) + "}";
+    return s + "}";
+}
+
+void printJson(const cal::MagCalReport& r, const std::optional<cal::ExpectedField>& expected,
+               std::size_t badRows) {
+    std::string s = "{\"method\":" + jsonString(cal::toString(r.method));
+    s += ",\"verdict\":" + jsonString(cal::toString(r.verdict)) +
+         ",\"good\":" + (r.good() ? "true" : "false");
+    s += ",\"issues\":[";
+    for (std::size_t i = 0; i < r.issues.size(); ++i)
+        s += std::string(i ? "," : "") +
+             "{\"verdict\":" + jsonString(cal::toString(r.issues[i].verdict)) +
+             ",\"reason\":" + jsonString(r.issues[i].reason) +
+             ",\"hint\":" + jsonString(r.issues[i].hint) + "}";
+    s += "],\"samples\":{\"total\":" + std::to_string(r.totalSamples) +
+         ",\"used\":" + std::to_string(r.usedSamples) +
+         ",\"spikes\":" + std::to_string(r.spikeSamples) +
+         ",\"overflow\":" + std::to_string(r.overflowSamples) +
+         ",\"non_finite\":" + std::to_string(r.nonFiniteSamples) +
+         ",\"bad_rows\":" + std::to_string(badRows) + "}";
+    if (expected)
+        s += ",\"wmm\":{\"field_ut\":" + jsonNumber(expected->totalMicroTesla) +
+             ",\"inclination_deg\":" + jsonNumber(expected->inclinationRad * kDeg) + "}";
+    if (r.method != cal::MagCalMethod::Ellipsoid) {
+        s += ",\"paper\":{\"max_ut\":" + jsonVec(r.extremes.max) +
+             ",\"min_ut\":" + jsonVec(r.extremes.min) +
+             ",\"valid\":" + (r.paper.valid ? "true" : "false") +
+             ",\"S\":" + jsonVec(r.paper.scale) + ",\"B_ut\":" + jsonVec(r.paper.offset) +
+             ",\"S_symmetric\":" + jsonVec(r.paperSymmetric.scale) +
+             ",\"B_symmetric_ut\":" + jsonVec(r.paperSymmetric.offset) +
+             ",\"quality\":" + jsonQuality(r.paperQuality) + "}";
+    }
+    if (r.method != cal::MagCalMethod::MinMax) {
+        const auto& d = r.ellipsoid.diagnostics;
+        s += ",\"ellipsoid\":{\"status\":" + jsonString(cal::toString(d.status)) +
+             ",\"message\":" + jsonString(d.message) +
+             ",\"offset_ut\":" + jsonVec(r.ellipsoid.model.offset) +
+             ",\"soft_iron\":" + jsonMat(r.ellipsoid.model.softIron) +
+             ",\"field_ut\":" + jsonNumber(r.ellipsoid.model.fieldStrength) +
+             ",\"iterations\":" + std::to_string(d.iterations) +
+             ",\"inliers\":" + std::to_string(d.inliers) +
+             ",\"outliers\":" + std::to_string(d.outliers) +
+             ",\"quality\":" + jsonQuality(r.ellipsoidQuality) + "}";
+        s += ",\"diagonal\":{\"status\":" +
+             jsonString(cal::toString(r.diagonal.diagnostics.status)) +
+             ",\"S\":" + jsonVec(r.diagonal.model.scale) +
+             ",\"B_ut\":" + jsonVec(r.diagonal.model.offset) +
+             ",\"heading_cost_rms_deg\":" + jsonNumber(r.diagonalCost.rmsRad * kDeg) +
+             ",\"heading_cost_max_deg\":" + jsonNumber(r.diagonalCost.maxAbsRad * kDeg) + "}";
+    }
+    s += ",\"coverage\":{\"percent\":" + jsonNumber(100 * r.coverage.coveredFraction) +
+         ",\"cells\":" + std::to_string(r.coverage.cellCount) +
+         ",\"sample_thickness\":" + jsonNumber(r.sampleThickness) + ",\"missing\":[";
+    for (std::size_t i = 0; i < r.coverage.missing.size(); ++i)
+        s += std::string(i ? "," : "") +
+             "{\"face\":" + jsonString(cal::toString(r.coverage.missing[i].face)) +
+             ",\"missing_percent\":" + jsonNumber(100 * r.coverage.missing[i].missingFraction) +
+             ",\"hint\":" + jsonString(r.coverage.missing[i].hint) + "}";
+    s += "]}}";
+    std::printf("%s\n", s.c_str());
+}
+
+void printQuality(const cal::MagQuality& q, const std::optional<cal::ExpectedField>& expected) {
+    std::printf("  residual          %.3f uT RMS (%.2f %%) of the calibrated field norm\n",
+                q.residualRmsMicroTesla, 100 * q.residualRmsRelative);
+    std::printf("  field             %.2f uT", q.fieldStrengthMicroTesla);
+    if (expected && q.fieldDeviation)
+        std::printf(", WMM %.2f uT (%+.1f %%)", expected->totalMicroTesla, 100 * *q.fieldDeviation);
+    std::printf("\n");
+    if (q.dip) {
+        std::printf("  dip               %.2f deg (spread %.2f deg over %zu static samples)",
+                    q.dip->medianRad * kDeg, q.dip->spreadRad * kDeg, q.dip->samples);
+        if (expected) std::printf(", WMM %.2f deg", expected->inclinationRad * kDeg);
+        std::printf("\n");
+    }
+    std::printf(
+        "  heading           predicted %.2f deg RMS, %.2f deg max over a level turn "
+        "(dip %.1f deg)\n",
+        q.predictedHeadingError.rmsRad * kDeg, q.predictedHeadingError.maxAbsRad * kDeg,
+        q.inclinationUsedRad * kDeg);
+}
+
+void printText(const cal::MagCalReport& r, const std::optional<cal::ExpectedField>& expected,
+               std::size_t badRows) {
+    std::printf(
+        "samples             %zu read, %zu used, %zu spikes rejected, %zu overflow, %zu "
+        "non-finite, %zu bad rows\n",
+        r.totalSamples, r.usedSamples, r.spikeSamples, r.overflowSamples, r.nonFiniteSamples,
+        badRows);
+    if (r.method != cal::MagCalMethod::Ellipsoid) {
+        std::printf("paper min/max       (eq. 1: M_hc = S * M_do + B; eq. 2 as printed, eq. 3)\n");
+        std::printf("  max               %s uT\n", vec(r.extremes.max, "%.3f").c_str());
+        std::printf("  min               %s uT\n", vec(r.extremes.min, "%.3f").c_str());
+        if (r.paper.valid) {
+            std::printf("  S                 %s\n", vec(r.paper.scale).c_str());
+            std::printf("  B                 %s uT\n", vec(r.paper.offset, "%.3f").c_str());
+            if (!r.paper.scale.isApprox(r.paperSymmetric.scale, 1e-9))
+                std::printf("  S (symmetric S_x) %s   (eq. 2's S_x as printed differs here)\n",
+                            vec(r.paperSymmetric.scale).c_str());
+        } else {
+            std::printf("  S, B              not computable: an axis has max == min\n");
+        }
+        printQuality(r.paperQuality, expected);
+    }
+    if (r.method != cal::MagCalMethod::MinMax) {
+        const auto& d = r.ellipsoid.diagnostics;
+        std::printf(
+            "ellipsoid           calibrated = W (raw - b); %s, %d iterations, %zu inliers, "
+            "%zu outliers%s%s\n",
+            cal::toString(d.status), d.iterations, d.inliers, d.outliers,
+            d.message.empty() ? "" : ": ", d.message.c_str());
+        std::printf("  b                 %s uT\n", vec(r.ellipsoid.model.offset, "%.3f").c_str());
+        const auto& w = r.ellipsoid.model.softIron;
+        for (int i = 0; i < 3; ++i)
+            std::printf("  W%s %s\n", i == 0 ? "                " : "                ",
+                        vec(w.row(i).transpose(), "%+.5f").c_str());
+        std::printf("  field             %.2f uT\n", r.ellipsoid.model.fieldStrength);
+        printQuality(r.ellipsoidQuality, expected);
+        std::printf("diagonal (eq. 1)    S %s, B %s uT\n", vec(r.diagonal.model.scale).c_str(),
+                    vec(r.diagonal.model.offset, "%.3f").c_str());
+        std::printf("  without W's off-diagonal terms: %.2f deg RMS, %.2f deg max heading error\n",
+                    r.diagonalCost.rmsRad * kDeg, r.diagonalCost.maxAbsRad * kDeg);
+    }
+    std::printf("coverage            %.0f %% of %d equal-area directions\n",
+                100 * r.coverage.coveredFraction, r.coverage.cellCount);
+    for (const auto& m : r.coverage.missing)
+        std::printf("  missing %-16s %3.0f %%: %s\n", cal::toString(m.face),
+                    100 * m.missingFraction, m.hint.c_str());
+    std::printf("verdict             %s\n", cal::toString(r.verdict));
+    for (const auto& issue : r.issues)
+        std::printf("  %s: %s\n    what to do: %s\n", cal::toString(issue.verdict),
+                    issue.reason.c_str(), issue.hint.c_str());
+}
+
+int runMagcal(const std::vector<std::string>& argv) {
+    using namespace imu::cli;
+    Args args(argv, {"in", "method", "lat", "lon", "alt", "date", "gain", "model-dir"},
+              {"json", "counts"});
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    if (!args.positional().empty())
+        return fail(kExitUsage, "unexpected argument '" + args.positional().front() + "'");
+    if (!args.has("in")) return fail(kExitUsage, "missing --in FILE (see --help)");
+    const std::string methodName = args.valueOr("method", "both");
+    cal::MagCalMethod method = cal::MagCalMethod::Both;
+    if (methodName == "minmax")
+        method = cal::MagCalMethod::MinMax;
+    else if (methodName == "ellipsoid")
+        method = cal::MagCalMethod::Ellipsoid;
+    else if (methodName != "both")
+        return fail(kExitUsage, "--method '" + methodName + "': use minmax, ellipsoid or both");
+    const bool counts = args.has("counts");
+    const long gain = args.integer("gain", 1);
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    if (args.has("gain") && !counts) return fail(kExitUsage, "--gain needs --counts");
+    if (counts && cal::hmc5883lLsbPerGauss(static_cast<int>(gain)) == 0)
+        return fail(kExitUsage,
+                    "--gain " + std::to_string(gain) + " is not an HMC5883L gain (0..7)");
+
+    std::optional<cal::ExpectedField> expected;
+    const bool anyLocation =
+        args.has("lat") || args.has("lon") || args.has("date") || args.has("alt");
+    if (anyLocation) {
+        for (const char* required : {"lat", "lon", "date"})
+            if (!args.has(required))
+                return fail(kExitUsage, std::string("the WMM check needs --lat, --lon and --date; "
+                                                    "missing --") +
+                                            required);
+        const double lat = args.number("lat", 0), lon = args.number("lon", 0);
+        const double alt = args.number("alt", 0);
+        if (!args.ok()) return fail(kExitUsage, args.error());
+        const auto date = imu::geo::parseIsoDate(*args.value("date"));
+        if (!date) return fail(kExitUsage, "--date: " + date.error());
+        const auto model = imu::geo::WorldMagneticModel::load(args.valueOr("model-dir", ""));
+        if (!model) return fail(kExitInput, model.error());
+        const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, *date);
+        if (!field) return fail(kExitUsage, field.error());
+        expected = cal::ExpectedField{field->totalNt * 1e-3, field->inclinationRad};
+    }
+
+    const auto data = imu::io::readImuCsvFile(*args.value("in"));
+    if (!data.openError.empty()) return fail(kExitInput, data.openError);
+    for (const auto& message : data.diagnostics.messages)
+        std::fprintf(stderr, "imustation-cli magcal: %s: %s (row skipped)\n",
+                     args.value("in")->c_str(), message.c_str());
+    if (data.samples.empty()) return fail(kExitInput, "no samples in " + *args.value("in"));
+
+    cal::MagCalInput input;
+    input.expected = expected;
+    const bool full = data.layout == imu::io::ImuCsvLayout::Full;
+    for (const auto& s : data.samples) {
+        Vector3d m = s.mag;
+        bool valid = s.magValid;
+        if (counts)
+            valid = valid && cal::hmc5883lCountsToMicroTesla(s.mag, static_cast<int>(gain), m);
+        input.mag.push_back(m);
+        input.magValid.push_back(valid);
+        if (full) input.accel.push_back(s.accelValid ? s.accel : Vector3d::Constant(NAN));
+    }
+    const auto report = cal::calibrateMagnetometer(input, method);
+    if (args.has("json")) {
+        printJson(report, expected, data.diagnostics.errorCount);
+    } else {
+        printText(report, expected, data.diagnostics.errorCount);
+    }
+    return report.good() ? kExitOk : kExitFailure;
+}
+
+const imu::cli::Registration reg{
+    "magcal", "magnetometer calibration: paper min/max, ellipsoid, verdict", kUsage, &runMagcal};
+
+}  // namespace

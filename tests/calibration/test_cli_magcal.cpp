@@ -1,0 +1,115 @@
+// imustation-cli magcal end to end: CSV in, exit code and printed figures out.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "synthetic_mag.hpp"
+
+#ifndef IMU_CLI_PATH
+#define IMU_CLI_PATH ""
+#endif
+
+namespace imu::calibration {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int exitCode = -1;
+    std::string out;
+};
+
+CliRun run(const std::string& args) {
+    CliRun r;
+    const std::string cmd = std::string(IMU_CLI_PATH) + " magcal " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (pipe == nullptr) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+    const int status = pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+class MagcalCli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (std::string(IMU_CLI_PATH).empty()) GTEST_SKIP() << "imustation-cli not built";
+        dir_ = fs::temp_directory_path() / ("magcal_cli_" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    std::string path(const char* name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+constexpr double kDip = 31.9 * 3.14159265358979 / 180;
+
+TEST_F(MagcalCli, GoodTumbleFullLayoutIsGoodAndPrintsThePaperParameters) {
+    const auto t = testing::tumble(3000, 45.7, kDip, testing::fullSoftIron(), 0.2);
+    std::ofstream f(path("good.csv"));
+    f << "t,gx,gy,gz,ax,ay,az,mx,my,mz\n";
+    for (std::size_t i = 0; i < t.mag.size(); ++i)
+        f << i * 0.02 << ",0,0,0," << t.accel[i][0] << "," << t.accel[i][1] << "," << t.accel[i][2]
+          << "," << t.mag[i][0] << "," << t.mag[i][1] << "," << t.mag[i][2] << "\n";
+    f.close();
+    const CliRun r = run("--in " + path("good.csv") +
+                         " --lat 21.0285 --lon 105.8542 --alt 10 --date 2026-12-01");
+    std::printf("%s", r.out.c_str());
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.out.find("verdict             good"), std::string::npos);
+    EXPECT_NE(r.out.find("  S     "), std::string::npos);
+    EXPECT_NE(r.out.find("WMM"), std::string::npos);
+    const CliRun j = run("--in " + path("good.csv") + " --json --method ellipsoid");
+    EXPECT_EQ(j.exitCode, 0);
+    EXPECT_NE(j.out.find("\"verdict\":\"good\""), std::string::npos);
+    EXPECT_NE(j.out.find("\"soft_iron\":[["), std::string::npos);
+}
+
+TEST_F(MagcalCli, CountsWithOverflowAndHalfCoverageFail) {
+    const auto raw =
+        testing::distort(testing::spiralDirections(2000, 0.5), 45.7, testing::fullSoftIron(), 0.2);
+    std::ofstream f(path("half.csv"));
+    f << "t,mx,my,mz\n";
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+        const Eigen::Vector3d c = raw[i] * (1090.0 / 100.0);  // GN1 counts
+        if (i % 50 == 0)
+            f << i * 0.01 << ",-4096,-4096,-4096\n";
+        else
+            f << i * 0.01 << "," << std::lround(c[0]) << "," << std::lround(c[1]) << ","
+              << std::lround(c[2]) << "\n";
+    }
+    f.close();
+    const CliRun r = run("--in " + path("half.csv") + " --counts --gain 1");
+    std::printf("%s", r.out.c_str());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("40 overflow"), std::string::npos);
+    EXPECT_NE(r.out.find("saturation"), std::string::npos);
+    EXPECT_NE(r.out.find("insufficient coverage"), std::string::npos);
+}
+
+TEST_F(MagcalCli, BadArgumentsAndInput) {
+    EXPECT_EQ(run("").exitCode, 2);
+    EXPECT_EQ(run("--in x.csv --method magic").exitCode, 2);
+    EXPECT_EQ(run("--in x.csv --counts --gain 9").exitCode, 2);
+    EXPECT_EQ(run("--in x.csv --lat 10").exitCode, 2);
+    EXPECT_EQ(run("--in " + path("missing.csv")).exitCode, 3);
+    std::ofstream(path("junk.csv")) << "t,mx,my,mz\n1,abc,2,3\n";
+    const CliRun junk = run("--in " + path("junk.csv"));
+    EXPECT_EQ(junk.exitCode, 3);
+    EXPECT_NE(junk.out.find("line 2"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace imu::calibration

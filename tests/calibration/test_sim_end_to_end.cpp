@@ -1,0 +1,75 @@
+// End to end with the project's GY-85 simulator: its tumble profile with random hard and soft iron,
+// quantised counts and noise; the calibration against the simulator's own truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "calibration/mag_calibration.hpp"
+#include "sim/simulator.hpp"
+
+namespace imu::calibration {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+TEST(SimEndToEnd, TumbleCalibratesAgainstTheSimulatorsTruth) {
+    sim::SimConfig config;
+    config.durationS = 60;
+    sim::Simulator simulator(sim::ProfileKind::Tumble, config, 42);
+    MagCalInput in;
+    sim::SimStep step;
+    while (simulator.next(step)) {
+        in.mag.push_back(step.imu.mag);
+        in.magValid.push_back(step.imu.magValid);
+        in.accel.push_back(step.imu.accel);
+    }
+    const Eigen::Vector3d earth = config.earthFieldNedUt;
+    in.expected = ExpectedField{earth.norm(), std::atan2(earth[2], earth.head<2>().norm())};
+    const MagCalReport r = calibrateMagnetometer(in);
+
+    const auto& truth = simulator.sensor().distortion();
+    EllipsoidModel truthModel;
+    const Eigen::Matrix3d w = truth.magSoftIron.inverse();
+    const double s = std::cbrt(w.determinant());
+    truthModel.softIron = w / s;
+    truthModel.offset = truth.magHardIronUt;
+    truthModel.fieldStrength = earth.norm() / s;
+    const double softErr =
+        (r.ellipsoid.model.softIron - truthModel.softIron).norm() / truthModel.softIron.norm();
+    const double offErr = (r.ellipsoid.model.offset - truthModel.offset).norm() / earth.norm();
+    const auto heading = levelTurnHeadingError(
+        truthModel, [&](const Eigen::Vector3d& m) { return r.ellipsoid.model.apply(m); },
+        in.expected->inclinationRad);
+    std::printf(
+        "simulator tumble: verdict '%s', coverage %.0f %%, residual %.3f uT, soft-iron "
+        "error %.3f %%, offset error %.3f %% of F, heading %.3f deg RMS\n",
+        toString(r.verdict), 100 * r.coverage.coveredFraction,
+        r.ellipsoidQuality.residualRmsMicroTesla, 100 * softErr, 100 * offErr,
+        heading.rmsRad * kDeg);
+    for (const auto& i : r.issues)
+        std::printf("    %s: %s\n", toString(i.verdict), i.reason.c_str());
+    EXPECT_LT(softErr, 0.005);
+    EXPECT_LT(offErr, 0.005);
+    EXPECT_LT(heading.rmsRad * kDeg, 0.5);
+}
+
+TEST(SimEndToEnd, OneAxisProfileIsNotGood) {
+    sim::SimConfig config;
+    config.durationS = 30;
+    sim::Simulator simulator(sim::ProfileKind::OneAxis, config, 7);
+    MagCalInput in;
+    sim::SimStep step;
+    while (simulator.next(step)) {
+        in.mag.push_back(step.imu.mag);
+        in.magValid.push_back(step.imu.magValid);
+    }
+    const MagCalReport r = calibrateMagnetometer(in);
+    std::printf("simulator oneaxis: verdict '%s', coverage %.0f %%, thickness %.3f\n",
+                toString(r.verdict), 100 * r.coverage.coveredFraction, r.sampleThickness);
+    EXPECT_EQ(r.verdict, MagVerdict::InsufficientCoverage);
+}
+
+}  // namespace
+}  // namespace imu::calibration
