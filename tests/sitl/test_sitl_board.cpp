@@ -1,0 +1,108 @@
+// The simulated board in-process: link budget, mounting round trip, attitude against truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "app/mounting.hpp"
+#include "math/euler.hpp"
+#include "port/host/sitl_board.hpp"
+#include "protocol/mavlink.hpp"
+#include "protocol/msg_attitude.hpp"
+#include "protocol/msg_sensor.hpp"
+
+using namespace imu;
+namespace msg = imu::mavlink::msg;
+
+TEST(SitlBoard, MountingRoundTripsAndLevelReadsMinusG) {
+    const auto& m = fw::app::kGy85Mounting;
+    const std::array<int16_t, 3> body{100, -200, -32768};
+    EXPECT_EQ(fw::app::bodyFromChipCounts(m.accel, fw::app::chipFromBodyCounts(m.accel, body))[0],
+              100);
+    const std::array<int16_t, 3> overflow{-4096, 5, 6};
+    EXPECT_EQ(fw::app::bodyFromChipCounts(m.mag, overflow, -4096)[0], -4096);
+
+    fw::host::SitlOptions o;
+    fw::host::SitlBoard board(o);
+    board.boot();
+    board.runUntil(1000000);
+    const auto& s = board.firmware().sample();
+    ASSERT_TRUE(s.accelOk);
+    EXPECT_NEAR(s.accel[2], -9.81f, 0.2f);
+    EXPECT_NEAR(s.accel[0], 0.0f, 0.2f);
+}
+
+TEST(SitlBoard, SlowLinkNeverOverfilledAndDropsAreCounted) {
+    fw::host::SitlOptions o;
+    o.com2Baud = 115200;
+    fw::host::SitlBoard board(o);
+    board.boot();
+    mavlink::Parser parser;
+    std::size_t bytes = 0;
+    for (int i = 1; i <= 5; ++i) {
+        board.runUntil(static_cast<std::uint64_t>(i) * 1000000);
+        const auto out = board.takeCom2Output();
+        bytes += out.size();
+        for (auto b : out) parser.feed(b);
+    }
+    const auto& tx = board.firmware().tx().counters();
+    std::printf("115200 baud, 5 s: %zu bytes (%.0f%% of the link), %u frames, %u dropped\n", bytes,
+                100.0 * bytes / (115200 / 10 * 5), tx.framesSent, tx.streamDropped);
+    EXPECT_LE(bytes, 115200u / 10 * 5 + 100);
+    EXPECT_GT(tx.streamDropped, 0u);
+    EXPECT_EQ(parser.stats().badChecksums, 0u);
+    // Dropped frames use no sequence number: the receiver sees no gaps.
+    std::uint32_t lost = 0;
+    for (const auto& src : parser.sources()) lost += src.lost;
+    EXPECT_EQ(lost, 0u);
+}
+
+TEST(SitlBoard, AttitudeFollowsTruthOnTumbleWithTrueIronRemoved) {
+    fw::host::SitlOptions o;
+    o.motion = sim::ProfileKind::Tumble;
+    o.seed = 7;
+    fw::host::SitlBoard board(o);
+    board.boot();
+    // Hand the firmware the true S/B (diagonal part) and the field, like a finished calibration.
+    const auto& d = board.simulator().sensor().distortion();
+    const auto f = board.simulator().sensor().earthFieldNedUt();
+    mavlink::Encoder gcs(255, 190);
+    auto set = [&](const char* id, float v) {
+        msg::ParamSet p;
+        p.paramValue = v;
+        p.targetSystem = 1;
+        p.targetComponent = 1;
+        p.paramId = mavlink::makeText<16>(id);
+        p.paramType = 9;
+        std::uint8_t buf[300];
+        const auto n = gcs.encode(p, buf);
+        board.firmware().receive(buf, n);
+    };
+    const char* s[3] = {"MAG_SX", "MAG_SY", "MAG_SZ"};
+    const char* b[3] = {"MAG_BX", "MAG_BY", "MAG_BZ"};
+    for (int i = 0; i < 3; ++i) {
+        const double si = 1.0 / d.magSoftIron(i, i);
+        set(s[i], static_cast<float>(si));
+        set(b[i], static_cast<float>(-si * d.magHardIronUt[i]));
+    }
+    const double dec = std::atan2(f[1], f[0]);
+    set("MAG_DEC", static_cast<float>(dec * 180 / M_PI));
+    board.runUntil(10000000);  // converge
+    double sum = 0, worst = 0;
+    int n = 0;
+    for (int k = 0; k < 200; ++k) {
+        board.runUntil(10000000 + static_cast<std::uint64_t>(k + 1) * 100000);
+        const double t = board.nowUs() * 1e-6;
+        const auto truth = board.simulator().trajectory().at(t - 0.004);
+        const quat::Quat<double> q = board.firmware().filter().attitude().cast<double>();
+        const double err = quat::angleBetween(q, truth.attitude) * 180 / M_PI;
+        sum += err * err;
+        worst = std::max(worst, err);
+        ++n;
+    }
+    const double rms = std::sqrt(sum / n);
+    std::printf(
+        "tumble, 20 s simulated, firmware EKF (float) vs truth: RMS %.2f deg, max %.2f deg\n", rms,
+        worst);
+    EXPECT_LT(rms, 5.0);
+}
