@@ -1,4 +1,6 @@
 target_sources(imucore PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_adapter.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_telemetry_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/message_stats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameter_client.cpp

@@ -10,8 +10,9 @@ namespace imu::vehicle {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// Earth field at the default origin, NED, uT (WMM2025 near Paris, rounded).
-const Vec3 kFieldNedUt(21.3, 0.6, 42.9);
+// Earth field at the default origin, NED, uT (WMM2025 at Hanoi, 2026, rounded).
+const Vec3 kFieldNedUt(38.8, -1.2, 24.1);
+constexpr double kDeclinationDeg = -1.74;
 // Counts per unit of the GY-85 parts: ADXL345 full resolution 256 LSB/g, ITG-3205 14.375
 // LSB/(deg/s), HMC5883L gain 1090 LSB/gauss (10.9 LSB/uT).
 constexpr double kAccelLsbPerMps2 = 256.0 / 9.80665;
@@ -40,20 +41,21 @@ SyntheticSource::SyntheticSource(Vehicle& vehicle, SyntheticSettings settings)
         p.type = type;
         params_[name] = p;
     };
-    add("MAG_DEC", float(1.2 * kDeg), 9);  // rad, east positive
-    add("MAG_OFS_X", 12.0f, 9);
-    add("MAG_OFS_Y", -7.0f, 9);
-    add("MAG_OFS_Z", 4.0f, 9);
-    add("MAG_SCL_X", 1.0f, 9);
-    add("MAG_SCL_Y", 1.0f, 9);
-    add("MAG_SCL_Z", 1.0f, 9);
-    add("EKF_Q_GYRO", 1e-4f, 9);
-    add("EKF_Q_BIAS", 1e-8f, 9);
-    add("EKF_R_ACC", 0.05f, 9);
-    add("EKF_R_MAG", 0.1f, 9);
-    add("TELEM_RATE", float(settings.rateHz), 6);
-    add("GPS_BAUD", 9600.0f, 6);
-    add("SYS_ID", 1.0f, 1);
+    // The firmware's names and units (MAG_DEC in degrees, east positive).
+    add("MAG_DEC", float(kDeclinationDeg), 9);
+    add("MAG_BX", 12.0f, 9);
+    add("MAG_BY", -7.0f, 9);
+    add("MAG_BZ", 4.0f, 9);
+    add("MAG_SX", 1.0f, 9);
+    add("MAG_SY", 1.0f, 9);
+    add("MAG_SZ", 1.0f, 9);
+    add("EKF_GYR_NSE", 0.0035f, 9);
+    add("EKF_BIAS_RW", 2e-5f, 9);
+    add("EKF_ACC_NSE", 0.05f, 9);
+    add("EKF_MAG_NSE", 0.4f, 9);
+    add("SR_ATTQ", float(settings.rateHz), 9);
+    add("SR_SCALED_IMU", float(settings.rateHz), 9);
+    add("SR_GPS", 1.0f, 9);
     uint16_t index = 0;
     for (auto& [name, p] : params_) p.index = index++;
     for (auto& [name, p] : params_) p.count = index;

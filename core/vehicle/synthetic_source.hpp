@@ -1,8 +1,8 @@
 #pragma once
 // A synthetic IMU: a smooth, known attitude and the sensor readings that go with it, GPS on a
 // small circle, heartbeat, sensor health, status texts and a small parameter server, pushed into
-// a Vehicle from its own thread at a chosen rate. Drives the GUI before the firmware's host port
-// exists, and is the load generator of `imustation --bench`.
+// a Vehicle from its own thread at a chosen rate: the load generator of `imustation --bench`
+// (the GUI itself shows the firmware, imu-sitl or a board, over a link).
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -21,9 +21,9 @@ namespace imu::vehicle {
 struct SyntheticSettings {
     double rateHz = 100;  // attitude and IMU messages per second
     double gpsRateHz = 5;
-    double originLatDeg = 48.8584;  // GPS circle centre (Paris, Champ de Mars)
-    double originLonDeg = 2.2945;
-    double originAltM = 35;
+    double originLatDeg = 21.0285;  // GPS circle centre: Hanoi, like the simulator
+    double originLonDeg = 105.8542;
+    double originAltM = 15;
     double circleRadiusM = 25;
     bool gpsFix = true;
     unsigned seed = 1;

@@ -13,6 +13,9 @@ void Vehicle::ingest(const SysStatusInput& m, double now) {
 void Vehicle::ingest(const StatusTextInput& m, double now) {
     state_.apply(m, now);
 }
+void Vehicle::ingest(const CommandAckInput& m, double now) {
+    state_.apply(m, now);
+}
 
 void Vehicle::ingest(const AttitudeInput& m, double now) {
     state_.apply(m, now);

@@ -29,6 +29,7 @@ class Vehicle {
     void ingest(const GyroBiasInput& m, double now);
     void ingest(const StatusTextInput& m, double now);
     void ingest(const ParamValueInput& m, double now);
+    void ingest(const CommandAckInput& m, double now);
 
     VehicleState& state() { return state_; }
     const VehicleState& state() const { return state_; }

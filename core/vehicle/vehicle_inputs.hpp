@@ -22,6 +22,7 @@ inline constexpr uint32_t kScaledImu = 26;
 inline constexpr uint32_t kRawImu = 27;
 inline constexpr uint32_t kAttitude = 30;
 inline constexpr uint32_t kAttitudeQuaternion = 31;
+inline constexpr uint32_t kCommandAck = 77;
 inline constexpr uint32_t kStatusText = 253;
 }  // namespace msgid
 
@@ -85,6 +86,12 @@ struct ParamValueInput {
     uint8_t type = 9;  // MAV_PARAM_TYPE, 9 = REAL32
     uint16_t count = 0;
     uint16_t index = 0;
+};
+
+struct CommandAckInput {
+    uint16_t command = 0;  // MAV_CMD
+    uint8_t result = 0;    // MAV_RESULT, 0 = accepted
+    uint8_t progress = 0;  // %
 };
 
 // Optional: the EKF's gyro bias if the firmware streams it (e.g. as a named float vector).

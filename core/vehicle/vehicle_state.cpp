@@ -21,6 +21,15 @@ void VehicleState::apply(const AttitudeInput& m, double now) {
     std::lock_guard lock(mutex_);
     s_.attitude = {a, now};
     ++s_.attitudeUpdates;
+    history_.push_back(a);
+    if (history_.size() > kAttitudeHistory) history_.pop_front();
+}
+
+std::optional<AttitudeData> VehicleState::attitudeAt(double timeBootS) const {
+    std::lock_guard lock(mutex_);
+    for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+        if (it->timeBootS == timeBootS) return *it;
+    return std::nullopt;
 }
 
 void VehicleState::apply(const ScaledImuInput& m, double now) {
@@ -60,9 +69,15 @@ void VehicleState::apply(const ParamValueInput& m, double now) {
     ++s_.parametersVersion;
 }
 
+void VehicleState::apply(const CommandAckInput& m, double now) {
+    std::lock_guard lock(mutex_);
+    s_.commandAck = {m, now};
+}
+
 void VehicleState::clear() {
     std::lock_guard lock(mutex_);
     s_ = VehicleSnapshot{};
+    history_.clear();
 }
 
 VehicleSnapshot VehicleState::snapshot() const {

@@ -6,6 +6,7 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "math/euler.hpp"
@@ -49,6 +50,7 @@ struct VehicleSnapshot {
     Stamped<RawImuInput> rawImu;
     Stamped<GpsInput> gps;
     Stamped<GyroBiasInput> gyroBias;
+    Stamped<CommandAckInput> commandAck;      // the last COMMAND_ACK
     double lastFixAt = -1;                    // local time of the last GPS message with a 2D/3D fix
     GpsInput lastFix;                         // the last GPS message with a fix
     std::deque<StatusTextEntry> statusTexts;  // oldest first
@@ -71,17 +73,23 @@ class VehicleState {
     void apply(const GyroBiasInput& m, double now);
     void apply(const StatusTextInput& m, double now);
     void apply(const ParamValueInput& m, double now);
+    void apply(const CommandAckInput& m, double now);
     void clear();
 
     VehicleSnapshot snapshot() const;
     // Cheap reads for views that need only one part.
     Stamped<AttitudeData> attitude() const;
+    // One of the last kAttitudeHistory attitudes by its time_boot (to check what a view shows
+    // against what arrived); empty when it is not among them.
+    std::optional<AttitudeData> attitudeAt(double timeBootS) const;
+    static constexpr std::size_t kAttitudeHistory = 256;
     unsigned long parametersVersion() const;
 
   private:
     std::size_t maxStatusTexts_;
     mutable std::mutex mutex_;
     VehicleSnapshot s_;
+    std::deque<AttitudeData> history_;
 };
 
 }  // namespace imu::vehicle
