@@ -1,0 +1,114 @@
+// imustation-cli record SPEC: records everything received from (and sent to) a MAVLink device
+// into a .tlog, headless, then prints a summary. The link and the recorder are core's.
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "link/link_factory.hpp"
+#include "link/link_runner.hpp"
+#include "link/link_spec.hpp"
+#include "log/tlog_recorder.hpp"
+#include "log/tlog_writer.hpp"
+#include "protocol/encoder.hpp"
+#include "protocol/msg_param.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: imustation-cli record SPEC [--out FILE.tlog | --folder DIR] [--duration S]\n"
+    "                              [--no-params]\n"
+    "Records the MAVLink stream of a device into a standard .tlog ([uint64 big-endian us since\n"
+    "the Unix epoch][frame] per record; received and sent frames in arrival order).\n"
+    "  SPEC         serial:/dev/ttyUSB0:921600 | tcp:HOST:PORT | udp:PORT | udp:HOST:PORT\n"
+    "  --out FILE   the log file (created or truncated)\n"
+    "  --folder DIR a new YYYY-MM-DD_HH-MM-SS.tlog in DIR (default: current folder)\n"
+    "  --duration S stop after S seconds (default 10; 0 = until Ctrl-C)\n"
+    "  --no-params  do not request the parameter list at start (the host EKF replay uses it)\n"
+    "The file is flushed to disk every 250 ms. Exit code 1 when nothing was received or the\n"
+    "file could not be written.\n";
+
+volatile std::sig_atomic_t gStop = 0;
+void onSignal(int) {
+    gStop = 1;
+}
+
+int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "imustation-cli record: %s\n", message.c_str());
+    return code;
+}
+
+int runRecord(const std::vector<std::string>& argv) {
+    using namespace imu::cli;
+    Args args(argv, {"out", "folder", "duration"}, {"no-params"});
+    const double seconds = args.number("duration", 10);
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    if (args.positional().size() != 1) return fail(kExitUsage, "expected one link SPEC");
+    if (seconds < 0) return fail(kExitUsage, "--duration must be >= 0");
+    if (args.has("out") && args.has("folder"))
+        return fail(kExitUsage, "--out and --folder exclude each other");
+    const auto spec = imu::link::parseLinkSpec(args.positional()[0]);
+    if (!spec) return fail(kExitUsage, spec.error);
+
+    imu::log::TlogWriter writer;
+    const bool opened = args.has("out") ? writer.open(*args.value("out"))
+                                        : writer.openInFolder(args.valueOr("folder", "."));
+    if (!opened) return fail(kExitFailure, writer.lastError());
+    imu::log::TlogRecorder recorder(writer);
+
+    imu::link::LinkRunner runner(imu::link::makeLink(*spec.spec));
+    runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) { recorder.received(bytes); });
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    runner.start();
+    std::printf("recording %s to %s\n", runner.describe().c_str(), writer.path().c_str());
+    std::fflush(stdout);
+
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    bool paramsRequested = args.has("no-params");
+    while (!gStop &&
+           (seconds == 0 || Clock::now() - start < std::chrono::duration<double>(seconds))) {
+        if (!paramsRequested && runner.state() == imu::link::LinkState::Open) {
+            imu::mavlink::Encoder encoder(255, 190);  // a ground station's ids
+            imu::mavlink::msg::ParamRequestList request;
+            request.targetSystem = 0;  // all
+            request.targetComponent = 0;
+            std::uint8_t frame[imu::mavlink::kMaxFrameLength];
+            const std::size_t n = encoder.encode(request, frame);
+            if (runner.send({frame, n})) recorder.sent({frame, n});
+            paramsRequested = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    runner.stop();
+    writer.close();
+    const auto counts = recorder.counts();
+    const auto stats = writer.stats();
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(writer.path(), ec);
+    std::printf(
+        "summary: %.1f s, received %llu bytes / %llu frames, sent %llu frames, %llu records "
+        "written (%llu bytes on disk), %llu dropped, %llu write errors\n",
+        elapsed, static_cast<unsigned long long>(counts.bytesReceived),
+        static_cast<unsigned long long>(counts.framesReceived),
+        static_cast<unsigned long long>(counts.framesSent),
+        static_cast<unsigned long long>(stats.records - stats.recordsDropped),
+        static_cast<unsigned long long>(ec ? 0 : size),
+        static_cast<unsigned long long>(stats.recordsDropped),
+        static_cast<unsigned long long>(stats.writeErrors));
+    if (!stats.lastError.empty()) std::printf("error: %s\n", stats.lastError.c_str());
+    if (runner.state() != imu::link::LinkState::Open && !runner.lastError().empty())
+        std::printf("link: %s\n", runner.lastError().c_str());
+    return counts.framesReceived > 0 && stats.writeErrors == 0 ? kExitOk : kExitFailure;
+}
+
+const imu::cli::Registration reg{"record", "Record a MAVLink stream to a .tlog", kUsage,
+                                 &runRecord};
+
+}  // namespace

@@ -1,0 +1,45 @@
+#pragma once
+// Records a byte stream in both directions into a TlogWriter: each direction has its own
+// parser, and every complete frame (known or not) is written with the time it completed, in
+// arrival order (the format has no direction field; MAVProxy does the same). Thread-safe: the
+// link thread may call received() while another thread calls sent().
+#include <cstdint>
+#include <mutex>
+#include <span>
+
+#include "log/tlog_writer.hpp"
+#include "protocol/parser.hpp"
+
+namespace imu::log {
+
+struct TlogRecorderCounts {
+    std::uint64_t framesReceived = 0;
+    std::uint64_t framesSent = 0;
+    std::uint64_t bytesReceived = 0;
+    std::uint64_t bytesSent = 0;
+};
+
+class TlogRecorder {
+  public:
+    explicit TlogRecorder(TlogWriter& writer) : writer_(writer) {}
+
+    void received(std::span<const std::uint8_t> bytes, std::uint64_t nowUs = unixMicros());
+    void sent(std::span<const std::uint8_t> bytes, std::uint64_t nowUs = unixMicros());
+
+    TlogRecorderCounts counts() const;
+
+  private:
+    struct Direction {
+        mutable std::mutex mutex;
+        mavlink::Parser parser;
+        std::uint64_t frames = 0;
+        std::uint64_t bytes = 0;
+    };
+    void record(Direction& d, std::span<const std::uint8_t> bytes, std::uint64_t nowUs);
+
+    TlogWriter& writer_;
+    Direction in_;
+    Direction out_;
+};
+
+}  // namespace imu::log

@@ -1,0 +1,182 @@
+#include "log/tlog_writer.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+
+#include "log/tlog_format.hpp"
+
+namespace imu::log {
+
+std::string tlogFileName(std::chrono::system_clock::time_point when) {
+    const std::time_t t = std::chrono::system_clock::to_time_t(when);
+    std::tm tm{};
+    ::localtime_r(&t, &tm);
+    char name[40];
+    std::strftime(name, sizeof name, "%Y-%m-%d_%H-%M-%S.tlog", &tm);
+    return name;
+}
+
+std::uint64_t unixMicros() {
+    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                          std::chrono::system_clock::now().time_since_epoch())
+                                          .count());
+}
+
+TlogWriter::TlogWriter(TlogWriterOptions options) : options_(options) {}
+
+TlogWriter::~TlogWriter() {
+    close();
+}
+
+bool TlogWriter::open(const std::string& path) {
+    close();
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    std::lock_guard lock(mutex_);
+    if (fd < 0) {
+        stats_.lastError = "cannot create '" + path + "': " + std::strerror(errno);
+        ++stats_.writeErrors;
+        return false;
+    }
+    fd_ = fd;
+    path_ = path;
+    stop_ = false;
+    buffer_.clear();
+    bufferedRecords_ = 0;
+    thread_ = std::thread([this] { run(); });
+    return true;
+}
+
+bool TlogWriter::openInFolder(const std::string& folder,
+                              std::chrono::system_clock::time_point when) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) {
+        std::lock_guard lock(mutex_);
+        stats_.lastError = "cannot create folder '" + folder + "': " + ec.message();
+        ++stats_.writeErrors;
+        return false;
+    }
+    const std::string name = tlogFileName(when);
+    const std::string stem = name.substr(0, name.size() - 5);
+    std::filesystem::path path = std::filesystem::path(folder) / name;
+    for (int i = 2; std::filesystem::exists(path, ec) && i < 1000; ++i)
+        path = std::filesystem::path(folder) / (stem + "_" + std::to_string(i) + ".tlog");
+    return open(path.string());
+}
+
+bool TlogWriter::isOpen() const {
+    std::lock_guard lock(mutex_);
+    return fd_ >= 0;
+}
+
+std::string TlogWriter::path() const {
+    std::lock_guard lock(mutex_);
+    return path_;
+}
+
+void TlogWriter::write(std::uint64_t timeUs, std::span<const std::uint8_t> frame) {
+    std::lock_guard lock(mutex_);
+    if (fd_ < 0 || stop_ ||
+        buffer_.size() + kTimestampLength + frame.size() > options_.maxBufferedBytes) {
+        ++stats_.recordsDropped;
+        return;
+    }
+    std::uint8_t ts[kTimestampLength];
+    putTimestamp(timeUs, ts);
+    buffer_.insert(buffer_.end(), ts, ts + kTimestampLength);
+    buffer_.insert(buffer_.end(), frame.begin(), frame.end());
+    ++bufferedRecords_;
+    ++stats_.records;
+}
+
+void TlogWriter::flush() {
+    std::unique_lock lock(mutex_);
+    if (fd_ < 0) return;
+    const std::uint64_t ticket = ++flushRequests_;
+    wake_.notify_all();
+    flushed_.wait(lock, [&] { return flushesDone_ >= ticket || fd_ < 0; });
+}
+
+void TlogWriter::close() {
+    {
+        std::lock_guard lock(mutex_);
+        if (fd_ < 0) return;
+        stop_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+    std::lock_guard lock(mutex_);
+    ::close(fd_);
+    fd_ = -1;
+    flushed_.notify_all();
+}
+
+TlogWriterStats TlogWriter::stats() const {
+    std::lock_guard lock(mutex_);
+    return stats_;
+}
+
+std::string TlogWriter::lastError() const {
+    std::lock_guard lock(mutex_);
+    return stats_.lastError;
+}
+
+void TlogWriter::fail(const std::string& message) {
+    std::lock_guard lock(mutex_);
+    ++stats_.writeErrors;
+    stats_.lastError = message;
+}
+
+void TlogWriter::writeOut(std::vector<std::uint8_t>& chunk, std::uint64_t records, bool sync) {
+    std::size_t done = 0;
+    while (done < chunk.size()) {
+        const ssize_t n = ::write(fd_, chunk.data() + done, chunk.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int err = n < 0 ? errno : ENOSPC;
+            fail("writing '" + path_ + "': " + std::strerror(err));
+            std::lock_guard lock(mutex_);
+            // Records partly written are lost too; the reader skips a cut record.
+            const double lostFraction = double(chunk.size() - done) / double(chunk.size());
+            stats_.recordsDropped +=
+                static_cast<std::uint64_t>(double(records) * lostFraction + 0.999);
+            stats_.bytesWritten += done;
+            chunk.clear();
+            return;
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (sync && !chunk.empty() && ::fdatasync(fd_) != 0 && errno != EINVAL && errno != EROFS)
+        fail("syncing '" + path_ + "': " + std::strerror(errno));
+    std::lock_guard lock(mutex_);
+    stats_.bytesWritten += done;
+    ++stats_.flushes;
+    chunk.clear();
+}
+
+void TlogWriter::run() {
+    std::vector<std::uint8_t> chunk;
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        wake_.wait_for(lock, options_.flushInterval,
+                       [&] { return stop_ || flushRequests_ > flushesDone_; });
+        const bool stopping = stop_;
+        const std::uint64_t ticket = flushRequests_;
+        chunk.swap(buffer_);
+        const std::uint64_t records = bufferedRecords_;
+        bufferedRecords_ = 0;
+        lock.unlock();
+        writeOut(chunk, records, options_.syncToDisk);
+        lock.lock();
+        flushesDone_ = ticket;
+        flushed_.notify_all();
+        if (stopping) return;
+    }
+}
+
+}  // namespace imu::log
