@@ -1,0 +1,12 @@
+imu_add_test(test_log
+  SOURCES test_tlog_io.cpp test_tlog_damage.cpp test_replay_link.cpp test_export.cpp
+          test_kill_record.cpp test_host_ekf.cpp
+  LIBS imucore)
+
+# Against the real firmware (imu-sitl) and the CLI.
+if(TARGET imu-sitl)
+  imu_add_test(test_log_sitl SOURCES test_log_sitl.cpp LIBS imucore)
+  target_compile_definitions(test_log_sitl PRIVATE
+    IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>" IMU_CLI_PATH="$<TARGET_FILE:imustation-cli>")
+  add_dependencies(test_log_sitl imu-sitl imustation-cli)
+endif()
