@@ -12,6 +12,8 @@
 #include "port/host/sim_i2c_bus.hpp"
 #include "port/host/sim_itg3205.hpp"
 #include "port/host/sim_uart.hpp"
+#include "protocol/mavlink.hpp"
+#include "protocol/msg_param.hpp"
 #include "sim/simulator.hpp"
 
 using namespace imu;
@@ -50,7 +52,24 @@ int main() {
     sim::SimConfig config;
     config.durationS = 1e6;
     sim::Simulator simulator(sim::ProfileKind::Tumble, config, 3);
+    sim::SimStep first;
+    simulator.next(first);
+    mag.setRaw(first.counts.mag[0], -first.counts.mag[1], -first.counts.mag[2]);  // chip axes
     app.boot();
+    // The true iron (diagonal part) as S/B, so the magnetometer passes the EKF's norm check.
+    mavlink::Encoder gcs(255, 190);
+    const auto& d = simulator.sensor().distortion();
+    const char* names[6] = {"MAG_SX", "MAG_SY", "MAG_SZ", "MAG_BX", "MAG_BY", "MAG_BZ"};
+    for (int i = 0; i < 6; ++i) {
+        const int axis = i % 3;
+        const double scale = 1.0 / d.magSoftIron(axis, axis);
+        mavlink::msg::ParamSet set;
+        set.paramValue = static_cast<float>(i < 3 ? scale : -scale * d.magHardIronUt[axis]);
+        set.paramId = mavlink::makeText<16>(names[i]);
+        std::uint8_t frame[mavlink::kMaxFrameLength];
+        const std::size_t n = gcs.encode(set, frame);
+        app.receive(frame, n);
+    }
 
     constexpr int kWarmup = 500, kCycles = 20000;
     Column drivers{"drivers (3 chips)", {}}, ekf{"EKF (float)", {}},
@@ -90,8 +109,11 @@ int main() {
     print(ekf);
     print(telemetry);
     print(total);
-    std::printf("COM2 %.0f bytes/s, %u frames dropped; EKF initialised %s\n",
-                bytes / ((kWarmup + kCycles) * 0.01), app.tx().counters().streamDropped,
-                app.filter().initialised() ? "yes" : "no");
+    const auto& c = app.filter().ekf().status().counters;
+    std::printf(
+        "COM2 %.0f bytes/s, %u frames dropped; EKF steps: mag rejected %lu, accel "
+        "rejected %lu\n",
+        bytes / ((kWarmup + kCycles) * 0.01), app.tx().counters().streamDropped,
+        static_cast<unsigned long>(c.magRejected), static_cast<unsigned long>(c.accelRejected));
     return 0;
 }

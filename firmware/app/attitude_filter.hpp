@@ -39,6 +39,7 @@ class AttitudeFilter {
             ekf_.setMagneticReference(quat::Vec3<float>(fieldUt_ * std::cos(inclinationRad_), 0.0f,
                                                         fieldUt_ * std::sin(inclinationRad_)));
         hasTime_ = false;
+        magMismatchRun_ = 0;
         ++restarts_;
     }
 
@@ -60,6 +61,17 @@ class AttitudeFilter {
         if (!ekf_.state().x.allFinite()) {
             ++divergences_;
             restart();
+            return;
+        }
+        // A reference taken from the data can be wrong (a disturbed first sample, S/B changed
+        // since): when every magnetometer sample disagrees with it for a while, start over.
+        const SensorVerdict v = ekf_.status().mag;
+        const bool mismatch = v == SensorVerdict::NormMismatch || v == SensorVerdict::DipMismatch;
+        magMismatchRun_ =
+            s.magOk && mismatch ? magMismatchRun_ + 1 : (s.magOk ? 0 : magMismatchRun_);
+        if (fieldUt_ <= 0.0f && magMismatchRun_ >= kMismatchRestartSamples) {
+            ++referenceRestarts_;
+            restart();
         }
     }
 
@@ -75,6 +87,9 @@ class AttitudeFilter {
     const Ekf<float>& ekf() const { return ekf_; }
     uint32_t divergences() const { return divergences_; }
     uint32_t restarts() const { return restarts_; }
+    uint32_t referenceRestarts() const { return referenceRestarts_; }
+
+    static constexpr uint32_t kMismatchRestartSamples = 300;  // 3 s at 100 Hz
 
   private:
     Ekf<float> ekf_{};
@@ -85,6 +100,8 @@ class AttitudeFilter {
     bool hasTime_{false};
     uint32_t divergences_{0};
     uint32_t restarts_{0};
+    uint32_t referenceRestarts_{0};
+    uint32_t magMismatchRun_{0};
 };
 
 }  // namespace imu::fw::app
