@@ -21,7 +21,8 @@ add_library(imuui STATIC
   message_inspector.cpp
   parameter_editor.cpp
   plot_panel.cpp
-  screenshot.cpp)
+  screenshot.cpp
+  sitl_launcher.cpp)
 target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(imuui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 target_link_libraries(imuui

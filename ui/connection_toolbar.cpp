@@ -1,31 +1,29 @@
 #include "ui/connection_toolbar.hpp"
 
 #include <QComboBox>
-#include <QDir>
 #include <QLabel>
-#include <QLineEdit>
 #include <QPushButton>
-#include <QTimer>
+
+#include "link/port_watcher.hpp"
 
 namespace imu::ui {
 
 ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"), parent) {
     setObjectName(QStringLiteral("connectionToolbar"));
     type_ = new QComboBox(this);
-    type_->addItem(tr("Synthetic"), QStringLiteral("synthetic"));
     type_->addItem(tr("Serial"), QStringLiteral("serial"));
     type_->addItem(tr("TCP"), QStringLiteral("tcp"));
     type_->addItem(tr("UDP"), QStringLiteral("udp"));
     target_ = new QComboBox(this);
     target_->setEditable(true);
-    target_->setMinimumContentsLength(22);
+    target_->setMinimumContentsLength(34);
     target_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     baud_ = new QComboBox(this);
     baud_->addItem(tr("auto"), QStringLiteral("auto"));
     for (int b : {921600, 460800, 230400, 115200, 57600}) baud_->addItem(QString::number(b), b);
     connect_ = new QPushButton(tr("Connect"), this);
     state_ = new QLabel(tr("disconnected"), this);
-    state_->setMinimumWidth(180);
+    state_->setMinimumWidth(220);
     addWidget(new QLabel(tr(" Link "), this));
     addWidget(type_);
     addWidget(target_);
@@ -35,11 +33,6 @@ ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"
     addSeparator();
     addWidget(state_);
 
-    // Port list refresh while the serial type is chosen (the link layer's hotplug list plugs in
-    // here once it exists).
-    portTimer_ = new QTimer(this);
-    portTimer_->setInterval(1000);
-    connect(portTimer_, &QTimer::timeout, this, &ConnectionToolbar::refreshPorts);
     connect(type_, &QComboBox::currentIndexChanged, this, &ConnectionToolbar::typeChanged);
     connect(connect_, &QPushButton::clicked, this, [this] {
         if (connected_)
@@ -50,57 +43,101 @@ ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"
     typeChanged();
 }
 
-void ConnectionToolbar::typeChanged() {
-    const QString type = type_->currentData().toString();
-    baud_->setEnabled(type == QLatin1String("serial"));
-    target_->clear();
-    if (type == QLatin1String("serial")) {
-        refreshPorts();
-        portTimer_->start();
-        return;
-    }
-    portTimer_->stop();
-    if (type == QLatin1String("tcp")) target_->setEditText(QStringLiteral("localhost:5760"));
-    if (type == QLatin1String("udp")) target_->setEditText(QStringLiteral("14550"));
-    if (type == QLatin1String("synthetic")) {
-        target_->addItems({QStringLiteral("100"), QStringLiteral("1000")});
-        target_->setEditText(QStringLiteral("100"));
+ConnectionToolbar::~ConnectionToolbar() = default;  // the watcher's thread stops first
+
+QString ConnectionToolbar::portLabel(const link::PortInfo& p) {
+    QString label = QString::fromStdString(p.name);
+    if (!p.description.empty() && p.description != p.name)
+        label += QStringLiteral("  ") + QString::fromStdString(p.description);
+    if (!p.usbId().empty()) label += QStringLiteral(" [%1]").arg(QString::fromStdString(p.usbId()));
+    return label;
+}
+
+void ConnectionToolbar::updateWatcher() {
+    // The port list is watched only while it is of use: serial chosen, not connected.
+    const bool wanted = type_->currentData().toString() == QLatin1String("serial") && !connected_;
+    if (wanted && !watcher_) {
+        watcher_ = std::make_unique<link::PortWatcher>(
+            [this](const std::vector<link::PortInfo>&, const std::vector<link::PortInfo>&) {
+                // Watcher thread: let the GUI thread read the new list.
+                QMetaObject::invokeMethod(
+                    this,
+                    [this] {
+                        if (watcher_) showPorts(watcher_->ports());
+                    },
+                    Qt::QueuedConnection);
+            });
+        watcher_->start();
+        showPorts(watcher_->ports());
+    } else if (!wanted && watcher_) {
+        watcher_.reset();
     }
 }
 
-void ConnectionToolbar::refreshPorts() {
-    QStringList ports;
-    for (const QString& pattern :
-         {QStringLiteral("ttyUSB*"), QStringLiteral("ttyACM*"), QStringLiteral("ttyS[0-3]")})
-        for (const QString& name : QDir(QStringLiteral("/dev")).entryList({pattern}, QDir::System))
-            ports << QStringLiteral("/dev/") + name;
-    QStringList shown;
-    for (int i = 0; i < target_->count(); ++i) shown << target_->itemText(i);
-    if (shown == ports) return;
-    const QString current = target_->currentText();
+void ConnectionToolbar::typeChanged() {
+    const QString type = type_->currentData().toString();
+    baud_->setEnabled(type == QLatin1String("serial") && !connected_);
     target_->clear();
-    target_->addItems(ports);
-    target_->setEditText(current.isEmpty() && !ports.isEmpty() ? ports.first() : current);
+    ports_.clear();
+    if (type == QLatin1String("tcp")) target_->setEditText(QStringLiteral("localhost:5760"));
+    if (type == QLatin1String("udp")) target_->setEditText(QStringLiteral("14550"));
+    updateWatcher();
+}
+
+void ConnectionToolbar::showPorts(std::vector<link::PortInfo> ports) {
+    if (type_->currentData().toString() != QLatin1String("serial") || ports == ports_) return;
+    const QString current = target_->currentText();
+    const QString currentPath =
+        target_->currentIndex() >= 0 && target_->itemText(target_->currentIndex()) == current
+            ? target_->currentData().toString()
+            : current.trimmed();
+    ports_ = std::move(ports);
+    target_->clear();
+    int keep = -1;
+    for (const auto& p : ports_) {
+        const QString path = QString::fromStdString(p.name);
+        target_->addItem(portLabel(p), path);
+        QString tip = QString::fromStdString(p.transport);
+        if (!p.manufacturer.empty() || !p.product.empty())
+            tip += QStringLiteral(": %1 %2").arg(QString::fromStdString(p.manufacturer),
+                                                 QString::fromStdString(p.product));
+        if (!p.serialNumber.empty())
+            tip += QStringLiteral(", serial number %1").arg(QString::fromStdString(p.serialNumber));
+        target_->setItemData(target_->count() - 1, tip, Qt::ToolTipRole);
+        if (path == currentPath) keep = target_->count() - 1;
+    }
+    if (keep >= 0)
+        target_->setCurrentIndex(keep);
+    else
+        target_->setEditText(currentPath.isEmpty() && !ports_.empty() ? target_->itemText(0)
+                                                                      : currentPath);
 }
 
 QString ConnectionToolbar::spec() const {
     const QString type = type_->currentData().toString();
-    const QString target = target_->currentText().trimmed();
+    QString target = target_->currentText().trimmed();
+    const int i = target_->currentIndex();
+    if (i >= 0 && target_->itemText(i).trimmed() == target && target_->itemData(i).isValid())
+        target = target_->itemData(i).toString();
     if (type == QLatin1String("serial"))
         return QStringLiteral("serial:%1:%2").arg(target, baud_->currentData().toString());
     return type + QLatin1Char(':') + target;
 }
 
 void ConnectionToolbar::setSpec(const QString& spec) {
-    const QString type = spec.section(QLatin1Char(':'), 0, 0);
+    QString type = spec.section(QLatin1Char(':'), 0, 0);
+    QString rest = spec.section(QLatin1Char(':'), 1);
+    if (spec.startsWith(QLatin1Char('/'))) {  // a bare device path is a serial spec
+        type = QStringLiteral("serial");
+        rest = spec;
+    }
     const int i = type_->findData(type);
     if (i < 0) return;
     type_->setCurrentIndex(i);
-    QString rest = spec.section(QLatin1Char(':'), 1);
     if (type == QLatin1String("serial")) {
         const QString baud = rest.section(QLatin1Char(':'), -1);
         const int b = baud_->findText(baud);
-        if (b >= 0) {
+        if (b >= 0 && rest.contains(QLatin1Char(':'))) {
             baud_->setCurrentIndex(b);
             rest = rest.section(QLatin1Char(':'), 0, -2);
         }
@@ -109,14 +146,19 @@ void ConnectionToolbar::setSpec(const QString& spec) {
 }
 
 void ConnectionToolbar::setState(vehicle::LinkState state, const QString& detail) {
+    if (state == shownState_ && detail == shownDetail_) return;  // called at display rate
+    shownState_ = state;
+    shownDetail_ = detail;
     connected_ = state != vehicle::LinkState::Disconnected;
     connect_->setText(connected_ ? tr("Disconnect") : tr("Connect"));
     type_->setEnabled(!connected_);
     target_->setEnabled(!connected_);
+    baud_->setEnabled(!connected_ && type_->currentData().toString() == QLatin1String("serial"));
     static const char* const colors[] = {"#888", "#c80", "#1a8a2a", "#c80"};
     state_->setText(QStringLiteral("<span style='color:%1'>&#9679;</span> %2 %3")
                         .arg(QLatin1String(colors[int(state)]),
                              QLatin1String(vehicle::toString(state)), detail.toHtmlEscaped()));
+    updateWatcher();
 }
 
 }  // namespace imu::ui

@@ -1,13 +1,20 @@
 #pragma once
-// Link type, port (or host:port), baud or auto, connect/disconnect, and the link state.
+// Link type (Serial / TCP / UDP), port (serial ports from the hotplug watcher, with descriptions
+// and USB ids) or host:port, baud or auto, connect/disconnect, and the link state.
 #include <QToolBar>
+#include <memory>
+#include <vector>
 
+#include "link/serial_ports.hpp"
 #include "vehicle/link_health.hpp"
 
 class QComboBox;
 class QLabel;
 class QPushButton;
-class QTimer;
+
+namespace imu::link {
+class PortWatcher;
+}
 
 namespace imu::ui {
 
@@ -15,25 +22,35 @@ class ConnectionToolbar : public QToolBar {
     Q_OBJECT
   public:
     explicit ConnectionToolbar(QWidget* parent = nullptr);
-    // "synthetic:100", "serial:/dev/ttyUSB0:921600" ("auto" probes), "tcp:host:port", "udp:port".
+    ~ConnectionToolbar() override;
+    // "serial:/dev/ttyUSB0:921600" ("auto" probes), "tcp:host:port", "udp:port".
     QString spec() const;
     void setSpec(const QString& spec);
     void setState(vehicle::LinkState state, const QString& detail);
+    // The serial ports shown (after the watcher's last report).
+    const std::vector<link::PortInfo>& ports() const { return ports_; }
+    // The text of a port in the list: "/dev/ttyUSB0  CP2102 USB to UART [10c4:ea60]".
+    static QString portLabel(const link::PortInfo& port);
 
   signals:
     void connectRequested(const QString& spec);
     void disconnectRequested();
 
   private:
-    void refreshPorts();
     void typeChanged();
+    void showPorts(std::vector<link::PortInfo> ports);
+    void updateWatcher();
+
     QComboBox* type_;
     QComboBox* target_;
     QComboBox* baud_;
     QPushButton* connect_;
     QLabel* state_;
-    QTimer* portTimer_;
+    std::unique_ptr<link::PortWatcher> watcher_;
+    std::vector<link::PortInfo> ports_;
     bool connected_ = false;
+    vehicle::LinkState shownState_ = vehicle::LinkState::Disconnected;
+    QString shownDetail_;
 };
 
 }  // namespace imu::ui

@@ -123,7 +123,10 @@ void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool model
 void GpsPanel::updateField(const vehicle::GpsInput& fix, double now) {
     if (now - fieldComputedAt_ < 1.0) return;  // once a second is plenty
     fieldComputedAt_ = now;
-    const QDate date = fix.timeS > 0
+    // GPS_RAW_INT's time_usec is UNIX time or time since boot: only a time after 2001 is a
+    // date (the firmware sends its boot time; the computer's clock then stands in).
+    constexpr double kYear2001S = 978307200;
+    const QDate date = fix.timeS > kYear2001S
                            ? QDateTime::fromSecsSinceEpoch(qint64(fix.timeS), Qt::UTC).date()
                            : QDate::currentDate();
     const double year = geo::decimalYear(geo::CalendarDate{date.year(), date.month(), date.day()});

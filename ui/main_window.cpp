@@ -17,6 +17,7 @@
 #include "ui/parameter_editor.hpp"
 #include "ui/plot_panel.hpp"
 #include "vehicle/clock.hpp"
+#include "vehicle/mavlink_telemetry_source.hpp"
 
 namespace imu::ui {
 namespace {
@@ -31,6 +32,13 @@ std::vector<PlotSeriesSpec> xyz(const char* x, const char* y, const char* z) {
 }
 
 }  // namespace
+
+SourceFactory linkSourceFactory() {
+    return [](const std::string& spec, vehicle::Vehicle& vehicle,
+              std::string& error) -> std::unique_ptr<vehicle::TelemetrySource> {
+        return vehicle::MavlinkTelemetrySource::fromSpec(spec, vehicle, error);
+    };
+}
 
 MainWindow::MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget* parent)
     : QMainWindow(parent), vehicle_(vehicle), factory_(std::move(factory)) {
@@ -91,9 +99,10 @@ void MainWindow::buildDocks() {
     params_ = new ParameterEditor(vehicle_, this);
     QDockWidget* paramsDock =
         dock(tr("Parameters"), QStringLiteral("parametersDock"), params_, Qt::RightDockWidgetArea);
-    splitDockWidget(gpsDock, inspectorDock, Qt::Vertical);
+    // GPS, messages and parameters share the right column as tabs: each gets its full height.
+    tabifyDockWidget(gpsDock, inspectorDock);
     tabifyDockWidget(inspectorDock, paramsDock);
-    paramsDock->raise();
+    gpsDock->raise();
     (void)attitudeDock;
 
     namespace s = vehicle::series;
@@ -140,7 +149,7 @@ void MainWindow::buildDocks() {
     first->raise();
     second->raise();
     resizeDocks({attitudeDock}, {430}, Qt::Horizontal);
-    resizeDocks({gpsDock}, {400}, Qt::Horizontal);
+    resizeDocks({gpsDock}, {440}, Qt::Horizontal);
     resizeDocks({first}, {300}, Qt::Vertical);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -180,10 +189,11 @@ void MainWindow::disconnectSource() {
 }
 
 double MainWindow::chooseDeclination(const vehicle::VehicleSnapshot& s, QString& source) const {
-    // The firmware's own declination wins (MAG_DEC, rad, east positive), then the WMM at the fix.
+    // The firmware's own declination wins (MAG_DEC, in degrees as the firmware keeps it, east
+    // positive), then the WMM at the fix.
     if (const auto it = s.parameters.find("MAG_DEC"); it != s.parameters.end()) {
         source = tr("MAG_DEC parameter");
-        return it->second.value;
+        return double(it->second.value) / kDeg;
     }
     if (const auto& field = gps_->fieldAtFix()) {
         source = tr("WMM at the GPS fix");
@@ -231,14 +241,15 @@ void MainWindow::tick() {
 void MainWindow::saveLayout() {
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState(kLayoutVersion));
     settings.setValue(QStringLiteral("mainWindow/lastSpec"), spec_);
 }
 
 void MainWindow::restoreLayout() {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    // A layout saved by a version with other docks is ignored (restoreState checks the number).
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kLayoutVersion);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

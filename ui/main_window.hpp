@@ -31,6 +31,9 @@ class PlotPanel;
 using SourceFactory = std::function<std::unique_ptr<vehicle::TelemetrySource>(
     const std::string& spec, vehicle::Vehicle& vehicle, std::string& error)>;
 
+// The user's links: serial, TCP and UDP specs through the MAVLink telemetry source.
+SourceFactory linkSourceFactory();
+
 struct FrameStats {
     std::vector<double> refreshMs;   // time spent in one display refresh
     std::vector<double> intervalMs;  // time between two refreshes
@@ -40,6 +43,9 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
     static constexpr int kDisplayIntervalMs = 33;
+    // Bump whenever the docks or their default arrangement change: saved layouts of another
+    // version are not restored.
+    static constexpr int kLayoutVersion = 2;
 
     MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -52,6 +58,7 @@ class MainWindow : public QMainWindow {
     ParameterEditor* parameterEditor() const { return params_; }
     MessageInspector* messageInspector() const { return inspector_; }
     const std::vector<PlotPanel*>& plots() const { return plots_; }
+    AttitudeView3D* view3d() const { return view3d_; }
     unsigned long refreshCount() const { return refreshes_; }
     FrameStats& frameStats() { return stats_; }
     void setRecordFrameStats(bool on) { recordStats_ = on; }

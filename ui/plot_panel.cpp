@@ -84,6 +84,10 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
     });
     connect(window_, &QComboBox::currentIndexChanged, this,
             [this](int) { windowS_ = window_->currentData().toDouble(); });
+    connect(plot_, &QCustomPlot::afterReplot, this, [this] {
+        ++replots_;
+        replotMsTotal_ += plot_->replotTime(false);
+    });
     connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
         cursorX_ = plot_->xAxis->pixelToCoord(e->position().x());
         updateReadout(cursorX_);

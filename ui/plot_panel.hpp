@@ -34,6 +34,10 @@ class PlotPanel : public QWidget {
     void setPaused(bool paused);
     void setWindowSeconds(double s);
     int pointsShown() const { return pointsShown_; }
+    // Time spent in QCustomPlot's replots (they run queued, after refresh()), for the bench.
+    unsigned long replots() const { return replots_; }
+    double replotMsTotal() const { return replotMsTotal_; }
+    void resetReplotStats() { replots_ = 0, replotMsTotal_ = 0; }
 
   private:
     void updateReadout(double x);
@@ -51,6 +55,8 @@ class PlotPanel : public QWidget {
     double windowS_ = 10;
     double cursorX_ = qQNaN();
     int pointsShown_ = 0;
+    unsigned long replots_ = 0;
+    double replotMsTotal_ = 0;
     std::vector<vehicle::SeriesPoint> scratch_;
 };
 

@@ -1,4 +1,5 @@
-// imustation [--demo] [--connect SPEC] [--bench [SECONDS]] [--screenshot FILE --quit-after S]
+// imustation [--demo [--demo-motion NAME]] [--connect SPEC] [--bench]
+//            [--screenshot FILE --quit-after S]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
@@ -7,32 +8,7 @@
 #include "bench.hpp"
 #include "ui/main_window.hpp"
 #include "ui/screenshot.hpp"
-#include "vehicle/synthetic_source.hpp"
-
-namespace {
-
-// "synthetic[:RATE]" is served here; serial/tcp/udp wait for the link runner (core/link).
-std::unique_ptr<imu::vehicle::TelemetrySource> makeSource(const std::string& spec,
-                                                          imu::vehicle::Vehicle& vehicle,
-                                                          std::string& error) {
-    if (spec.rfind("synthetic", 0) == 0) {
-        imu::vehicle::SyntheticSettings s;
-        const auto colon = spec.find(':');
-        if (colon != std::string::npos) {
-            try {
-                s.rateHz = std::stod(spec.substr(colon + 1));
-            } catch (...) {
-                error = "synthetic: rate '" + spec.substr(colon + 1) + "' is not a number";
-                return nullptr;
-            }
-        }
-        return std::make_unique<imu::vehicle::SyntheticSource>(vehicle, s);
-    }
-    error = "'" + spec + "': serial, TCP and UDP links are not wired into the GUI yet";
-    return nullptr;
-}
-
-}  // namespace
+#include "ui/sitl_launcher.hpp"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -42,15 +18,20 @@ int main(int argc, char** argv) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("IMU ground station"));
     parser.addHelpOption();
-    parser.addOption(
-        {QStringLiteral("demo"), QStringLiteral("Start the simulated IMU and show it.")});
+    parser.addOption({QStringLiteral("demo"),
+                      QStringLiteral("Start the simulated IMU firmware (imu-sitl, next to this "
+                                     "program) and connect to it over TCP.")});
+    parser.addOption({QStringLiteral("demo-motion"),
+                      QStringLiteral("Motion of the demo board: static, ratetable, tumble, drive, "
+                                     "oneaxis."),
+                      QStringLiteral("name"), QStringLiteral("tumble")});
     parser.addOption({QStringLiteral("connect"),
                       QStringLiteral("Connect at start: serial:DEV:BAUD|auto, tcp:HOST:PORT, "
-                                     "udp:PORT, synthetic:RATE."),
+                                     "udp:PORT."),
                       QStringLiteral("spec")});
     parser.addOption({QStringLiteral("bench"),
                       QStringLiteral("Drive the window with 100 Hz and 1 kHz synthetic streams and "
-                                     "print frame times and CPU use.")});
+                                     "imu-sitl, print frame times and CPU use.")});
     parser.addOption({QStringLiteral("bench-seconds"), QStringLiteral("Seconds per bench phase."),
                       QStringLiteral("s"), QStringLiteral("8")});
     parser.addOption({QStringLiteral("screenshot"),
@@ -64,14 +45,31 @@ int main(int argc, char** argv) {
         return imu::app::runBench(app, parser.value(QStringLiteral("bench-seconds")).toDouble());
 
     imu::vehicle::Vehicle vehicle;
-    imu::ui::MainWindow window(vehicle, makeSource);
+    imu::ui::MainWindow window(vehicle, imu::ui::linkSourceFactory());
     window.show();
 
+    // Declared after the window: destroyed (and the child terminated) before it.
+    imu::ui::SitlLauncher sitl;
     QString spec = parser.value(QStringLiteral("connect"));
     if (parser.isSet(QStringLiteral("demo")) && spec.isEmpty()) {
-        // imu-sitl over TCP plugs in here once the link runner is wired into the GUI; until then
-        // the demo shows the synthetic IMU.
-        spec = QStringLiteral("synthetic:100");
+        QString error;
+        const QString program = imu::ui::SitlLauncher::locate(&error);
+        if (program.isEmpty() ||
+            !sitl.start(program,
+                        {QStringLiteral("--motion"), parser.value(QStringLiteral("demo-motion"))},
+                        &error)) {
+            std::fprintf(stderr, "imustation --demo: %s\n", qPrintable(error));
+            return 1;
+        }
+        if (!sitl.waitReady(10000)) {
+            std::fprintf(stderr, "imustation --demo: imu-sitl did not report its TCP port: %s\n",
+                         qPrintable(sitl.output()));
+            return 1;
+        }
+        spec = sitl.spec();
+        std::printf("imustation --demo: imu-sitl (pid %lld) on %s\n",
+                    static_cast<long long>(sitl.processId()), qPrintable(spec));
+        std::fflush(stdout);
     }
     if (!spec.isEmpty()) {
         QString error;
@@ -94,5 +92,8 @@ int main(int argc, char** argv) {
             app.quit();
         });
     }
-    return app.exec();
+    const int code = app.exec();
+    window.disconnectSource();
+    sitl.stop();
+    return code;
 }
