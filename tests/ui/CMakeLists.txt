@@ -4,6 +4,13 @@ if(NOT TARGET imuui)
   return()
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
-imu_add_test(test_ui SOURCES test_main_window.cpp test_widgets.cpp LIBS imuui Qt6::Test)
+imu_add_test(test_ui SOURCES test_main_window.cpp test_widgets.cpp test_demo_window.cpp
+             LIBS imuui Qt6::Test)
 target_compile_definitions(test_ui PRIVATE
-  IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/main-window.png")
+  IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/main-window.png"
+  IMU_TEST_SCREENSHOT_SYNTHETIC="${CMAKE_BINARY_DIR}/screenshots/main-window-synthetic.png")
+# The demo test runs the real firmware (skipped when imu-sitl is not in the build).
+if(TARGET imu-sitl)
+  target_compile_definitions(test_ui PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
+  add_dependencies(test_ui imu-sitl)
+endif()

@@ -88,7 +88,7 @@ TEST(MainWindow, PanelsFillInAndScreenshotIsWritten) {
         waitUntil([&] { return w.gpsPanel()->fixText() == QLatin1String("3D fix"); }, 5000));
     EXPECT_TRUE(waitUntil([&] { return w.messageInspector()->messageCount() >= 6; }, 5000));
     QTest::qWait(2500);  // a few seconds of plot and a settled 3D view
-    const QString path = QStringLiteral(IMU_TEST_SCREENSHOT);
+    const QString path = QStringLiteral(IMU_TEST_SCREENSHOT_SYNTHETIC);
     QString error;
     ASSERT_TRUE(ui::saveScreenshot(&w, path, &error)) << error.toStdString();
     std::printf("screenshot: %s\n", qPrintable(path));
