@@ -2,10 +2,12 @@
 // S/B, the ellipsoid fit, coverage, residuals and a verdict with its reason).
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <numbers>
 #include <string>
 
 #include "args.hpp"
+#include "calibration/cal_json.hpp"
 #include "calibration/hmc5883l_scale.hpp"
 #include "calibration/mag_calibration.hpp"
 #include "command.hpp"
@@ -23,7 +25,9 @@ const char* kUsage =
     "                             [--lat DEG --lon DEG [--alt M] --date YYYY-MM-DD]\n"
     "                             [--counts --gain GN] [--json] [--model-dir DIR]\n"
     "Calibrates the magnetometer from samples taken while turning the board through every\n"
-    "orientation. Input: CSV t,mx,my,mz or t,gx,gy,gz,ax,ay,az,mx,my,mz (uT; '-' is stdin).\n"
+    "orientation. Input: CSV t,mx,my,mz or t,gx,gy,gz,ax,ay,az,mx,my,mz (uT; '-' is stdin),\n"
+    "or a calibration JSON exported by the wizard (its raw samples are fitted again; its\n"
+    "location's WMM field is used unless --lat/--lon/--date are given).\n"
     "  --method M     minmax: the paper's per-axis S and B (eq. 1-3); ellipsoid: hard iron and\n"
     "                 full soft iron; both (default): both, the verdict judges the ellipsoid\n"
     "  --lat/--lon/--alt/--date  location and date: the field strength and dip are checked\n"
@@ -32,6 +36,16 @@ const char* kUsage =
     "  --gain GN      HMC5883L gain 0..7 for --counts (1370 1090 820 660 440 390 330 230 LSB/G)\n"
     "  --json         one JSON object on stdout\n"
     "Exit code 0 when the verdict is good, 1 when it is not, 2 usage, 3 unreadable input.\n";
+
+// A calibration JSON (the wizard's export) starts with '{'; a CSV never does.
+bool looksLikeJson(const std::string& path) {
+    if (path == "-") return false;
+    std::ifstream in(path);
+    char c = 0;
+    while (in.get(c))
+        if (c != ' ' && c != '\t' && c != '\r' && c != '\n') return c == '{';
+    return false;
+}
 
 int fail(int code, const std::string& message) {
     std::fprintf(stderr, "imustation-cli magcal: %s\n", message.c_str());
@@ -263,6 +277,23 @@ int runMagcal(const std::vector<std::string>& argv) {
         const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, *date);
         if (!field) return fail(kExitUsage, field.error());
         expected = cal::ExpectedField{field->totalNt * 1e-3, field->inclinationRad};
+    }
+
+    if (looksLikeJson(*args.value("in"))) {
+        if (counts) return fail(kExitUsage, "--counts does not apply to a calibration JSON (uT)");
+        const auto file = cal::readCalibrationJsonFile(*args.value("in"));
+        if (!file) return fail(kExitInput, file.error());
+        if (file->samples.mag.empty())
+            return fail(kExitInput, "no samples in " + *args.value("in"));
+        cal::MagCalInput input = file->samples;
+        if (expected) input.expected = expected;
+        const auto report = cal::calibrateMagnetometer(input, method);
+        if (args.has("json")) {
+            printJson(report, input.expected, 0);
+        } else {
+            printText(report, input.expected, 0);
+        }
+        return report.good() ? kExitOk : kExitFailure;
     }
 
     const auto data = imu::io::readImuCsvFile(*args.value("in"));

@@ -26,7 +26,7 @@ namespace imu::vehicle {
 class CalibrationTransport {
   public:
     virtual ~CalibrationTransport() = default;
-    virtual void sendParamRead(const std::string& name) = 0;           // PARAM_REQUEST_READ, index -1
+    virtual void sendParamRead(const std::string& name) = 0;  // PARAM_REQUEST_READ, index -1
     virtual void sendParamSet(const std::string& name, float value) = 0;  // PARAM_SET, REAL32
     virtual void sendStorageWrite() = 0;  // COMMAND_LONG MAV_CMD_PREFLIGHT_STORAGE, param1 = 1
 };
@@ -36,8 +36,8 @@ inline constexpr std::array<const char*, kMagCalParamCount> kMagCalParamNames = 
     "MAG_SX", "MAG_SY", "MAG_SZ", "MAG_BX", "MAG_BY", "MAG_BZ"};
 
 struct CalibrationWritebackSettings {
-    double timeoutS = 0.4;  // wait for one answer before re-sending, s
-    int maxAttempts = 12;   // sends per request before giving up
+    double timeoutS = 0.4;            // wait for one answer before re-sending, s
+    int maxAttempts = 12;             // sends per request before giving up
     float relativeTolerance = 1e-5f;  // |echo - want| <= tol * max(1, |want|)
     // The firmware's ranges (firmware/app/params.hpp): refused before anything is sent.
     float minScale = 0.5f, maxScale = 2.0f, maxAbsOffset = 200.0f;
@@ -108,17 +108,21 @@ class CalibrationWriteback {
     // Call regularly (10 Hz or faster): timeouts and retries.
     void tick(double now);
 
-    bool busy() const { return phase_ != WritebackPhase::Idle && phase_ != WritebackPhase::Finished; }
+    bool busy() const {
+        return phase_ != WritebackPhase::Idle && phase_ != WritebackPhase::Finished;
+    }
     const WritebackOutcome& outcome() const { return outcome_; }
     unsigned attempt() const { return attempt_; }
 
   private:
     struct Request {
         bool pending = false;
-        float value = 0;  // to write, or unused for reads
+        float value = 0;         // to write, or unused for reads
+        double firstSentAt = 0;  // answers from before this are not ours
         double sentAt = 0;
         int attempts = 0;
         std::optional<float> mismatch;  // last echo that did not match
+        int mismatches = 0;
     };
     void beginReads(double now);
     void beginWrites(bool restore, double now);
@@ -126,10 +130,11 @@ class CalibrationWriteback {
     void send(std::size_t i, double now);
     bool allDone() const;
     bool matches(float want, float got) const;
-    void phaseTimedOut(std::size_t i, double now);
+    void advance(double now);
+    void giveUp(std::size_t i, double now);
     void startRestore(const std::string& why, double now);
     void finish(DeviceCalibrationState state, std::string message);
-    void finishAfterRestore(double now);
+    void finishAfterRestore();
     void classify();
     std::string describeParams() const;
 
@@ -143,8 +148,13 @@ class CalibrationWriteback {
     bool storeSent_ = false;
     bool storePending_ = false;
     double storeSentAt_ = 0;
+    double storeFirstSentAt_ = 0;
     int storeAttempts_ = 0;
-    std::string failure_;  // why the restore started
+    bool restoreStored_ = false;
+    std::string failure_;        // why the restore started
+    std::string restoreNote_;    // what went wrong while restoring
+    std::string restoreFailed_;  // params whose previous value was not confirmed
+    std::array<std::optional<float>, kMagCalParamCount> lastConfirmed_{};
 };
 
 }  // namespace imu::vehicle

@@ -1,0 +1,106 @@
+#pragma once
+// A magnetometer calibration as a JSON file: the S/B chosen for the firmware, both methods'
+// results and quality figures, coverage, the verdict, location, date, WMM field and every raw
+// sample, so a file can be re-fitted later (imustation-cli magcal --in cal.json) or written to a
+// device. The reader says where and what is wrong ("$.chosen.S: expected 3 numbers").
+//
+// Layout (version 1):
+//   {"format":"imustation-magcal","version":1,"date":"2026-05-01",
+//    "location":{"lat_deg","lon_deg","alt_m"}|null,"wmm":{"field_ut","inclination_deg"}|null,
+//    "gain":1,"chosen":{"source":"paper|paper-symmetric|diagonal","S":[3],"B_ut":[3]},
+//    "result":{"method","verdict","good","issues":[{"verdict","reason","hint"}],
+//              "samples":{"total","used","spikes","overflow"},
+//              "coverage":{"percent","cells","sample_thickness"},
+//              "paper":{"max_ut","min_ut","valid","S","B_ut","S_symmetric","B_symmetric_ut",
+//                       "quality"},
+//              "ellipsoid":{"status","offset_ut","soft_iron":[[3],[3],[3]],"field_ut","quality"},
+//              "diagonal":{"S","B_ut"}},
+//    "samples":{"columns":["mx_ut","my_ut","mz_ut","ax_ms2","ay_ms2","az_ms2"],
+//               "data":[[mx,my,mz,ax,ay,az],...]}}
+// quality = {"field_ut","residual_rms_ut","residual_rms_percent","field_deviation_percent"?,
+//            "predicted_heading_error_rms_deg"}. An invalid (overflow) sample has null mag
+// values, a sample without accelerometer null accel values.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "calibration/mag_calibration.hpp"
+#include "geo/result.hpp"
+
+namespace imu::calibration {
+
+// Which per-axis S/B the firmware gets (it holds eq. 1: M_hc = S * M_do + B).
+enum class ScaleBiasSource { Paper, PaperSymmetric, Diagonal };
+const char* toString(ScaleBiasSource source);  // "paper", "paper-symmetric", "diagonal"
+std::optional<ScaleBiasSource> parseScaleBiasSource(std::string_view name);
+
+struct ScaleBias {
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();   // MAG_SX..SZ
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // MAG_BX..BZ, uT
+};
+ScaleBias chooseScaleBias(const MagCalReport& report, ScaleBiasSource source);
+
+struct QualitySummary {
+    double fieldMicroTesla = 0;
+    double residualRmsMicroTesla = 0;
+    double residualRmsRelative = 0;
+    std::optional<double> fieldDeviation;  // (F - F_wmm) / F_wmm
+    double predictedHeadingErrorRmsRad = 0;
+};
+
+struct IssueSummary {
+    std::string verdict, reason, hint;
+};
+
+// The figures of a MagCalReport that go into the file.
+struct CalibrationSummary {
+    std::string method;
+    std::string verdict;
+    bool good = false;
+    std::vector<IssueSummary> issues;
+    std::size_t totalSamples = 0, usedSamples = 0, spikeSamples = 0, overflowSamples = 0;
+    double coverageFraction = 0;
+    int coverageCells = 0;
+    double sampleThickness = 0;
+    Eigen::Vector3d minMicroTesla = Eigen::Vector3d::Zero(),
+                    maxMicroTesla = Eigen::Vector3d::Zero();
+    bool paperValid = false;
+    ScaleBias paper, paperSymmetric, diagonal;
+    QualitySummary paperQuality;
+    std::string ellipsoidStatus;
+    Eigen::Vector3d ellipsoidOffsetMicroTesla = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d ellipsoidSoftIron = Eigen::Matrix3d::Identity();
+    double ellipsoidFieldMicroTesla = 0;
+    QualitySummary ellipsoidQuality;
+};
+CalibrationSummary summarize(const MagCalReport& report);
+
+struct CalibrationLocation {
+    double latDeg = 0, lonDeg = 0, altM = 0;
+};
+
+struct CalibrationFile {
+    int version = 1;
+    std::string date;  // YYYY-MM-DD, empty when unknown
+    std::optional<CalibrationLocation> location;
+    std::optional<ExpectedField> wmm;
+    int magGain = 1;  // HMC5883L GN of the recording
+    ScaleBiasSource chosenSource = ScaleBiasSource::Paper;
+    ScaleBias chosen;
+    CalibrationSummary result;
+    MagCalInput samples;  // raw (uT, m/s^2); samples.expected = wmm
+};
+
+CalibrationFile makeCalibrationFile(const MagCalReport& report, const MagCalInput& samples,
+                                    ScaleBiasSource chosen);
+
+std::string writeCalibrationJson(const CalibrationFile& file);
+geo::Result<CalibrationFile> readCalibrationJson(std::string_view text);
+// Errors name the file.
+geo::Result<CalibrationFile> readCalibrationJsonFile(const std::string& path);
+bool writeCalibrationJsonFile(const CalibrationFile& file, const std::string& path,
+                              std::string* error = nullptr);
+
+}  // namespace imu::calibration
