@@ -1,4 +1,5 @@
 target_sources(imucore PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/calibration_writeback.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_adapter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_telemetry_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/message_stats.cpp
