@@ -43,7 +43,7 @@ struct ExportFixture : ::testing::Test {
 TEST_F(ExportFixture, OneCsvPerMessageWithUnitsAndExpandedArrays) {
     const auto r = exportCsv(*file, dir.file("csv"));
     ASSERT_TRUE(r.ok()) << r.error;
-    EXPECT_EQ(r.files.size(), 7u);
+    EXPECT_EQ(r.files.size(), 8u);  // the 7 streamed messages and PARAM_VALUE
     EXPECT_EQ(r.rows, counts.records);
     EXPECT_EQ(r.rowsPerMessage.at("RAW_IMU"), 1000u);
     EXPECT_EQ(r.rowsPerMessage.at("GPS_RAW_INT"), 50u);

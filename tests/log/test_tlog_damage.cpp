@@ -49,8 +49,11 @@ TEST(TlogDamage, CorruptedMiddleIsSkippedAndCounted) {
         for (std::size_t i = 0; i < 300; ++i) bytes[at + i] = static_cast<std::uint8_t>(rng());
         bytes[at + 301] = 0xFD;  // a false start byte right after the damage
     }
-    // A single flipped bit inside one record's payload.
-    bytes[bytes.size() / 5] ^= 0x10;
+    // A single flipped bit inside one frame (a frame start follows its timestamp 0x0006...).
+    // A flipped timestamp bit in an intact frame cannot be told from a real time and is kept.
+    std::size_t p = bytes.size() / 5;
+    while (!(bytes[p] == 0xFD && bytes[p - 8] == 0x00 && bytes[p - 7] == 0x06)) ++p;
+    bytes[p + 12] ^= 0x10;
     bytes.resize(bytes.size() - 5);
     imu::test::writeBytes(log.dir.file("bad.tlog"), bytes);
     std::string error;
