@@ -163,9 +163,7 @@ class Ekf {
             const T s = pht[w] + pht[b] + r;
             const StateVector k = pht / s;
             state_.x += k * innov;
-            const StateMatrix a = P - k * pht.transpose();
-            const StateVector ah = a.col(w) + a.col(b);
-            P = a - ah * k.transpose() + (r * k) * k.transpose();
+            josephUpdate(pht, k);
         }
         finishUpdate();
         return verdict(status_.gyro, SensorVerdict::Used);
@@ -360,9 +358,7 @@ class Ekf {
             const T s = hi.dot(pht.template head<4>()) + r;
             const StateVector k = pht / s;
             state_.x += k * innov;
-            const StateMatrix a = P - k * pht.transpose();
-            const StateVector ah = a.template leftCols<4>() * hi;
-            P = a - ah * k.transpose() + (r * k) * k.transpose();
+            josephUpdate(pht, k);
         }
         finishUpdate();
         return true;
@@ -376,23 +372,27 @@ class Ekf {
         if (!(n > T(0))) return;  // caught by the divergence guard in step()
         const Quat u = q / n;
         state_.x.template segment<4>(ekf::kQ) = u;
-        const Eigen::Matrix<T, 4, 4> j =
-            (Eigen::Matrix<T, 4, 4>::Identity() - u * u.transpose()) / n;
-        const Eigen::Matrix<T, 4, ekf::kStateSize> rows = j * P.template topRows<4>();
-        P.template topRows<4>() = rows;
-        const Eigen::Matrix<T, ekf::kStateSize, 4> cols = P.template leftCols<4>() * j.transpose();
-        P.template leftCols<4>() = cols;
+        // J P J^T with J = (I - u u^T) / n, applied as rank-1 corrections of the q rows and
+        // columns.
+        const T inv = T(1) / n;
+        const Eigen::Matrix<T, 1, ekf::kStateSize> uRows = u.transpose() * P.template topRows<4>();
+        P.template topRows<4>() = (P.template topRows<4>() - u * uRows) * inv;
+        const Eigen::Matrix<T, ekf::kStateSize, 1> colsU = P.template leftCols<4>() * u;
+        P.template leftCols<4>() = (P.template leftCols<4>() - colsU * u.transpose()) * inv;
         symmetrise();
     }
 
+    // Covariance update of one scalar measurement with the optimal gain k = P h / s. The Joseph
+    // form (I - k h^T) P (I - k h^T)^T + k r k^T equals P - (P h)(P h)^T / s for that gain;
+    // this symmetric rank-1 form is what is computed (P stays symmetric by construction, and
+    // the projection after each sensor removes the drift along the norm direction).
+    void josephUpdate(const StateVector& pht, const StateVector& k) {
+        state_.P.noalias() -= k * pht.transpose();
+    }
+
     void symmetrise() {
-        StateMatrix& P = state_.P;
-        for (int i = 0; i < ekf::kStateSize; ++i)
-            for (int j = i + 1; j < ekf::kStateSize; ++j) {
-                const T m = (P(i, j) + P(j, i)) / T(2);
-                P(i, j) = m;
-                P(j, i) = m;
-            }
+        const StateMatrix transposed = state_.P.transpose();
+        state_.P = (state_.P + transposed) * T(0.5);
     }
 
     // Running earth-frame average of the field: north stays magnetic north (east part dropped).

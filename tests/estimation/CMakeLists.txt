@@ -3,3 +3,9 @@ imu_add_test(test_estimation
   LIBS imucore)
 # Own executable: it replaces the global operator new/delete.
 imu_add_test(test_estimation_noalloc SOURCES test_no_alloc.cpp LIBS imucore_headers)
+# Runs the built imustation-cli (bad input, exit codes).
+if(TARGET imustation-cli)
+  imu_add_test(test_estimation_cli SOURCES test_cli_ekf.cpp)
+  target_compile_definitions(test_estimation_cli PRIVATE IMU_CLI_PATH="$<TARGET_FILE:imustation-cli>")
+  add_dependencies(test_estimation_cli imustation-cli)
+endif()

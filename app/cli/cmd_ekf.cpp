@@ -1,0 +1,125 @@
+// imustation-cli ekf: runs the attitude filter (EKF, Madgwick or Mahony) over an IMU CSV file.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "args.hpp"
+#include "command.hpp"
+#include "estimation/filter_runner.hpp"
+#include "io/imu_csv.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: imustation-cli ekf --in FILE --out FILE [--frame ned|enu]\n"
+    "         [--filter ekf|madgwick|mahony] [--mag-ref N,E,D]\n"
+    "Attitude from gyro, accelerometer and calibrated magnetometer samples.\n"
+    "  --in FILE      t,gx,gy,gz,ax,ay,az,mx,my,mz (s, rad/s, m/s^2, uT, body FRD), header\n"
+    "                 optional, any rate, irregular dt; '-' = stdin\n"
+    "  --out FILE     t,qw,qx,qy,qz,roll,pitch,yaw (rad, body-to-earth); '-' = stdout\n"
+    "  --frame F      earth frame of the output: ned (default) or enu (ENU earth, FLU body)\n"
+    "  --filter F     ekf (default, the paper's 10-state EKF), madgwick, mahony\n"
+    "  --mag-ref N,E,D  earth magnetic field (uT, NED), e.g. from 'imustation-cli wmm'; without\n"
+    "                 it north is magnetic north, dip and strength come from the first samples\n"
+    "Bad rows stop the run with the line number (exit 3); nothing is written then.\n";
+
+int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "imustation-cli ekf: %s\n", message.c_str());
+    return code;
+}
+
+bool parseVector3(const std::string& text, imu::quat::Vec3<double>& out) {
+    std::stringstream ss(text);
+    std::string item;
+    int n = 0;
+    while (std::getline(ss, item, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (n >= 3 || item.empty() || *end != '\0' || !std::isfinite(v)) return false;
+        out[n++] = v;
+    }
+    return n == 3;
+}
+
+int runEkf(const std::vector<std::string>& argv) {
+    using namespace imu;
+    using namespace imu::cli;
+    Args args(argv, {"in", "out", "frame", "filter", "mag-ref"}, {});
+    if (!args.ok()) return fail(kExitUsage, args.error());
+    if (!args.positional().empty())
+        return fail(kExitUsage, "unexpected argument '" + args.positional().front() + "'");
+    if (!args.has("in")) return fail(kExitUsage, "missing --in (see --help)");
+    if (!args.has("out")) return fail(kExitUsage, "missing --out (see --help)");
+    const std::string frameName = args.valueOr("frame", "ned");
+    if (frameName != "ned" && frameName != "enu")
+        return fail(kExitUsage, "--frame '" + frameName + "' is not ned or enu");
+    const EarthFrame frame = frameName == "enu" ? EarthFrame::Enu : EarthFrame::Ned;
+    estimation::RunOptions options;
+    const std::string filterText = args.valueOr("filter", "ekf");
+    const auto kind = estimation::parseFilterKind(filterText);
+    if (!kind)
+        return fail(kExitUsage, "--filter '" + filterText + "' is not ekf, madgwick, mahony");
+    options.kind = *kind;
+    if (args.has("mag-ref")) {
+        quat::Vec3<double> ref;
+        if (!parseVector3(*args.value("mag-ref"), ref) || !(ref.norm() > 0))
+            return fail(kExitUsage, "--mag-ref '" + *args.value("mag-ref") +
+                                        "' is not three numbers N,E,D in uT");
+        options.magneticReference = ref;
+    }
+
+    const std::string inPath = *args.value("in");
+    const io::ImuCsvData data = io::readImuCsvFile(inPath);
+    const std::string where = inPath == "-" ? "stdin" : inPath;
+    if (!data.openError.empty()) return fail(kExitInput, where + ": " + data.openError);
+    if (!data.diagnostics.ok()) {
+        for (const auto& m : data.diagnostics.messages)
+            std::fprintf(stderr, "imustation-cli ekf: %s: %s\n", where.c_str(), m.c_str());
+        return fail(kExitInput, where + ": " + std::to_string(data.diagnostics.errorCount) +
+                                    " bad row(s), nothing written");
+    }
+    if (data.layout == io::ImuCsvLayout::MagOnly)
+        return fail(kExitInput, where +
+                                    ": magnetometer-only file; the filter needs "
+                                    "t,gx,gy,gz,ax,ay,az,mx,my,mz");
+    if (data.samples.empty()) return fail(kExitInput, where + ": no samples");
+
+    const estimation::RunResult result = estimation::runFilter(data.samples, options);
+    if (result.records.empty())
+        return fail(kExitInput, where + ": no sample with a usable accelerometer to start from");
+
+    std::ofstream file;
+    std::ostream* out = &std::cout;
+    const std::string outPath = *args.value("out");
+    if (outPath != "-") {
+        file.open(outPath, std::ios::binary);
+        if (!file) return fail(kExitInput, "cannot write '" + outPath + "'");
+        out = &file;
+    }
+    io::AttitudeCsvWriter writer(*out, frame);
+    for (const auto& r : result.records) writer.write(r.t, r.q);
+    out->flush();
+    if (!*out) return fail(kExitInput, "write error on '" + outPath + "'");
+
+    const auto& c = result.ekfCounters;
+    std::fprintf(stderr, "imustation-cli ekf: %s, %zu samples, %zu attitudes", filterText.c_str(),
+                 data.samples.size(), result.records.size());
+    if (options.kind == estimation::FilterKind::Ekf) {
+        std::fprintf(stderr,
+                     "; accel rejected %u, mag rejected %u, bad time %u, backwards %u, gaps %u, "
+                     "recoveries %u",
+                     c.accelRejected, c.magRejected, c.badTime, c.negativeDt, c.longDt,
+                     c.recoveries);
+    }
+    const quat::Vec3<double> b = result.finalGyroBias * (180.0 / M_PI);
+    std::fprintf(stderr, "; gyro bias %.3f %.3f %.3f deg/s\n", b[0], b[1], b[2]);
+    return kExitOk;
+}
+
+const imu::cli::Registration reg{"ekf", "attitude from an IMU CSV (EKF, Madgwick, Mahony)", kUsage,
+                                 &runEkf};
+
+}  // namespace
