@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <string>
 
@@ -20,12 +21,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// CPU time of this process, s: on a shared, loaded machine wall time overstates the work.
+double cpuNow() {
+    return double(std::clock()) / CLOCKS_PER_SEC;
+}
+double gCpuMark = 0;
+
 double since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
 void row(const char* what, double seconds, const std::string& figure, const char* target) {
-    std::printf("| %-30s | %9.3f s | %-26s | %-12s |\n", what, seconds, figure.c_str(), target);
+    const double cpu = cpuNow() - gCpuMark;
+    std::printf("| %-32s | %8.3f s | %8.3f s | %-26s | %-6s |\n", what, seconds, cpu,
+                figure.c_str(), target);
+    gCpuMark = cpuNow();
 }
 
 std::string fmt(const char* f, double v) {
@@ -50,6 +60,7 @@ int main(int argc, char** argv) {
     imu::log::SyntheticTlogOptions o;
     o.seconds = minutes * 60;
     imu::log::SyntheticTlogCounts counts;
+    gCpuMark = cpuNow();
     auto t = Clock::now();
     if (!imu::log::writeSyntheticTlog(path, o, &counts)) {
         std::fprintf(stderr, "bench_log: cannot write %s\n", path.c_str());
@@ -59,15 +70,19 @@ int main(int argc, char** argv) {
     std::printf("synthetic log: %.0f min, %llu records, %.1f MB (%s)\n\n", minutes,
                 static_cast<unsigned long long>(counts.records), double(counts.bytes) / 1e6,
                 path.c_str());
-    std::printf("| %-30s | %11s | %-26s | %-12s |\n", "step", "time", "figure", "target");
-    std::printf("|%s|%s|%s|%s|\n", std::string(32, '-').c_str(), std::string(13, '-').c_str(),
-                std::string(28, '-').c_str(), std::string(14, '-').c_str());
+    std::printf("| %-32s | %10s | %10s | %-26s | %-6s |\n", "step", "wall", "cpu", "figure",
+                "target");
+    std::printf("|%s|%s|%s|%s|%s|\n", std::string(34, '-').c_str(), std::string(12, '-').c_str(),
+                std::string(12, '-').c_str(), std::string(28, '-').c_str(),
+                std::string(8, '-').c_str());
     row("generate (encoder + fwrite)", genS, fmt("%.2f M records/s", counts.records / genS / 1e6),
         "");
 
     std::string error;
     double bestIndex = 1e9;
     std::shared_ptr<const imu::log::TlogFile> file;
+    gCpuMark = cpuNow();
+    const double cpuBefore = gCpuMark;
     for (int i = 0; i < 3; ++i) {
         t = Clock::now();
         file = imu::log::TlogFile::open(path, error);
@@ -78,6 +93,7 @@ int main(int argc, char** argv) {
         }
         bestIndex = std::min(bestIndex, s);
     }
+    gCpuMark = cpuNow() - (cpuNow() - cpuBefore) / 3;  // cpu column: mean of the 3
     row("open + index (best of 3)", bestIndex,
         fmt("%.0f MB/s", double(counts.bytes) / bestIndex / 1e6), "< 1 s");
 
@@ -91,6 +107,7 @@ int main(int argc, char** argv) {
         "< 3 s");
     if (!csv.ok()) std::printf("  csv error: %s\n", csv.error.c_str());
 
+    gCpuMark = cpuNow();
     t = Clock::now();
     const auto gpx = imu::log::exportGpx(*file, dir + "/track.gpx");
     row("export GPX", since(t), fmt("%.0f points", double(gpx.points)), "");

@@ -96,14 +96,22 @@ HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
     const quat::Quat<double> turn(std::cos(p.declinationDeg * kDegToRad / 2), 0, 0,
                                   std::sin(p.declinationDeg * kDegToRad / 2));
     auto makeEkf = [&] {
-        Ekf<double> ekf(p.ekf);
+        EkfParams<float> params;
+        params.gyroNoise = float(p.ekf.gyroNoise);
+        params.accelNoise = float(p.ekf.accelNoise);
+        params.magNoise = float(p.ekf.magNoise);
+        params.rateRandomWalk = float(p.ekf.rateRandomWalk);
+        params.biasRandomWalk = float(p.ekf.biasRandomWalk);
+        params.accelRejectThreshold = float(p.ekf.accelRejectThreshold);
+        Ekf<float> ekf(params);
         if (p.fieldUt > 0) {
-            const double inc = p.inclinationDeg * kDegToRad;
-            ekf.setMagneticReference({p.fieldUt * std::cos(inc), 0, p.fieldUt * std::sin(inc)});
+            const float inc = float(p.inclinationDeg * kDegToRad);
+            const float f = float(p.fieldUt);
+            ekf.setMagneticReference({f * std::cos(inc), 0.0f, f * std::sin(inc)});
         }
         return ekf;
     };
-    Ekf<double> ekf = makeEkf();
+    Ekf<float> ekf = makeEkf();
     std::uint64_t lastUs = 0;
     const double gyroScale = kDegToRad / kGyroLsbPerDegS;
     const double accelScale = kGravity / kAccelLsbPerG;
@@ -134,22 +142,23 @@ HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
         const quat::Vec3<double> magRaw(r.xmag * magScale, r.ymag * magScale, r.zmag * magScale);
         const quat::Vec3<double> mag = p.magScale.cwiseProduct(magRaw) + p.magBias;
         if (!ekf.initialised()) {
-            if (ekf.initialise(accel, mag, magOk)) lastUs = r.timeUsec;
+            if (ekf.initialise(accel.cast<float>(), mag.cast<float>(), magOk)) lastUs = r.timeUsec;
             continue;
         }
         const double dt = r.timeUsec > lastUs ? double(r.timeUsec - lastUs) * 1e-6 : 0.0;
         lastUs = r.timeUsec;
-        ekf.predict(dt);
-        ekf.updateGyro(gyro);
-        ekf.updateAccel(accel);
-        if (magOk) ekf.updateMag(mag);
+        ekf.predict(float(dt));
+        ekf.updateGyro(gyro.cast<float>());
+        ekf.updateAccel(accel.cast<float>());
+        if (magOk) ekf.updateMag(mag.cast<float>());
         if (!ekf.state().x.allFinite()) {
             ++result.restarts;
             ekf = makeEkf();
             continue;
         }
         result.attitudes.push_back(
-            {file.timeUs(i), r.timeUsec, quat::multiply(turn, ekf.attitude())});
+            {file.timeUs(i), r.timeUsec,
+             quat::multiply(turn, quat::Quat<double>(ekf.attitude().cast<double>()))});
     }
 
     double sumAll = 0, sumSettled = 0;
