@@ -255,7 +255,8 @@ class Ekf {
             }
             return;
         }
-        const EkfState<T> before = state_;
+        const StateVector before = state_.x;
+        deferSymmetrise_ = true;  // once per step, below
         if (!std::isfinite(s.t)) {
             ++status_.counters.badTime;
         } else if (!state_.hasTime) {
@@ -285,8 +286,12 @@ class Ekf {
         } else {
             status_.mag = SensorVerdict::NotPresent;
         }
-        if (!state_.x.allFinite() || !state_.P.diagonal().allFinite()) {
-            state_ = before;
+        deferSymmetrise_ = false;
+        symmetrise();
+        if (!state_.x.allFinite() || !state_.P.allFinite()) {
+            // Numerical failure: back to the last good attitude and bias, initial uncertainty.
+            const Quat q = before.template segment<4>(ekf::kQ);
+            initialise(q, before.template segment<3>(ekf::kB));
             ++status_.counters.divergenceResets;
         }
     }
@@ -391,6 +396,7 @@ class Ekf {
     }
 
     void symmetrise() {
+        if (deferSymmetrise_) return;
         const StateMatrix transposed = state_.P.transpose();
         state_.P = (state_.P + transposed) * T(0.5);
     }
@@ -410,6 +416,7 @@ class Ekf {
     EkfParams<T> params_;
     EkfState<T> state_;
     EkfStatus<T> status_;
+    bool deferSymmetrise_{false};
 };
 
 }  // namespace imu
