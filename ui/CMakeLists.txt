@@ -23,6 +23,11 @@ add_library(imuui STATIC
   plot_panel.cpp
   screenshot.cpp
   sitl_launcher.cpp)
+# The guided magnetometer calibration wizard (issue 6).
+target_sources(imuui PRIVATE
+  calibration_wizard.cpp calibration_wizard_collect.cpp calibration_wizard_prepare.cpp
+  calibration_wizard_result.cpp calibration_wizard_transport.cpp calibration_wizard_verify.cpp
+  calibration_wizard_widgets.cpp calibration_wizard_write.cpp)
 target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(imuui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 target_link_libraries(imuui

@@ -10,6 +10,7 @@
 #include "geo/wmm.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/attitude_view_3d.hpp"
+#include "ui/calibration_wizard_transport.hpp"
 #include "ui/connection_toolbar.hpp"
 #include "ui/gps_panel.hpp"
 #include "ui/link_status_bar.hpp"
@@ -156,6 +157,13 @@ void MainWindow::buildDocks() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     view->addSeparator();
     view->addAction(tr("Reset 3D camera"), this, [this] { view3d_->resetCamera(); });
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(tr("Calibrate magnetometer..."), this, [this] {
+        openCalibrationWizard(this, vehicle_, [this] {
+            return dynamic_cast<vehicle::MavlinkTelemetrySource*>(source_.get());
+        });
+    });
 }
 
 bool MainWindow::connectTo(const QString& spec, QString* error) {

@@ -1,0 +1,14 @@
+# The calibration wizard driven end to end against imu-sitl (needs the Qt build and imu-sitl;
+# ./scripts/test runs ctest under xvfb-run, without DISPLAY the offscreen platform is used).
+if(NOT TARGET imuui)
+  return()
+endif()
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+imu_add_test(test_ui_wizard SOURCES test_calibration_wizard.cpp LIBS imuui Qt6::Test)
+target_include_directories(test_ui_wizard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ui)
+target_compile_definitions(test_ui_wizard PRIVATE
+  IMU_TEST_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+if(TARGET imu-sitl)
+  target_compile_definitions(test_ui_wizard PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
+  add_dependencies(test_ui_wizard imu-sitl)
+endif()
