@@ -73,7 +73,7 @@ void ResultPage::initializePage() {
     row(tr("S (scale)"), vec(s.paper.scale, 4), vec(s.diagonal.scale, 4) + tr(" (diagonal)"));
     row(tr("B (offset), uT"), vec(s.paper.offset, 2),
         vec(s.diagonal.offset, 2) + tr(" (diagonal)"));
-    row(tr("S symmetric / ellipsoid offset"), vec(s.paperSymmetric.scale, 4),
+    row(tr("S symmetric / ellipsoid centre"), vec(s.paperSymmetric.scale, 4),
         vec(s.ellipsoidOffsetMicroTesla, 2) + tr(" uT"));
     row(tr("Field strength, uT"), QString::number(s.paperQuality.fieldMicroTesla, 'f', 2),
         QString::number(s.ellipsoidQuality.fieldMicroTesla, 'f', 2));

@@ -64,7 +64,7 @@ void CoverageView::paintEvent(QPaintEvent*) {
     const double r = std::min(width() / 4.0, height() / 2.0 - 10) - 4;
     const QPointF centres[2] = {{width() * 0.25, height() / 2.0 + 6},
                                 {width() * 0.75, height() / 2.0 + 6}};
-    const QString titles[2] = {tr("field toward -z (up)"), tr("field toward +z (down)")};
+    const QString titles[2] = {tr("field up (-z)"), tr("field down (+z)")};
     for (int h = 0; h < 2; ++h) {
         p.setPen(QColor(120, 120, 120));
         p.setBrush(QColor(245, 245, 245));

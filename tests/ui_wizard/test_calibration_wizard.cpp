@@ -112,10 +112,10 @@ TEST(CalibrationWizard, TumbleThroughEveryPageAgainstTheFirmware) {
     EXPECT_TRUE(outcome.success) << outcome.message;
     EXPECT_EQ(outcome.state, vehicle::DeviceCalibrationState::NewStored);
     std::printf("write: %s (%lu requests)\n", outcome.message.c_str(), outcome.requestsSent);
+    shoot(&w, "write");
     const QString json = QStringLiteral(IMU_TEST_SCREENSHOT_DIR) + QStringLiteral("/wizard.json");
     EXPECT_TRUE(write->exportJson(json, &qerror)) << qerror.toStdString();
     EXPECT_TRUE(write->importJson(json, &qerror)) << qerror.toStdString();
-    shoot(&w, "write");
     w.next();
     ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Verify);
 
