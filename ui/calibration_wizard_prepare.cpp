@@ -90,7 +90,11 @@ void PreparePage::poll() {
         fromGps_->setText(tr("From the GPS fix (%1, %2)")
                               .arg(s.lastFix.latDeg, 0, 'f', 5)
                               .arg(s.lastFix.lonDeg, 0, 'f', 5));
-        if (unknown_->isChecked() && !was) fromGps_->setChecked(true);
+        // Offer the fix once, when it first appears; the user's choice stands after that.
+        if (!fromGps_->property("offered").toBool()) {
+            fromGps_->setProperty("offered", true);
+            if (unknown_->isChecked()) fromGps_->setChecked(true);
+        }
         if (fromGps_->isChecked()) {
             lat_->setValue(s.lastFix.latDeg);
             lon_->setValue(s.lastFix.lonDeg);
