@@ -6,6 +6,24 @@
 
 namespace imu::cli {
 
+bool parseNumberList(const std::string& text, double* out, int count) {
+    int n = 0;
+    size_t begin = 0;
+    while (begin <= text.size()) {
+        size_t end = text.find(',', begin);
+        if (end == std::string::npos) end = text.size();
+        const std::string item = text.substr(begin, end - begin);
+        char* stop = nullptr;
+        errno = 0;
+        const double v = std::strtod(item.c_str(), &stop);
+        if (n >= count || item.empty() || *stop != '\0' || errno == ERANGE || !std::isfinite(v))
+            return false;
+        out[n++] = v;
+        begin = end + 1;
+    }
+    return n == count;
+}
+
 Args::Args(const std::vector<std::string>& argv, std::set<std::string> valueOptions,
            std::set<std::string> flags) {
     for (size_t i = 0; i < argv.size(); ++i) {

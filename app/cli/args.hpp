@@ -8,8 +8,11 @@
 
 namespace imu::cli {
 
+// Parses exactly `count` comma-separated finite numbers ("38.8,-1.2,24.2") into out.
+bool parseNumberList(const std::string& text, double* out, int count);
+
 class Args {
-public:
+  public:
     // valueOptions take one value ("--out FILE"); flags take none ("--json").
     Args(const std::vector<std::string>& argv, std::set<std::string> valueOptions,
          std::set<std::string> flags);
@@ -25,7 +28,7 @@ public:
     long integer(const std::string& name, long fallback);
     const std::vector<std::string>& positional() const { return positional_; }
 
-private:
+  private:
     std::map<std::string, std::string> values_;
     std::set<std::string> flagsSeen_;
     std::vector<std::string> positional_;

@@ -29,19 +29,6 @@ int fail(int code, const std::string& message) {
     return code;
 }
 
-bool parseVector3(const std::string& text, imu::quat::Vec3<double>& out) {
-    std::stringstream ss(text);
-    std::string item;
-    int n = 0;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (n >= 3 || item.empty() || *end != '\0' || !std::isfinite(v)) return false;
-        out[n++] = v;
-    }
-    return n == 3;
-}
-
 // Reads an attitude or truth file into NED records; "" on success, else the error.
 std::string readRecords(const std::string& path, imu::EarthFrame frame,
                         std::vector<imu::estimation::AttitudeRecord>& out) {
@@ -88,7 +75,7 @@ int runCompare(const std::vector<std::string>& argv) {
         estimation::RunOptions options;
         if (args.has("mag-ref")) {
             quat::Vec3<double> ref;
-            if (!parseVector3(*args.value("mag-ref"), ref) || !(ref.norm() > 0))
+            if (!parseNumberList(*args.value("mag-ref"), ref.data(), 3) || !(ref.norm() > 0))
                 return fail(kExitUsage, "--mag-ref is not three numbers N,E,D in uT");
             options.magneticReference = ref;
         }

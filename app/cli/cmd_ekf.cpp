@@ -31,19 +31,6 @@ int fail(int code, const std::string& message) {
     return code;
 }
 
-bool parseVector3(const std::string& text, imu::quat::Vec3<double>& out) {
-    std::stringstream ss(text);
-    std::string item;
-    int n = 0;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (n >= 3 || item.empty() || *end != '\0' || !std::isfinite(v)) return false;
-        out[n++] = v;
-    }
-    return n == 3;
-}
-
 int runEkf(const std::vector<std::string>& argv) {
     using namespace imu;
     using namespace imu::cli;
@@ -65,7 +52,7 @@ int runEkf(const std::vector<std::string>& argv) {
     options.kind = *kind;
     if (args.has("mag-ref")) {
         quat::Vec3<double> ref;
-        if (!parseVector3(*args.value("mag-ref"), ref) || !(ref.norm() > 0))
+        if (!parseNumberList(*args.value("mag-ref"), ref.data(), 3) || !(ref.norm() > 0))
             return fail(kExitUsage, "--mag-ref '" + *args.value("mag-ref") +
                                         "' is not three numbers N,E,D in uT");
         options.magneticReference = ref;
