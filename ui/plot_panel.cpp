@@ -32,7 +32,12 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
     for (const auto& s : specs_) {
         QCPGraph* g = plot_->addGraph();
         g->setName(s.label);
-        g->setPen(QPen(s.color, 1.5));
+        // A cosmetic 1 px pen without antialiasing: the raster engine's fast path (wide or
+        // antialiased lines made one replot cost ~20 ms at 100 Hz data).
+        QPen pen(s.color, 1);
+        pen.setCosmetic(true);
+        g->setPen(pen);
+        g->setAntialiased(false);
         g->setAdaptiveSampling(true);
     }
     cursor_ = new QCPItemStraightLine(plot_);
@@ -124,8 +129,8 @@ void PlotPanel::updateReadout(double x) {
 void PlotPanel::refresh(double now) {
     if (!isVisible() || pause_->isChecked()) return;
     const double t0 = now - windowS_;
-    // About two points per horizontal pixel: min/max decimation happens in the store.
-    const std::size_t maxPoints = std::size_t(std::max(200, plot_->width() * 2));
+    // One point per horizontal pixel: min/max decimation happens in the store.
+    const std::size_t maxPoints = std::size_t(std::max(200, plot_->width()));
     pointsShown_ = 0;
     for (std::size_t i = 0; i < specs_.size(); ++i) {
         QCPGraph* g = plot_->graph(int(i));
