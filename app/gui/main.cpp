@@ -10,12 +10,8 @@
 #include "ui/screenshot.hpp"
 #include "ui/sitl_launcher.hpp"
 
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("imustation"));
-    QApplication::setApplicationName(QStringLiteral("imustation"));
-
-    QCommandLineParser parser;
+namespace {
+void addOptions(QCommandLineParser& parser) {
     parser.setApplicationDescription(QStringLiteral("IMU ground station"));
     parser.addHelpOption();
     parser.addOption({QStringLiteral("demo"),
@@ -39,6 +35,33 @@ int main(int argc, char** argv) {
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("quit-after"), QStringLiteral("Quit after S seconds."),
                       QStringLiteral("s")});
+}
+
+// --help must work without a display, so it is answered before QApplication opens one.
+bool wantsHelp(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray a(argv[i]);
+        if (a == "--help" || a == "-h" || a == "--help-all" || a == "-?") return true;
+    }
+    return false;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (wantsHelp(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        QCoreApplication::setApplicationName(QStringLiteral("imustation"));
+        QCommandLineParser parser;
+        addOptions(parser);
+        parser.process(core);  // prints the help and exits
+        return 0;
+    }
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("imustation"));
+    QApplication::setApplicationName(QStringLiteral("imustation"));
+
+    QCommandLineParser parser;
+    addOptions(parser);
     parser.process(app);
 
     if (parser.isSet(QStringLiteral("bench")))
