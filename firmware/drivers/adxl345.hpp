@@ -42,27 +42,15 @@ class Adxl345 {
 
     bool init() {
         life_.beginInit();
-        auto& health = life_.health();
-        uint8_t id = 0;
-        const auto status = withRetries(life_.policy(), health, [&] {
-            return bus_.readRegister(address_, adxl345::kDevId, id);
-        });
-        FixedText<50> why;
-        if (status != hal::I2cStatus::Ok) {
-            health.present = false;
-            why.append("ADXL345 not found at ").appendHex(address_);
-            return life_.initFailed(why);
-        }
-        if (id != adxl345::kDevIdValue) {
-            health.present = false;
-            why.append("ADXL345 bad id ").appendHex(id);
-            return life_.initFailed(why);
-        }
+        if (!checkIdentityRegister(bus_, address_, adxl345::kDevId, life_,
+                                   [](uint8_t id) { return id == adxl345::kDevIdValue; }))
+            return false;
         const uint8_t format = static_cast<uint8_t>(adxl345::kFullResolution | (config_.range & 3));
         // Rate and format first, then leave standby.
         if (!writeVerified(adxl345::kBwRate, config_.bwRate) ||
             !writeVerified(adxl345::kDataFormat, format) ||
             !writeVerified(adxl345::kPowerCtl, adxl345::kMeasure)) {
+            FixedText<50> why;
             why.append("ADXL345 config failed");
             return life_.initFailed(why);
         }

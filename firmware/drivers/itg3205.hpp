@@ -47,26 +47,15 @@ class Itg3205 {
     // Identity check and configuration; false (with a message in health()) when it fails.
     bool init() {
         life_.beginInit();
-        auto& health = life_.health();
-        uint8_t id = 0;
-        const auto status = withRetries(life_.policy(), health, [&] {
-            return bus_.readRegister(address_, itg3205::kWhoAmI, id);
-        });
-        FixedText<50> why;
-        if (status != hal::I2cStatus::Ok) {
-            health.present = false;
-            why.append("ITG3205 not found at ").appendHex(address_);
-            return life_.initFailed(why);
-        }
-        if (((id >> 1) & 0x3F) != itg3205::kWhoAmIValue) {
-            health.present = false;
-            why.append("ITG3205 bad id ").appendHex(id);
-            return life_.initFailed(why);
-        }
+        if (!checkIdentityRegister(bus_, address_, itg3205::kWhoAmI, life_, [](uint8_t id) {
+                return ((id >> 1) & 0x3F) == itg3205::kWhoAmIValue;
+            }))
+            return false;
         const uint8_t dlpfFs = static_cast<uint8_t>(itg3205::kFsSel2000 | (config_.dlpfCfg & 0x07));
         if (!writeVerified(itg3205::kPwrMgm, itg3205::kClockPllX) ||
             !writeVerified(itg3205::kSmplrtDiv, config_.sampleRateDivider) ||
             !writeVerified(itg3205::kDlpfFs, dlpfFs)) {
+            FixedText<50> why;
             why.append("ITG3205 config failed");
             return life_.initFailed(why);
         }

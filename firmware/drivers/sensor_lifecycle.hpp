@@ -130,6 +130,26 @@ inline bool writeRegisterVerified(hal::I2cBus& bus, uint8_t address, SensorLifec
     return readBack == value;
 }
 
+// Reads a one-byte identity register (with retries). A chip that does not answer or answers
+// with the wrong identity is marked absent and the reason posted; returns true when it matches.
+template <typename IsExpected>
+bool checkIdentityRegister(hal::I2cBus& bus, uint8_t address, uint8_t reg, SensorLifecycle& life,
+                           IsExpected&& isExpected) {
+    uint8_t id = 0;
+    const auto status = withRetries(life.policy(), life.health(),
+                                    [&] { return bus.readRegister(address, reg, id); });
+    if (status == hal::I2cStatus::Ok && isExpected(id)) return true;
+    life.health().present = false;
+    FixedText<50> why;
+    why.append(life.name());
+    if (status != hal::I2cStatus::Ok)
+        why.append(" not found at ").appendHex(address);
+    else
+        why.append(" bad id ").appendHex(id);
+    life.initFailed(why);
+    return false;
+}
+
 // Big- and little-endian int16 from two bytes.
 inline int16_t int16FromBigEndian(const uint8_t* p) {
     return static_cast<int16_t>(static_cast<uint16_t>((p[0] << 8) | p[1]));
