@@ -1,6 +1,9 @@
 #include "ui/attitude_view_3d.hpp"
 
 #include <QMatrix3x3>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QQuaternion>
 #include <QVBoxLayout>
 #include <Qt3DCore/QEntity>
@@ -8,6 +11,7 @@
 #include <Qt3DExtras/QConeMesh>
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QCylinderMesh>
+#include <Qt3DExtras/QDiffuseSpecularMaterial>
 #include <Qt3DExtras/QExtrudedTextMesh>
 #include <Qt3DExtras/QForwardRenderer>
 #include <Qt3DExtras/QOrbitCameraController>
@@ -15,7 +19,9 @@
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QRenderCapabilities>
 #include <Qt3DRender/QRenderSettings>
+#include <cmath>
 
 #include "math/quaternion.hpp"
 
@@ -39,31 +45,60 @@ QQuaternion toQQuaternion(const quat::Mat3<double>& m) {
     return QQuaternion::fromRotationMatrix(qm);
 }
 
+// The GL renderer of this machine, asked once with a throw-away context (Qt3D's own capabilities
+// are only known after its first frame, too late to choose the surface format).
+QString probeGlRenderer() {
+    static const QString renderer = [] {
+        QOpenGLContext context;
+        if (!context.create()) return QString();
+        QOffscreenSurface surface;
+        surface.setFormat(context.format());
+        surface.create();
+        if (!context.makeCurrent(&surface)) return QString();
+        const auto* s =
+            reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+        QString name = s ? QString::fromLatin1(s) : QString();
+        context.doneCurrent();
+        return name;
+    }();
+    return renderer;
+}
+
+// Boxes and arrows get their look from a Style: opaque Phong, or the reference board's one shared
+// translucent material.
+struct Style {
+    Qt3DRender::QMaterial* shared = nullptr;  // when set, every part uses it
+
+    Qt3DRender::QMaterial* material(QColor color, float shininess, int darker) const {
+        if (shared) return shared;
+        auto* m = new Qt3DExtras::QPhongMaterial();
+        m->setDiffuse(color);
+        m->setAmbient(color.darker(darker));
+        m->setShininess(shininess);
+        return m;
+    }
+};
+
 // Positions in the helper below are in the parent's coordinates.
 Qt3DCore::QEntity* addBox(Qt3DCore::QEntity* parent, QVector3D size, QVector3D at, QColor color,
-                          float shininess = 20) {
+                          const Style& style, float shininess = 20) {
     auto* e = new Qt3DCore::QEntity(parent);
     auto* mesh = new Qt3DExtras::QCuboidMesh();
     mesh->setXExtent(size.x());
     mesh->setYExtent(size.y());
     mesh->setZExtent(size.z());
-    auto* material = new Qt3DExtras::QPhongMaterial();
-    material->setDiffuse(color);
-    material->setAmbient(color.darker(250));
-    material->setShininess(shininess);
     auto* t = new Qt3DCore::QTransform();
     t->setTranslation(at);
     e->addComponent(mesh);
-    e->addComponent(material);
+    e->addComponent(style.material(color, shininess, 250));
     e->addComponent(t);
     return e;
 }
 
 // An arrow along +axis (unit vector in the parent's coordinates) from the origin.
-void addArrow(Qt3DCore::QEntity* parent, QVector3D axis, float length, QColor color) {
-    auto* material = new Qt3DExtras::QPhongMaterial();
-    material->setDiffuse(color);
-    material->setAmbient(color.darker(200));
+void addArrow(Qt3DCore::QEntity* parent, QVector3D axis, float length, QColor color,
+              const Style& style) {
+    Qt3DRender::QMaterial* material = style.material(color, 20, 200);
     // Qt3D cylinders and cones run along their local +y.
     const QQuaternion along = QQuaternion::rotationTo(QVector3D(0, 1, 0), axis);
     auto* shaft = new Qt3DCore::QEntity(parent);
@@ -90,26 +125,41 @@ void addArrow(Qt3DCore::QEntity* parent, QVector3D axis, float length, QColor co
 
 // The GY-85 board in body FRD coordinates: x forward, y right, z down (so "up" is -z).
 void buildBoard(Qt3DCore::QEntity* board) {
+    const Style opaque;
     const float thickness = 0.06f;
-    addBox(board, {2.2f, 1.5f, thickness}, {0, 0, 0}, QColor(20, 120, 45), 5);
+    addBox(board, {2.2f, 1.5f, thickness}, {0, 0, 0}, QColor(20, 120, 45), opaque, 5);
     const float top = -thickness / 2;
     // Chips: gyro (ITG-3205), accelerometer (ADXL345), magnetometer (HMC5883L), regulator.
-    addBox(board, {0.32f, 0.32f, 0.08f}, {0.45f, -0.35f, top - 0.04f}, QColor(25, 25, 28));
-    addBox(board, {0.28f, 0.22f, 0.06f}, {0.45f, 0.35f, top - 0.03f}, QColor(35, 35, 40));
-    addBox(board, {0.26f, 0.26f, 0.06f}, {-0.15f, 0.0f, top - 0.03f}, QColor(30, 30, 34));
-    addBox(board, {0.2f, 0.12f, 0.07f}, {-0.35f, 0.5f, top - 0.035f}, QColor(50, 50, 55));
+    addBox(board, {0.32f, 0.32f, 0.08f}, {0.45f, -0.35f, top - 0.04f}, QColor(25, 25, 28), opaque);
+    addBox(board, {0.28f, 0.22f, 0.06f}, {0.45f, 0.35f, top - 0.03f}, QColor(35, 35, 40), opaque);
+    addBox(board, {0.26f, 0.26f, 0.06f}, {-0.15f, 0.0f, top - 0.03f}, QColor(30, 30, 34), opaque);
+    addBox(board, {0.2f, 0.12f, 0.07f}, {-0.35f, 0.5f, top - 0.035f}, QColor(50, 50, 55), opaque);
     // A row of gold pads and a black pin header along the back edge.
-    addBox(board, {0.12f, 1.3f, 0.14f}, {-0.98f, 0, top - 0.07f}, QColor(15, 15, 15));
+    addBox(board, {0.12f, 1.3f, 0.14f}, {-0.98f, 0, top - 0.07f}, QColor(15, 15, 15), opaque);
     for (int i = 0; i < 8; ++i) {
         const float y = -0.56f + i * 0.16f;
-        addBox(board, {0.03f, 0.03f, 0.32f}, {-0.98f, y, top - 0.16f}, QColor(212, 175, 55), 80);
+        addBox(board, {0.03f, 0.03f, 0.32f}, {-0.98f, y, top - 0.16f}, QColor(212, 175, 55), opaque,
+               80);
     }
     // A white silk-screen arrow near the front edge marks the forward direction.
-    addBox(board, {0.35f, 0.04f, 0.005f}, {0.85f, 0, top - 0.003f}, QColor(235, 235, 235));
+    addBox(board, {0.35f, 0.04f, 0.005f}, {0.85f, 0, top - 0.003f}, QColor(235, 235, 235), opaque);
     // Body axes: X red forward, Y green right, Z blue down.
-    addArrow(board, {1, 0, 0}, 1.6f, QColor(220, 40, 40));
-    addArrow(board, {0, 1, 0}, 1.3f, QColor(40, 200, 60));
-    addArrow(board, {0, 0, 1}, 1.0f, QColor(50, 90, 230));
+    addArrow(board, {1, 0, 0}, 1.6f, QColor(220, 40, 40), opaque);
+    addArrow(board, {0, 1, 0}, 1.3f, QColor(40, 200, 60), opaque);
+    addArrow(board, {0, 0, 1}, 1.0f, QColor(50, 90, 230), opaque);
+}
+
+// The reference board: the same outline and a forward arrow, in one translucent colour.
+void buildReferenceBoard(Qt3DCore::QEntity* board) {
+    auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(board);
+    material->setAlphaBlendingEnabled(true);
+    material->setDiffuse(QColor(255, 140, 230, 90));  // translucent magenta
+    material->setAmbient(QColor(120, 50, 110));
+    material->setSpecular(QColor(40, 40, 40));
+    material->setShininess(10);
+    const Style translucent{material};
+    addBox(board, {2.24f, 1.54f, 0.08f}, {0, 0, 0}, {}, translucent);
+    addArrow(board, {1, 0, 0}, 1.6f, {}, translucent);
 }
 
 // Ground grid and north marker, in scene coordinates (y up, north -z).
@@ -119,10 +169,12 @@ void buildGround(Qt3DCore::QEntity* root) {
     for (float v = -half; v <= half + 1e-3f; v += step) {
         const bool axis = std::abs(v) < 1e-3f;
         const float w = axis ? 0.025f : 0.01f;
-        addBox(root, {2 * half, 0.003f, w}, {0, y, v}, axis ? QColor(200, 205, 215) : line);
-        addBox(root, {w, 0.003f, 2 * half}, {v, y, 0}, axis ? QColor(200, 205, 215) : line);
+        addBox(root, {2 * half, 0.003f, w}, {0, y, v}, axis ? QColor(200, 205, 215) : line,
+               Style{});
+        addBox(root, {w, 0.003f, 2 * half}, {v, y, 0}, axis ? QColor(200, 205, 215) : line,
+               Style{});
     }
-    addArrow(root, {0, 0, -1}, half - 0.6f, QColor(240, 170, 30));
+    addArrow(root, {0, 0, -1}, half - 0.6f, QColor(240, 170, 30), Style{});
     auto* text = new Qt3DCore::QEntity(root);
     auto* mesh = new Qt3DExtras::QExtrudedTextMesh();
     mesh->setText(QStringLiteral("N"));
@@ -136,6 +188,10 @@ void buildGround(Qt3DCore::QEntity* root) {
     text->addComponent(mesh);
     text->addComponent(material);
     text->addComponent(t);
+}
+
+QQuaternion sceneRotation(const quat::Quat<double>& qNed) {
+    return toQQuaternion(kSceneFromNed * quat::toRotationMatrix(quat::normalized(qNed)));
 }
 
 }  // namespace
@@ -162,7 +218,14 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     board->addComponent(boardTransform_);
     buildBoard(board);
     buildGround(root);
-    setAttitude(quat::identity<double>());
+    // Last in the tree: translucent parts are drawn after the opaque ones they let show through.
+    reference_ = new Qt3DCore::QEntity(root);
+    referenceTransform_ = new Qt3DCore::QTransform();
+    reference_->addComponent(referenceTransform_);
+    buildReferenceBoard(reference_);
+    reference_->setEnabled(false);
+    boardTransform_->setRotation(sceneRotation(drawn_));
+    referenceTransform_->setRotation(sceneRotation(referenceDrawn_));
 
     auto* camera = window_->camera();
     camera->lens()->setPerspectiveProjection(40.0f, 16.0f / 9.0f, 0.1f, 100.0f);
@@ -189,9 +252,41 @@ void AttitudeView3D::resetCamera() {
     camera->setViewCenter(QVector3D(0, -0.2f, 0));
 }
 
+bool AttitudeView3D::updateTransform(Qt3DCore::QTransform* t, quat::Quat<double>& drawn,
+                                     const quat::Quat<double>& qNed) {
+    if (!qNed.allFinite() || quat::angleBetween(drawn, qNed) < kMinTurnRad) return false;
+    drawn = quat::normalized(qNed);
+    t->setRotation(sceneRotation(drawn));
+    ++sceneUpdates_;
+    return true;
+}
+
 void AttitudeView3D::setAttitude(const quat::Quat<double>& qNed) {
-    boardTransform_->setRotation(
-        toQQuaternion(kSceneFromNed * quat::toRotationMatrix(quat::normalized(qNed))));
+    updateTransform(boardTransform_, drawn_, qNed);
+}
+
+void AttitudeView3D::setReferenceAttitude(const quat::Quat<double>& qNed) {
+    // Hidden, it still follows (cheaply: no frame is drawn for a disabled entity's move).
+    if (referenceVisible_)
+        updateTransform(referenceTransform_, referenceDrawn_, qNed);
+    else if (qNed.allFinite())
+        referenceDrawn_ = quat::normalized(qNed), referencePending_ = true;
+}
+
+void AttitudeView3D::setReferenceVisible(bool visible) {
+    if (visible == referenceVisible_) return;
+    referenceVisible_ = visible;
+    if (visible && referencePending_) {
+        referenceTransform_->setRotation(sceneRotation(referenceDrawn_));
+        referencePending_ = false;
+    }
+    reference_->setEnabled(visible);
+}
+
+QString AttitudeView3D::glRenderer() const {
+    const auto* caps = window_->renderSettings()->renderCapabilities();
+    if (caps && caps->isValid() && !caps->renderer().isEmpty()) return caps->renderer();
+    return probeGlRenderer();
 }
 
 }  // namespace imu::ui
