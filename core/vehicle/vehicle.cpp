@@ -28,6 +28,7 @@ void Vehicle::ingest(const AttitudeInput& m, double now) {
 
 void Vehicle::ingest(const ScaledImuInput& m, double now) {
     state_.apply(m, now);
+    scaledImuTap_.push({now, m});
     static const char* const names[] = {series::kAccelX, series::kAccelY, series::kAccelZ,
                                         series::kGyroX,  series::kGyroY,  series::kGyroZ,
                                         series::kMagX,   series::kMagY,   series::kMagZ};
@@ -38,6 +39,7 @@ void Vehicle::ingest(const ScaledImuInput& m, double now) {
 
 void Vehicle::ingest(const RawImuInput& m, double now) {
     state_.apply(m, now);
+    rawImuTap_.push({now, m});
     static const char* const names[] = {series::kMagRawX, series::kMagRawY, series::kMagRawZ};
     const double values[] = {double(m.mag[0]), double(m.mag[1]), double(m.mag[2])};
     series_.append(names, values, 3, now);

@@ -9,10 +9,18 @@
 #include "vehicle/link_health.hpp"
 #include "vehicle/message_stats.hpp"
 #include "vehicle/parameter_client.hpp"
+#include "vehicle/sample_tap.hpp"
 #include "vehicle/series_store.hpp"
 #include "vehicle/vehicle_state.hpp"
 
 namespace imu::vehicle {
+
+// A decoded message with the ground-station time it arrived at.
+template <typename Input>
+struct Received {
+    double now = 0;
+    Input value{};
+};
 
 class Vehicle {
   public:
@@ -35,6 +43,9 @@ class Vehicle {
     const VehicleState& state() const { return state_; }
     SeriesStore& series() { return series_; }
     const SeriesStore& series() const { return series_; }
+    // Every RAW_IMU and SCALED_IMU, for readers that must see each one (see SampleTap).
+    const SampleTap<Received<RawImuInput>>& rawImuTap() const { return rawImuTap_; }
+    const SampleTap<Received<ScaledImuInput>>& scaledImuTap() const { return scaledImuTap_; }
     MessageStats& messages() { return messages_; }
     const MessageStats& messages() const { return messages_; }
 
@@ -52,6 +63,8 @@ class Vehicle {
   private:
     VehicleState state_;
     SeriesStore series_;
+    SampleTap<Received<RawImuInput>> rawImuTap_;
+    SampleTap<Received<ScaledImuInput>> scaledImuTap_;
     MessageStats messages_;
     mutable std::mutex healthMutex_;
     LinkHealth health_;
