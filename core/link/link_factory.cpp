@@ -1,5 +1,6 @@
 #include "link/link_factory.hpp"
 
+#include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/tcp_link.hpp"
 #include "link/udp_link.hpp"
@@ -14,6 +15,8 @@ std::unique_ptr<Link> makeLink(const LinkSpec& spec) {
             return std::make_unique<TcpLink>(spec.host, spec.port);
         case LinkKind::Udp:
             return std::make_unique<UdpLink>(spec.host, spec.port);
+        case LinkKind::Replay:
+            return std::make_unique<ReplayLink>(spec.path);
     }
     return nullptr;
 }

@@ -104,15 +104,22 @@ LinkSpecResult parseLinkSpec(std::string_view text) {
     if (text.starts_with('/')) return parseSerial(text, text);
     const auto colon = text.find(':');
     if (colon == std::string_view::npos) {
-        return failure(text, "missing link type (expected serial:, tcp: or udp:)");
+        return failure(text, "missing link type (expected serial:, tcp:, udp: or replay:)");
     }
     const std::string_view scheme = text.substr(0, colon);
     const std::string_view rest = text.substr(colon + 1);
     if (scheme == "serial") return parseSerial(text, rest);
     if (scheme == "tcp") return parseNetwork(text, rest, LinkKind::Tcp);
     if (scheme == "udp") return parseNetwork(text, rest, LinkKind::Udp);
-    return failure(text,
-                   "unknown link type '" + std::string(scheme) + "' (expected serial, tcp or udp)");
+    if (scheme == "replay") {
+        if (rest.empty()) return failure(text, "missing log file (expected replay:PATH)");
+        LinkSpec out;
+        out.kind = LinkKind::Replay;
+        out.path = std::string(rest);
+        return {out, {}};
+    }
+    return failure(text, "unknown link type '" + std::string(scheme) +
+                             "' (expected serial, tcp, udp or replay)");
 }
 
 std::string toString(const LinkSpec& spec) {
@@ -128,6 +135,8 @@ std::string toString(const LinkSpec& spec) {
             return "tcp:" + hostPort();
         case LinkKind::Udp:
             return spec.host.empty() ? "udp:" + std::to_string(spec.port) : "udp:" + hostPort();
+        case LinkKind::Replay:
+            return "replay:" + spec.path;
     }
     return {};
 }

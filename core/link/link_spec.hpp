@@ -2,6 +2,7 @@
 // Link specifications as typed by the user (command line, connection dialog):
 //   serial:/dev/ttyUSB0:921600   serial:/dev/ttyUSB0:auto   serial:/dev/ttyUSB0 (= auto)
 //   /dev/ttyUSB0[:BAUD|:auto]    tcp:HOST:PORT   udp:PORT (listen)   udp:HOST:PORT (send to)
+//   replay:PATH (a .tlog played back as a link)
 // HOST may be a name, an IPv4 address or a bracketed IPv6 address ([::1]).
 #include <optional>
 #include <string>
@@ -9,11 +10,11 @@
 
 namespace imu::link {
 
-enum class LinkKind { Serial, Tcp, Udp };
+enum class LinkKind { Serial, Tcp, Udp, Replay };
 
 struct LinkSpec {
     LinkKind kind{LinkKind::Serial};
-    std::string path;  // serial
+    std::string path;  // serial; replay (the .tlog)
     std::string host;  // tcp; udp send-to (empty: udp listen)
     int port{0};       // tcp, udp
     int baud{0};       // serial; 0 with autoBaud
