@@ -70,12 +70,21 @@ class Ekf {
             q = quat::multiply(Quat(std::cos(turn / T(2)), T(0), T(0), std::sin(turn / T(2))), q);
         }
         initialise(q);
-        if (magUsable && !state_.magReferenceFixed) {
-            state_.magReferenceSum.setZero();
-            state_.magReferenceCount = 0;
-            accumulateMagReference(mag);
+        if (!state_.magReferenceExternal) {
+            startMagReference(false);
+            if (magUsable) accumulateMagReference(mag);
         }
         return true;
+    }
+
+    // Learns the field reference again from the next magnetometer samples, keeping attitude,
+    // rate and bias (nothing jumps): for a reference taken from the data that no longer fits
+    // (calibration changed). The filter's north stays where it is. No effect on an external
+    // reference.
+    void relearnMagneticReference() {
+        if (state_.magReferenceExternal) return;
+        startMagReference(true);
+        ++status_.counters.referenceRelearns;
     }
 
     // Explicit initial attitude (body-to-earth NED) and gyro bias (rad/s).
@@ -208,7 +217,11 @@ class Ekf {
             ++status_.counters.nonFinite;
             return verdict(status_.mag, SensorVerdict::NotFinite);
         }
-        if (!state_.hasMagReference) return verdict(status_.mag, SensorVerdict::NoReference);
+        if (!state_.hasMagReference) {
+            // Learning from the data: this sample starts the average.
+            if (!state_.magReferenceExternal && zNormPositive(z)) accumulateMagReference(z);
+            return verdict(status_.mag, SensorVerdict::NoReference);
+        }
         const Vec3& ref = state_.magReference;
         const T refNorm = ref.norm();
         const T zNorm = z.norm();
@@ -401,13 +414,27 @@ class Ekf {
         state_.P = (state_.P + transposed) * T(0.5);
     }
 
-    // Running earth-frame average of the field: north stays magnetic north (east part dropped).
+    static bool zNormPositive(const Vec3& z) { return z.norm() > T(0); }
+
+    void startMagReference(bool keepEast) {
+        state_.magReferenceSum.setZero();
+        state_.magReferenceCount = 0;
+        state_.magReferenceFixed = false;
+        state_.hasMagReference = false;
+        state_.magReferenceKeepsEast = keepEast;
+    }
+
+    // Running earth-frame average of the field. After initialisation north stays magnetic north
+    // (east part dropped); when relearning, the east part is kept so the attitude does not turn.
     void accumulateMagReference(const Vec3& magBody) {
         const Vec3 m = quat::rotateBodyToEarth<T>(attitude(), magBody);
         state_.magReferenceSum += m;
         ++state_.magReferenceCount;
         const Vec3 mean = state_.magReferenceSum / T(state_.magReferenceCount);
-        state_.magReference = Vec3(std::sqrt(mean[0] * mean[0] + mean[1] * mean[1]), T(0), mean[2]);
+        state_.magReference =
+            state_.magReferenceKeepsEast
+                ? mean
+                : Vec3(std::sqrt(mean[0] * mean[0] + mean[1] * mean[1]), T(0), mean[2]);
         state_.hasMagReference = true;
         if (state_.magReferenceCount >= params_.magReferenceSamples)
             state_.magReferenceFixed = true;

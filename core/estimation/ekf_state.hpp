@@ -16,6 +16,9 @@ struct EkfState {
     int magReferenceCount{0};
     bool magReferenceFixed{false};     // external or averaging finished
     bool magReferenceExternal{false};  // set by setMagneticReference()
+    // Averaging keeps the field's east part (relearnMagneticReference(): the filter's north
+    // stays where it is) instead of dropping it (after initialisation: north = magnetic north).
+    bool magReferenceKeepsEast{false};
     bool hasMagReference{false};
     bool initialised{false};
     bool hasTime{false};
@@ -29,6 +32,7 @@ struct EkfState {
                magReferenceSum == o.magReferenceSum && magReferenceCount == o.magReferenceCount &&
                magReferenceFixed == o.magReferenceFixed &&
                magReferenceExternal == o.magReferenceExternal &&
+               magReferenceKeepsEast == o.magReferenceKeepsEast &&
                hasMagReference == o.hasMagReference && initialised == o.initialised &&
                hasTime == o.hasTime && lastTime == o.lastTime;
     }
@@ -83,6 +87,7 @@ struct EkfCounters {
     std::uint32_t magRejected{0};
     std::uint32_t divergenceResets{0};  // state became non-finite and was restored
     std::uint32_t recoveries{0};        // uncertainty raised after a long rejection (see EkfParams)
+    std::uint32_t referenceRelearns{0};  // relearnMagneticReference() calls
 };
 
 // Read-only view of what the filter did on the last step (for a GUI or a log).

@@ -1,10 +1,11 @@
 #include "log/host_ekf_replay.hpp"
 
 #include <cmath>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 
-#include "estimation/ekf.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
@@ -15,7 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
-constexpr double kGravity = 9.80665;
 
 bool applyParameter(std::string_view name, double v, LoggedParameters& p, unsigned& magMask) {
     struct Entry {
@@ -54,10 +54,37 @@ double angleDeg(const quat::Quat<double>& a, const quat::Quat<double>& b) {
     return 2.0 * std::acos(dot) / kDegToRad;
 }
 
+bool sameParameters(const LoggedParameters& a, const LoggedParameters& b) {
+    return a.magScale == b.magScale && a.magBias == b.magBias &&
+           a.declinationDeg == b.declinationDeg && a.inclinationDeg == b.inclinationDeg &&
+           a.fieldUt == b.fieldUt && a.ekf.gyroNoise == b.ekf.gyroNoise &&
+           a.ekf.accelNoise == b.ekf.accelNoise && a.ekf.magNoise == b.ekf.magNoise &&
+           a.ekf.rateRandomWalk == b.ekf.rateRandomWalk &&
+           a.ekf.biasRandomWalk == b.ekf.biasRandomWalk &&
+           a.ekf.accelRejectThreshold == b.ekf.accelRejectThreshold;
+}
+
 void accumulate(AttitudeDifference& d, double deg, double& sumSq) {
     ++d.compared;
     sumSq += deg * deg;
     d.maxDeg = std::max(d.maxDeg, deg);
+}
+
+// The PARAM_VALUE in frame i, if any (cheap pre-filter on the message id before decoding).
+std::optional<mavlink::msg::ParamValue> paramValueAt(const TlogFile& file, std::size_t i,
+                                                     mavlink::Frame& frame) {
+    const auto rec = file.record(i);
+    if (rec.frame.size() < 10 || rec.frame[0] != mavlink::kStartV2 || rec.frame[7] != 22 ||
+        rec.frame[8] != 0 || rec.frame[9] != 0)
+        return std::nullopt;
+    if (!file.frame(i, frame)) return std::nullopt;
+    return frame.as<mavlink::msg::ParamValue>();
+}
+
+std::string paramName(const mavlink::msg::ParamValue& pv) {
+    std::size_t n = 0;
+    while (n < pv.paramId.size() && pv.paramId[n] != '\0') ++n;
+    return std::string(pv.paramId.data(), n);
 }
 
 }  // namespace
@@ -68,17 +95,9 @@ LoggedParameters loggedParameters(const TlogFile& file) {
     unsigned magMask = 0;
     mavlink::Frame frame;
     for (std::size_t i = 0; i < file.size(); ++i) {
-        const auto rec = file.record(i);
-        // Cheap pre-filter on the message id before decoding.
-        if (rec.frame.size() < 10 || rec.frame[0] != mavlink::kStartV2 || rec.frame[7] != 22 ||
-            rec.frame[8] != 0 || rec.frame[9] != 0)
-            continue;
-        file.frame(i, frame);
-        const auto pv = frame.as<mavlink::msg::ParamValue>();
+        const auto pv = paramValueAt(file, i, frame);
         if (!pv) continue;
-        std::size_t n = 0;
-        while (n < pv->paramId.size() && pv->paramId[n] != '\0') ++n;
-        const std::string name(pv->paramId.data(), n);
+        const std::string name = paramName(*pv);
         if (done.count(name) || !std::isfinite(pv->paramValue)) continue;
         if (applyParameter(name, pv->paramValue, p, magMask)) {
             done[name] = true;
@@ -92,36 +111,27 @@ LoggedParameters loggedParameters(const TlogFile& file) {
 HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
     HostEkfResult result;
     result.parameters = options.useLoggedParameters ? loggedParameters(file) : LoggedParameters{};
-    const LoggedParameters& p = result.parameters;
-    const quat::Quat<double> turn(std::cos(p.declinationDeg * kDegToRad / 2), 0, 0,
-                                  std::sin(p.declinationDeg * kDegToRad / 2));
-    auto makeEkf = [&] {
-        EkfParams<float> params;
-        params.gyroNoise = float(p.ekf.gyroNoise);
-        params.accelNoise = float(p.ekf.accelNoise);
-        params.magNoise = float(p.ekf.magNoise);
-        params.rateRandomWalk = float(p.ekf.rateRandomWalk);
-        params.biasRandomWalk = float(p.ekf.biasRandomWalk);
-        params.accelRejectThreshold = float(p.ekf.accelRejectThreshold);
-        Ekf<float> ekf(params);
-        if (p.fieldUt > 0) {
-            const float inc = float(p.inclinationDeg * kDegToRad);
-            const float f = float(p.fieldUt);
-            ekf.setMagneticReference({f * std::cos(inc), 0.0f, f * std::sin(inc)});
-        }
-        return ekf;
-    };
-    Ekf<float> ekf = makeEkf();
-    std::uint64_t lastUs = 0;
-    const double gyroScale = kDegToRad / kGyroLsbPerDegS;
-    const double accelScale = kGravity / kAccelLsbPerG;
-    const double magScale = 1.0 / kMagLsbPerUt;
+    LoggedParameters current = result.parameters;
+    HostEkf ekf(current);
 
     std::unordered_map<std::uint32_t, quat::Quat<double>> firmware;  // by time_boot_ms
-    std::vector<std::uint32_t> hostBootMs;
     result.attitudes.reserve(file.size() / 4);
     mavlink::Frame frame;
     for (std::size_t i = 0; i < file.size(); ++i) {
+        if (options.useLoggedParameters) {
+            if (const auto pv = paramValueAt(file, i, frame)) {
+                LoggedParameters next = current;
+                unsigned mask = 0;
+                if (std::isfinite(pv->paramValue) &&
+                    applyParameter(paramName(*pv), pv->paramValue, next, mask) &&
+                    !sameParameters(next, current)) {
+                    current = next;
+                    ekf.setParameters(current);
+                    ++result.parameterChanges;
+                }
+                continue;
+            }
+        }
         if (!file.frame(i, frame)) continue;
         if (frame.msgid == mavlink::msg::AttitudeQuaternion::id) {
             const auto a = *frame.as<mavlink::msg::AttitudeQuaternion>();
@@ -131,35 +141,16 @@ HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
         }
         if (frame.msgid != mavlink::msg::RawImu::id) continue;
         const auto r = *frame.as<mavlink::msg::RawImu>();
-        ++result.rawSamples;
-        const quat::Vec3<double> gyro(r.xgyro * gyroScale, r.ygyro * gyroScale,
-                                      r.zgyro * gyroScale);
-        const quat::Vec3<double> accel(r.xacc * accelScale, r.yacc * accelScale,
-                                       r.zacc * accelScale);
-        const bool magOk = r.xmag != kMagOverflowCount && r.ymag != kMagOverflowCount &&
-                           r.zmag != kMagOverflowCount;
-        if (!magOk) ++result.magOverflows;
-        const quat::Vec3<double> magRaw(r.xmag * magScale, r.ymag * magScale, r.zmag * magScale);
-        const quat::Vec3<double> mag = p.magScale.cwiseProduct(magRaw) + p.magBias;
-        if (!ekf.initialised()) {
-            if (ekf.initialise(accel.cast<float>(), mag.cast<float>(), magOk)) lastUs = r.timeUsec;
-            continue;
-        }
-        const double dt = r.timeUsec > lastUs ? double(r.timeUsec - lastUs) * 1e-6 : 0.0;
-        lastUs = r.timeUsec;
-        ekf.predict(float(dt));
-        ekf.updateGyro(gyro.cast<float>());
-        ekf.updateAccel(accel.cast<float>());
-        if (magOk) ekf.updateMag(mag.cast<float>());
-        if (!ekf.state().x.allFinite()) {
-            ++result.restarts;
-            ekf = makeEkf();
-            continue;
-        }
-        result.attitudes.push_back(
-            {file.timeUs(i), r.timeUsec,
-             quat::multiply(turn, quat::Quat<double>(ekf.attitude().cast<double>()))});
+        if (const auto e = ekf.step(RawImuSample::from(r)))
+            result.attitudes.push_back({file.timeUs(i), r.timeUsec, e->q});
     }
+    const HostEkfCounters& c = ekf.counters();
+    result.rawSamples = c.samples;
+    result.magOverflows = c.magOverflows;
+    result.restarts = c.divergences;
+    result.gaps = c.gaps;
+    result.timeResets = c.timeResets;
+    result.referenceRelearns = c.referenceRelearns;
 
     double sumAll = 0, sumSettled = 0;
     const std::uint64_t firstUs = result.attitudes.empty() ? 0 : result.attitudes.front().sampleUs;

@@ -1,41 +1,26 @@
 #pragma once
-// The core EKF run on the host over the raw sensor stream of a log, as the firmware runs it:
-//   RAW_IMU counts (body FRD already: the firmware maps the chip axes before sending, see
-//   firmware/app/mounting.hpp and FirmwareApp::rawImu) scaled with the GY-85 scales (gyro
-//   14.375 LSB/(deg/s), accel 256 LSB/g, mag 10.9 LSB/uT at GN1; -4096 = overflow, mag unused),
-//   the magnetometer corrected with MAG_S*/MAG_B* (paper eq. 1) and the EKF tuned with EKF_*,
-//   the reference from MAG_INC/MAG_F when MAG_F > 0, the output turned by MAG_DEC; parameters
-//   from the PARAM_VALUE messages in the log (the first value seen of each, for the whole run),
-//   firmware defaults otherwise.
+// The host EKF (log/host_ekf.hpp: the firmware's own cycle estimator on the RAW_IMU counts) run
+// over a log. Parameters from the log's PARAM_VALUE messages: the first value seen of each from
+// the start (the firmware had them before the log began), a later different value from where it
+// appears (a parameter change echoed by the firmware); firmware defaults for the rest.
 // The firmware's own attitude (ATTITUDE_QUATERNION) is matched by time_boot_ms with the RAW_IMU
 // of the same cycle and the angle between the two is summarised.
+//
+// Agreement with the firmware: exact when the log holds every RAW_IMU from the firmware's boot.
+// A log that starts later agrees once the host filter has forgotten its different start, which
+// it does when the magnetic reference is fixed (MAG_F > 0) or the magnetometer is calibrated;
+// with MAG_F = 0 and an uncalibrated magnetometer the reference learned from the data depends on
+// the attitude at start, and the host's north can stay apart from the firmware's.
 #include <cstdint>
 #include <vector>
 
-#include "estimation/ekf_params.hpp"
+#include "log/host_ekf.hpp"
 #include "log/tlog_reader.hpp"
 #include "math/quaternion.hpp"
 
 namespace imu::log {
 
-inline constexpr double kGyroLsbPerDegS = 14.375;  // ITG-3205
-inline constexpr double kAccelLsbPerG = 256.0;     // ADXL345 full resolution
-inline constexpr double kMagLsbPerUt = 10.9;       // HMC5883L at GN1 (1090 LSB/G)
-inline constexpr std::int16_t kMagOverflowCount = -4096;
-
-// The firmware's calibration and filter parameters as far as the host EKF needs them.
-struct LoggedParameters {
-    quat::Vec3<double> magScale{1, 1, 1};  // MAG_SX..Z
-    quat::Vec3<double> magBias{0, 0, 0};   // MAG_BX..Z, uT
-    double declinationDeg = 0;             // MAG_DEC
-    double inclinationDeg = 0;             // MAG_INC
-    double fieldUt = 0;                    // MAG_F (0: reference from the data)
-    EkfParams<double> ekf;                 // EKF_GYR_NSE, ... (firmware defaults otherwise)
-    int seen = 0;                          // how many of them the log had
-    bool magCalibrationSeen = false;       // all six MAG_S*/MAG_B*
-};
-
-// Scans the log's PARAM_VALUE messages.
+// Scans the log's PARAM_VALUE messages (the first value of each).
 LoggedParameters loggedParameters(const TlogFile& file);
 
 struct HostAttitude {
@@ -59,10 +44,14 @@ struct AttitudeDifference {
 
 struct HostEkfResult {
     std::vector<HostAttitude> attitudes;
-    LoggedParameters parameters;
+    LoggedParameters parameters;  // as at the start of the log
     std::uint64_t rawSamples = 0;
     std::uint64_t magOverflows = 0;
-    std::uint64_t restarts = 0;  // divergence (non-finite state) restarts
+    std::uint64_t restarts = 0;    // divergence (non-finite state) restarts
+    std::uint64_t gaps = 0;        // RAW_IMU missing (more than 1.5 cycles apart)
+    std::uint64_t timeResets = 0;  // RAW_IMU time went backwards (firmware restarted)
+    std::uint64_t referenceRelearns = 0;
+    std::uint64_t parameterChanges = 0;  // later PARAM_VALUEs that changed a value
     std::uint64_t firmwareAttitudes = 0;
     AttitudeDifference all;      // every matched sample
     AttitudeDifference settled;  // after settleS
