@@ -51,7 +51,19 @@ std::string MavlinkTelemetrySource::description() const {
 
 bool MavlinkTelemetrySource::start(std::string& error) {
     if (running_) return true;
-    auto link = link::makeLink(spec_);
+    std::unique_ptr<link::Link> link;
+    replay_ = nullptr;
+    if (spec_.kind == link::LinkKind::Replay) {
+        // Opened (and indexed) here, so a missing or unreadable log is an error now rather than
+        // a link that keeps retrying.
+        auto file = log::TlogFile::open(spec_.path, error);
+        if (!file) return false;
+        auto replay = std::make_unique<link::ReplayLink>(std::move(file));
+        replay_ = replay.get();
+        link = std::move(replay);
+    } else {
+        link = link::makeLink(spec_);
+    }
     if (!link) {
         error = "cannot make a link for '" + description() + "'";
         return false;
@@ -111,8 +123,20 @@ void MavlinkTelemetrySource::onState(link::LinkState state, const std::string&) 
     publishHealth();
 }
 
+void MavlinkTelemetrySource::setByteTap(ByteTap tap) {
+    auto shared = tap ? std::make_shared<const ByteTap>(std::move(tap)) : nullptr;
+    std::lock_guard lock(tapMutex_);
+    byteTap_ = std::move(shared);
+}
+
 void MavlinkTelemetrySource::onBytes(std::span<const std::uint8_t> bytes) {
     const double now = monotonicSeconds();
+    std::shared_ptr<const ByteTap> byteTap;
+    {
+        std::lock_guard lock(tapMutex_);
+        byteTap = byteTap_;
+    }
+    if (byteTap) (*byteTap)(bytes, false);
     tap_->feed(bytes, [&](const mavlink::Frame& frame) {
         adapter_.ingest(frame, now);
         if (fetchOnFirstFrame_ && adapter_.vehicleSystemId() != 0) {
@@ -177,6 +201,14 @@ void MavlinkTelemetrySource::publishHealth() {
 
 bool MavlinkTelemetrySource::queue(std::span<const std::uint8_t> frame) {
     const bool ok = !frame.empty() && runner_ && runner_->send(frame);
+    if (ok) {
+        std::shared_ptr<const ByteTap> byteTap;
+        {
+            std::lock_guard lock(tapMutex_);
+            byteTap = byteTap_;
+        }
+        if (byteTap) (*byteTap)(frame, true);
+    }
     std::lock_guard lock(mutex_);
     ++(ok ? counters_.framesSent : counters_.framesRefused);
     return ok;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -18,6 +19,7 @@
 #include "link/link_spec.hpp"
 #include "link/link_stats.hpp"
 #include "link/mavlink_monitor.hpp"
+#include "link/replay_link.hpp"
 #include "protocol/encoder.hpp"
 #include "vehicle/mavlink_adapter.hpp"
 #include "vehicle/parameter_client.hpp"
@@ -41,6 +43,10 @@ struct MavlinkSourceCounters {
     unsigned long framesRefused = 0;  // outbound queue full
 };
 
+// Sees every byte the source receives (sent = false, on the link thread) and every frame it
+// sends (sent = true, on the sender's thread), e.g. to record them. Must not block.
+using ByteTap = std::function<void(std::span<const std::uint8_t> bytes, bool sent)>;
+
 class MavlinkTelemetrySource : public TelemetrySource, private ParameterTransport {
   public:
     MavlinkTelemetrySource(Vehicle& vehicle, link::LinkSpec spec,
@@ -63,6 +69,12 @@ class MavlinkTelemetrySource : public TelemetrySource, private ParameterTranspor
     link::LinkRunnerCounters runnerCounters() const;
     MavlinkSourceCounters counters() const;
     mavlink::ParserStats parserStats() const;
+
+    // Installs (or, with an empty tap, removes) the byte tap; any thread, any time.
+    void setByteTap(ByteTap tap);
+    // The replay link of a replay:PATH source while it runs (play, pause, seek); null otherwise.
+    link::ReplayLink* replayLink() const { return replay_; }
+    bool isReplay() const { return spec_.kind == link::LinkKind::Replay; }
 
     // Sends any message to the vehicle (COMMAND_LONG, ...), framed as the GCS.
     template <typename M>
@@ -111,6 +123,10 @@ class MavlinkTelemetrySource : public TelemetrySource, private ParameterTranspor
     double failedSince_ = -1;
     std::thread ticker_;
     std::atomic<bool> running_{false};
+    link::ReplayLink* replay_ = nullptr;  // owned by runner_
+
+    mutable std::mutex tapMutex_;
+    std::shared_ptr<const ByteTap> byteTap_;
 };
 
 }  // namespace imu::vehicle
