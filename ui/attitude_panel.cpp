@@ -34,6 +34,18 @@ double wrap360(double deg) {
 
 }  // namespace
 
+DeclinationChoice chooseDeclination(std::optional<double> magDecDeg,
+                                    std::optional<double> wmmAtFixRad) {
+    if (magDecDeg && *magDecDeg != 0)
+        return {*magDecDeg / kDeg, AttitudePanel::tr("MAG_DEC parameter")};
+    if (wmmAtFixRad)
+        return {*wmmAtFixRad, magDecDeg
+                                  ? AttitudePanel::tr("WMM at the GPS fix; MAG_DEC is 0, unset")
+                                  : AttitudePanel::tr("WMM at the GPS fix")};
+    if (magDecDeg) return {0.0, AttitudePanel::tr("MAG_DEC parameter, no GPS fix")};
+    return {std::nan(""), QString()};
+}
+
 AttitudePanel::AttitudePanel(QWidget* parent) : QWidget(parent) {
     horizon_ = new ArtificialHorizon(this);
     heading_ = new HeadingIndicator(this);
@@ -78,6 +90,10 @@ AttitudePanel::AttitudePanel(QWidget* parent) : QWidget(parent) {
 
 QString AttitudePanel::rollText() const {
     return roll_->text();
+}
+
+QString AttitudePanel::declinationText() const {
+    return declination_->text();
 }
 
 void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, double declinationRad,

@@ -1,6 +1,8 @@
 #pragma once
-// Attitude in numbers (roll, pitch, yaw, true heading, rates) beside the two instruments.
+// Attitude in numbers (roll, pitch, yaw, true heading, rates) beside the two
+// instruments.
 #include <QWidget>
+#include <optional>
 
 #include "vehicle/vehicle_state.hpp"
 
@@ -16,6 +18,17 @@ struct DisplayedAttitude {
     double timeBootS = -1;  // of the sample shown; < 0 before the first
 };
 
+// Which declination turns magnetic yaw into true heading. The firmware's
+// MAG_DEC (degrees, east positive) when it is set; its default 0 usually means
+// "never set", so then the WMM declination at the GPS fix is preferred; a zero
+// MAG_DEC is used only without a fix. NaN when neither.
+struct DeclinationChoice {
+    double rad = 0;
+    QString source;  // for the panel: "MAG_DEC parameter", "WMM at the GPS fix", ...
+};
+DeclinationChoice chooseDeclination(std::optional<double> magDecDeg,
+                                    std::optional<double> wmmAtFixRad);
+
 class AttitudePanel : public QWidget {
     Q_OBJECT
   public:
@@ -25,6 +38,7 @@ class AttitudePanel : public QWidget {
                  const QString& declinationSource);
     const DisplayedAttitude& displayed() const { return displayed_; }
     QString rollText() const;
+    QString declinationText() const;
 
   private:
     ArtificialHorizon* horizon_;

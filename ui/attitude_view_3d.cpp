@@ -6,7 +6,10 @@
 #include <QOpenGLFunctions>
 #include <QQuaternion>
 #include <QVBoxLayout>
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
+#include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QConeMesh>
 #include <Qt3DExtras/QCuboidMesh>
@@ -19,6 +22,7 @@
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QRenderCapabilities>
 #include <Qt3DRender/QRenderSettings>
 #include <cmath>
@@ -62,6 +66,12 @@ QString probeGlRenderer() {
         return name;
     }();
     return renderer;
+}
+
+bool isSoftwareGl(const QString& renderer) {
+    return renderer.contains(QLatin1String("llvmpipe"), Qt::CaseInsensitive) ||
+           renderer.contains(QLatin1String("softpipe"), Qt::CaseInsensitive) ||
+           renderer.contains(QLatin1String("swrast"), Qt::CaseInsensitive);
 }
 
 // Boxes and arrows get their look from a Style: opaque Phong, or the reference board's one shared
@@ -162,18 +172,61 @@ void buildReferenceBoard(Qt3DCore::QEntity* board) {
     addArrow(board, {1, 0, 0}, 1.6f, {}, translucent);
 }
 
+// Thin flat strips lying in the plane y = const, merged into one mesh: the whole ground grid is
+// one draw call (a box per line cost 42).
+Qt3DCore::QEntity* addStrips(Qt3DCore::QEntity* parent, const std::vector<QRectF>& strips, float y,
+                             QColor color) {
+    QByteArray bytes;
+    bytes.resize(qsizetype(strips.size() * 6 * 6 * sizeof(float)));
+    float* v = reinterpret_cast<float*>(bytes.data());
+    for (const QRectF& r : strips) {
+        const float x0 = float(r.left()), x1 = float(r.right());
+        const float z0 = float(r.top()), z1 = float(r.bottom());
+        for (const auto& [x, z] :
+             {std::pair{x0, z0}, {x0, z1}, {x1, z1}, {x0, z0}, {x1, z1}, {x1, z0}}) {
+            *v++ = x, *v++ = y, *v++ = z;  // position
+            *v++ = 0, *v++ = 1, *v++ = 0;  // normal, up
+        }
+    }
+    auto* geometry = new Qt3DCore::QGeometry();
+    auto* buffer = new Qt3DCore::QBuffer(geometry);
+    buffer->setData(bytes);
+    const auto attribute = [&](const QString& name, uint offset) {
+        auto* a = new Qt3DCore::QAttribute(geometry);
+        a->setName(name);
+        a->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+        a->setVertexBaseType(Qt3DCore::QAttribute::Float);
+        a->setVertexSize(3);
+        a->setBuffer(buffer);
+        a->setByteStride(6 * sizeof(float));
+        a->setByteOffset(offset);
+        a->setCount(uint(strips.size() * 6));
+        geometry->addAttribute(a);
+    };
+    attribute(Qt3DCore::QAttribute::defaultPositionAttributeName(), 0);
+    attribute(Qt3DCore::QAttribute::defaultNormalAttributeName(), 3 * sizeof(float));
+    auto* renderer = new Qt3DRender::QGeometryRenderer();
+    renderer->setGeometry(geometry);
+    renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+    auto* e = new Qt3DCore::QEntity(parent);
+    e->addComponent(renderer);
+    e->addComponent(Style{}.material(color, 5, 250));
+    return e;
+}
+
 // Ground grid and north marker, in scene coordinates (y up, north -z).
 void buildGround(Qt3DCore::QEntity* root) {
     const float y = -1.3f, half = 5.0f, step = 0.5f;
-    const QColor line(150, 160, 175);
+    std::vector<QRectF> minor, axes;
     for (float v = -half; v <= half + 1e-3f; v += step) {
         const bool axis = std::abs(v) < 1e-3f;
         const float w = axis ? 0.025f : 0.01f;
-        addBox(root, {2 * half, 0.003f, w}, {0, y, v}, axis ? QColor(200, 205, 215) : line,
-               Style{});
-        addBox(root, {w, 0.003f, 2 * half}, {v, y, 0}, axis ? QColor(200, 205, 215) : line,
-               Style{});
+        auto& into = axis ? axes : minor;
+        into.push_back(QRectF(-half, v - w / 2, 2 * half, w));  // along x
+        into.push_back(QRectF(v - w / 2, -half, w, 2 * half));  // along z
     }
+    addStrips(root, minor, y, QColor(150, 160, 175));
+    addStrips(root, axes, y + 0.001f, QColor(200, 205, 215));
     addArrow(root, {0, 0, -1}, half - 0.6f, QColor(240, 170, 30), Style{});
     auto* text = new Qt3DCore::QEntity(root);
     auto* mesh = new Qt3DExtras::QExtrudedTextMesh();
@@ -198,6 +251,12 @@ QQuaternion sceneRotation(const quat::Quat<double>& qNed) {
 
 AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     window_ = new Qt3DExtras::Qt3DWindow();
+    // Qt3DWindow asks for 4x MSAA; on a software rasteriser that multiplies the fill cost.
+    if (isSoftwareGl(probeGlRenderer())) {
+        QSurfaceFormat format = window_->format();
+        format.setSamples(0);
+        window_->setFormat(format);
+    }
     window_->defaultFrameGraph()->setClearColor(QColor(38, 46, 60));
     // Render only when something changed: at rest the view costs nothing.
     window_->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);

@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QToolButton>
@@ -22,18 +23,24 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     plot_->axisRect()->setRangeZoom(Qt::Vertical);
     plot_->axisRect()->setRangeDrag(Qt::Vertical);
-    plot_->xAxis->setLabel(tr("time (s)"));
+    plot_->xAxis->setLabel(tr("time (s, 0 = now)"));
     plot_->yAxis->setLabel(unit_);
     plot_->legend->setVisible(true);
     plot_->legend->setFont(font());
     plot_->legend->setBrush(QColor(255, 255, 255, 200));
     plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     plot_->setMinimumHeight(120);
+    plot_->addLayer(QStringLiteral("curves"), plot_->layer(QStringLiteral("main")),
+                    QCustomPlot::limAbove);
+    curves_ = plot_->layer(QStringLiteral("curves"));
+    curves_->setMode(QCPLayer::lmBuffered);
+    plot_->xAxis->setRange(-windowS_, 0);
     for (const auto& s : specs_) {
         QCPGraph* g = plot_->addGraph();
+        g->setLayer(curves_);
         g->setName(s.label);
-        // A cosmetic 1 px pen without antialiasing: the raster engine's fast path (wide or
-        // antialiased lines made one replot cost ~20 ms at 100 Hz data).
+        // A cosmetic 1 px pen without antialiasing: the raster engine's fast path
+        // (wide or antialiased lines made one replot cost ~20 ms at 100 Hz data).
         QPen pen(s.color, 1);
         pen.setCosmetic(true);
         g->setPen(pen);
@@ -41,6 +48,7 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         g->setAdaptiveSampling(true);
     }
     cursor_ = new QCPItemStraightLine(plot_);
+    cursor_->setLayer(curves_);
     cursor_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
     cursor_->setVisible(false);
 
@@ -66,6 +74,7 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         box->setStyleSheet(QStringLiteral("QCheckBox { color: %1; font-weight: bold; }")
                                .arg(specs_[i].color.name()));
         connect(box, &QCheckBox::toggled, this, [this, i](bool on) {
+            fullReplotPending_ = true;  // the legend changes
             plot_->graph(int(i))->setVisible(on);
             if (on)
                 plot_->graph(int(i))->addToLegend();
@@ -91,11 +100,12 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
             [this](int) { windowS_ = window_->currentData().toDouble(); });
     connect(plot_, &QCustomPlot::afterReplot, this, [this] {
         ++replots_;
+        ++fullReplots_;
         replotMsTotal_ += plot_->replotTime(false);
     });
     connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
-        cursorX_ = plot_->xAxis->pixelToCoord(e->position().x());
-        updateReadout(cursorX_);
+        cursorAgo_ = plot_->xAxis->pixelToCoord(e->position().x());
+        updateReadout(cursorAgo_);
         if (pause_->isChecked()) plot_->replot(QCustomPlot::rpQueuedReplot);
     });
 }
@@ -115,15 +125,40 @@ void PlotPanel::updateReadout(double x) {
     cursor_->point1->setCoords(x, 0);
     cursor_->point2->setCoords(x, 1);
     cursor_->setVisible(true);
-    QString text = QStringLiteral("t %1 s").arg(x, 0, 'f', 2);
+    readoutText_ = QStringLiteral("t %1 s").arg(x, 0, 'f', 2);
     for (int i = 0; i < plot_->graphCount(); ++i) {
         QCPGraph* g = plot_->graph(i);
         if (!g->visible() || g->data()->isEmpty()) continue;
         auto it = g->data()->findBegin(x);
         if (it == g->data()->constEnd()) continue;
-        text += QStringLiteral("   %1 %2").arg(g->name()).arg(it->value, 0, 'g', 4);
+        readoutText_ += QStringLiteral("   %1 %2").arg(g->name()).arg(it->value, 0, 'g', 4);
     }
-    readout_->setText(text + QStringLiteral(" ") + unit_);
+    readoutText_ += QLatin1Char(' ');
+    readoutText_ += unit_;
+    readout_->setText(readoutText_);
+}
+
+bool PlotPanel::autoscaleRange(double& lower, double& upper) const {
+    bool found = false;
+    QCPRange data;
+    for (int i = 0; i < plot_->graphCount(); ++i) {
+        if (!plot_->graph(i)->visible()) continue;
+        bool ok = false;
+        const QCPRange r = plot_->graph(i)->getValueRange(ok);
+        if (!ok) continue;
+        data = found ? QCPRange(std::min(data.lower, r.lower), std::max(data.upper, r.upper)) : r;
+        found = true;
+    }
+    if (!found) return false;
+    const QCPRange shown = plot_->yAxis->range();
+    const double span = std::max(1e-6, data.size());
+    // Keep the range while the data fit inside it and use at least half of it:
+    // the axes (and their labels) are then not redrawn every frame.
+    if (data.lower >= shown.lower && data.upper <= shown.upper && span >= 0.5 * shown.size())
+        return false;
+    lower = data.lower - 0.15 * span;
+    upper = data.upper + 0.15 * span;
+    return true;
 }
 
 void PlotPanel::refresh(double now) {
@@ -137,32 +172,40 @@ void PlotPanel::refresh(double now) {
         if (!g->visible()) continue;
         scratch_.clear();
         store_.copyWindow(specs_[i].series, t0, now, maxPoints, scratch_);
-        QVector<QCPGraphData> data(int(scratch_.size()));
-        for (std::size_t k = 0; k < scratch_.size(); ++k)
-            data[int(k)] = QCPGraphData(scratch_[k].t, scratch_[k].value * scale_);
-        g->data()->set(data, true);
+        // Refilled in place: the container keeps its capacity from frame to frame.
+        QCPGraphDataContainer& data = *g->data();
+        data.clear();
+        for (const vehicle::SeriesPoint& p : scratch_)
+            data.add(QCPGraphData(p.t - now, p.value * scale_));
         pointsShown_ += int(scratch_.size());
     }
-    plot_->xAxis->setRange(t0, now);
-    if (autoscale_->isChecked()) {
-        bool found = false;
-        QCPRange range;
-        for (int i = 0; i < plot_->graphCount(); ++i) {
-            if (!plot_->graph(i)->visible()) continue;
-            bool ok = false;
-            const QCPRange r = plot_->graph(i)->getValueRange(ok);
-            if (!ok) continue;
-            range = found ? QCPRange(std::min(range.lower, r.lower), std::max(range.upper, r.upper))
-                          : r;
-            found = true;
-        }
-        if (found) {
-            const double margin = std::max(1e-6, range.size() * 0.08);
-            plot_->yAxis->setRange(range.lower - margin, range.upper + margin);
-        }
+    bool full = fullReplotPending_;
+    if (plot_->xAxis->range() != QCPRange(-windowS_, 0)) {
+        plot_->xAxis->setRange(-windowS_, 0);
+        full = true;
     }
-    if (!std::isnan(cursorX_) && cursorX_ >= t0) updateReadout(cursorX_);
-    plot_->replot(QCustomPlot::rpQueuedReplot);
+    double lower = 0, upper = 0;
+    if (autoscale_->isChecked() && autoscaleRange(lower, upper)) {
+        plot_->yAxis->setRange(lower, upper);
+        full = true;
+    }
+    if (!std::isnan(cursorAgo_) && cursorAgo_ >= -windowS_) updateReadout(cursorAgo_);
+    if (full) {
+        fullReplotPending_ = false;
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+        return;
+    }
+    // Only the curves (and the cursor) changed: redraw their layer's buffer. (It
+    // falls back to a full replot by itself when the buffers were invalidated,
+    // e.g. by a resize.)
+    QElapsedTimer timer;
+    timer.start();
+    const unsigned long fullBefore = fullReplots_;
+    curves_->replot();
+    if (fullReplots_ == fullBefore) {
+        ++replots_;
+        replotMsTotal_ += timer.nsecsElapsed() * 1e-6;
+    }
 }
 
 }  // namespace imu::ui
