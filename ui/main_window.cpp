@@ -27,270 +27,241 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 const QColor kRed(215, 40, 40), kGreen(30, 150, 50), kBlue(40, 80, 220);
 
-std::vector<PlotSeriesSpec> xyz(const char *x, const char *y, const char *z) {
-  return {{QStringLiteral("X"), x, kRed},
-          {QStringLiteral("Y"), y, kGreen},
-          {QStringLiteral("Z"), z, kBlue}};
+std::vector<PlotSeriesSpec> xyz(const char* x, const char* y, const char* z) {
+    return {{QStringLiteral("X"), x, kRed},
+            {QStringLiteral("Y"), y, kGreen},
+            {QStringLiteral("Z"), z, kBlue}};
 }
 
-} // namespace
+}  // namespace
 
 SourceFactory linkSourceFactory() {
-  return [](const std::string &spec, vehicle::Vehicle &vehicle,
-            std::string &error) -> std::unique_ptr<vehicle::TelemetrySource> {
-    return vehicle::MavlinkTelemetrySource::fromSpec(spec, vehicle, error);
-  };
+    return [](const std::string& spec, vehicle::Vehicle& vehicle,
+              std::string& error) -> std::unique_ptr<vehicle::TelemetrySource> {
+        return vehicle::MavlinkTelemetrySource::fromSpec(spec, vehicle, error);
+    };
 }
 
-MainWindow::MainWindow(vehicle::Vehicle &vehicle, SourceFactory factory,
-                       QWidget *parent)
+MainWindow::MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget* parent)
     : QMainWindow(parent), vehicle_(vehicle), factory_(std::move(factory)) {
-  setWindowTitle(tr("imustation"));
-  // Loading the magnetic model reads files: keep it off the GUI thread.
-  modelLoader_ = std::thread([this] {
-    geo::WorldMagneticModel::shared();
-    modelReady_ = true;
-  });
+    setWindowTitle(tr("imustation"));
+    // Loading the magnetic model reads files: keep it off the GUI thread.
+    modelLoader_ = std::thread([this] {
+        geo::WorldMagneticModel::shared();
+        modelReady_ = true;
+    });
 
-  toolbar_ = new ConnectionToolbar(this);
-  addToolBar(Qt::TopToolBarArea, toolbar_);
-  statusBar_ = new LinkStatusBar(this);
-  setStatusBar(statusBar_);
-  view3d_ = new AttitudeView3D(this);
-  setCentralWidget(view3d_);
-  buildDocks();
-  resize(1560, 960);
-  restoreLayout();
+    toolbar_ = new ConnectionToolbar(this);
+    addToolBar(Qt::TopToolBarArea, toolbar_);
+    statusBar_ = new LinkStatusBar(this);
+    setStatusBar(statusBar_);
+    view3d_ = new AttitudeView3D(this);
+    setCentralWidget(view3d_);
+    buildDocks();
+    resize(1560, 960);
+    restoreLayout();
 
-  connect(toolbar_, &ConnectionToolbar::connectRequested, this,
-          [this](const QString &spec) {
-            QString error;
-            if (!connectTo(spec, &error))
-              statusBar_->showMessage(error, 8000);
-          });
-  connect(toolbar_, &ConnectionToolbar::disconnectRequested, this,
-          &MainWindow::disconnectSource);
+    connect(toolbar_, &ConnectionToolbar::connectRequested, this, [this](const QString& spec) {
+        QString error;
+        if (!connectTo(spec, &error)) statusBar_->showMessage(error, 8000);
+    });
+    connect(toolbar_, &ConnectionToolbar::disconnectRequested, this, &MainWindow::disconnectSource);
 
-  timer_ = new QTimer(this);
-  timer_->setTimerType(Qt::PreciseTimer);
-  timer_->setInterval(kDisplayIntervalMs);
-  connect(timer_, &QTimer::timeout, this, &MainWindow::tick);
-  timer_->start();
-  sinceLast_.start();
+    timer_ = new QTimer(this);
+    timer_->setTimerType(Qt::PreciseTimer);
+    timer_->setInterval(kDisplayIntervalMs);
+    connect(timer_, &QTimer::timeout, this, &MainWindow::tick);
+    timer_->start();
+    sinceLast_.start();
 }
 
 MainWindow::~MainWindow() {
-  disconnectSource();
-  if (modelLoader_.joinable())
-    modelLoader_.join();
+    disconnectSource();
+    if (modelLoader_.joinable()) modelLoader_.join();
 }
 
 void MainWindow::buildDocks() {
-  const auto dock = [this](const QString &title, const QString &name,
-                           QWidget *w, Qt::DockWidgetArea area) {
-    auto *d = new QDockWidget(title, this);
-    d->setObjectName(name);
-    d->setWidget(w);
-    addDockWidget(area, d);
-    return d;
-  };
-  attitude_ = new AttitudePanel(this);
-  QDockWidget *attitudeDock =
-      dock(tr("Attitude"), QStringLiteral("attitudeDock"), attitude_,
-           Qt::LeftDockWidgetArea);
-  gps_ = new GpsPanel(this);
-  QDockWidget *gpsDock =
-      dock(tr("GPS"), QStringLiteral("gpsDock"), gps_, Qt::RightDockWidgetArea);
-  inspector_ = new MessageInspector(this);
-  QDockWidget *inspectorDock =
-      dock(tr("Messages"), QStringLiteral("messagesDock"), inspector_,
-           Qt::RightDockWidgetArea);
-  params_ = new ParameterEditor(vehicle_, this);
-  QDockWidget *paramsDock =
-      dock(tr("Parameters"), QStringLiteral("parametersDock"), params_,
-           Qt::RightDockWidgetArea);
-  // GPS, messages and parameters share the right column as tabs: each gets its
-  // full height.
-  tabifyDockWidget(gpsDock, inspectorDock);
-  tabifyDockWidget(inspectorDock, paramsDock);
-  gpsDock->raise();
-  (void)attitudeDock;
+    const auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                             Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    attitude_ = new AttitudePanel(this);
+    QDockWidget* attitudeDock =
+        dock(tr("Attitude"), QStringLiteral("attitudeDock"), attitude_, Qt::LeftDockWidgetArea);
+    gps_ = new GpsPanel(this);
+    QDockWidget* gpsDock =
+        dock(tr("GPS"), QStringLiteral("gpsDock"), gps_, Qt::RightDockWidgetArea);
+    inspector_ = new MessageInspector(this);
+    QDockWidget* inspectorDock =
+        dock(tr("Messages"), QStringLiteral("messagesDock"), inspector_, Qt::RightDockWidgetArea);
+    params_ = new ParameterEditor(vehicle_, this);
+    QDockWidget* paramsDock =
+        dock(tr("Parameters"), QStringLiteral("parametersDock"), params_, Qt::RightDockWidgetArea);
+    // GPS, messages and parameters share the right column as tabs: each gets its full height.
+    tabifyDockWidget(gpsDock, inspectorDock);
+    tabifyDockWidget(inspectorDock, paramsDock);
+    gpsDock->raise();
+    (void)attitudeDock;
 
-  namespace s = vehicle::series;
-  struct PlotDef {
-    QString title, name, unit;
-    double scale;
-    std::vector<PlotSeriesSpec> series;
-  };
-  const std::vector<PlotDef> defs = {
-      {tr("Euler angles"),
-       QStringLiteral("plotEuler"),
-       tr("deg"),
-       kDeg,
-       {{tr("roll"), s::kRoll, kRed},
-        {tr("pitch"), s::kPitch, kGreen},
-        {tr("yaw"), s::kYaw, kBlue}}},
-      {tr("Body rates"), QStringLiteral("plotRates"), tr("deg/s"), kDeg,
-       xyz(s::kRateX, s::kRateY, s::kRateZ)},
-      {tr("Accelerometer"), QStringLiteral("plotAccel"), tr("m/s²"), 1.0,
-       xyz(s::kAccelX, s::kAccelY, s::kAccelZ)},
-      {tr("Magnetometer (calibrated)"), QStringLiteral("plotMag"), tr("µT"),
-       1.0, xyz(s::kMagX, s::kMagY, s::kMagZ)},
-      {tr("Magnetometer (raw)"), QStringLiteral("plotMagRaw"), tr("counts"),
-       1.0, xyz(s::kMagRawX, s::kMagRawY, s::kMagRawZ)},
-      {tr("Gyro bias (EKF)"), QStringLiteral("plotBias"), tr("deg/s"), kDeg,
-       xyz(s::kBiasX, s::kBiasY, s::kBiasZ)},
-  };
-  QDockWidget *first = nullptr;
-  QDockWidget *second = nullptr;
-  for (std::size_t i = 0; i < defs.size(); ++i) {
-    const auto &d = defs[i];
-    auto *plot =
-        new PlotPanel(vehicle_.series(), d.unit, d.scale, d.series, this);
-    plots_.push_back(plot);
-    QDockWidget *pd = dock(d.title, d.name, plot, Qt::BottomDockWidgetArea);
-    // Two plots side by side, the others tabbed behind them.
-    if (i == 0)
-      first = pd;
-    else if (i == 1) {
-      splitDockWidget(first, pd, Qt::Horizontal);
-      second = pd;
-    } else
-      tabifyDockWidget(i % 2 == 0 ? first : second, pd);
-  }
-  first->raise();
-  second->raise();
-  resizeDocks({attitudeDock}, {430}, Qt::Horizontal);
-  resizeDocks({gpsDock}, {440}, Qt::Horizontal);
-  resizeDocks({first}, {300}, Qt::Vertical);
+    namespace s = vehicle::series;
+    struct PlotDef {
+        QString title, name, unit;
+        double scale;
+        std::vector<PlotSeriesSpec> series;
+    };
+    const std::vector<PlotDef> defs = {
+        {tr("Euler angles"),
+         QStringLiteral("plotEuler"),
+         tr("deg"),
+         kDeg,
+         {{tr("roll"), s::kRoll, kRed},
+          {tr("pitch"), s::kPitch, kGreen},
+          {tr("yaw"), s::kYaw, kBlue}}},
+        {tr("Body rates"), QStringLiteral("plotRates"), tr("deg/s"), kDeg,
+         xyz(s::kRateX, s::kRateY, s::kRateZ)},
+        {tr("Accelerometer"), QStringLiteral("plotAccel"), tr("m/s²"), 1.0,
+         xyz(s::kAccelX, s::kAccelY, s::kAccelZ)},
+        {tr("Magnetometer (calibrated)"), QStringLiteral("plotMag"), tr("µT"), 1.0,
+         xyz(s::kMagX, s::kMagY, s::kMagZ)},
+        {tr("Magnetometer (raw)"), QStringLiteral("plotMagRaw"), tr("counts"), 1.0,
+         xyz(s::kMagRawX, s::kMagRawY, s::kMagRawZ)},
+        {tr("Gyro bias (EKF)"), QStringLiteral("plotBias"), tr("deg/s"), kDeg,
+         xyz(s::kBiasX, s::kBiasY, s::kBiasZ)},
+    };
+    QDockWidget* first = nullptr;
+    QDockWidget* second = nullptr;
+    for (std::size_t i = 0; i < defs.size(); ++i) {
+        const auto& d = defs[i];
+        auto* plot = new PlotPanel(vehicle_.series(), d.unit, d.scale, d.series, this);
+        plots_.push_back(plot);
+        QDockWidget* pd = dock(d.title, d.name, plot, Qt::BottomDockWidgetArea);
+        // Two plots side by side, the others tabbed behind them.
+        if (i == 0)
+            first = pd;
+        else if (i == 1) {
+            splitDockWidget(first, pd, Qt::Horizontal);
+            second = pd;
+        } else
+            tabifyDockWidget(i % 2 == 0 ? first : second, pd);
+    }
+    first->raise();
+    second->raise();
+    resizeDocks({attitudeDock}, {430}, Qt::Horizontal);
+    resizeDocks({gpsDock}, {440}, Qt::Horizontal);
+    resizeDocks({first}, {300}, Qt::Vertical);
 
-  QMenu *view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget *d : findChildren<QDockWidget *>())
-    view->addAction(d->toggleViewAction());
-  view->addSeparator();
-  view->addAction(tr("Reset 3D camera"), this,
-                  [this] { view3d_->resetCamera(); });
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    view->addAction(tr("Reset 3D camera"), this, [this] { view3d_->resetCamera(); });
 
-  QMenu *tools = menuBar()->addMenu(tr("&Tools"));
-  tools->addAction(tr("Calibrate magnetometer..."), this, [this] {
-    openCalibrationWizard(this, vehicle_, [this] {
-      return dynamic_cast<vehicle::MavlinkTelemetrySource *>(source_.get());
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addAction(tr("Calibrate magnetometer..."), this, [this] {
+        openCalibrationWizard(this, vehicle_, [this] {
+            return dynamic_cast<vehicle::MavlinkTelemetrySource*>(source_.get());
+        });
     });
-  });
 }
 
-bool MainWindow::connectTo(const QString &spec, QString *error) {
-  disconnectSource();
-  std::string why;
-  auto source =
-      factory_ ? factory_(spec.toStdString(), vehicle_, why) : nullptr;
-  if (!source) {
-    if (error)
-      *error = QString::fromStdString(why);
-    toolbar_->setState(vehicle::LinkState::Disconnected,
-                       QString::fromStdString(why));
-    return false;
-  }
-  vehicle_.state().clear();
-  vehicle_.series().clear();
-  if (!source->start(why)) {
-    if (error)
-      *error = QString::fromStdString(why);
-    toolbar_->setState(vehicle::LinkState::Disconnected,
-                       QString::fromStdString(why));
-    return false;
-  }
-  source_ = std::move(source);
-  spec_ = spec;
-  toolbar_->setSpec(spec);
-  toolbar_->setState(vehicle::LinkState::Connecting, spec);
-  return true;
+bool MainWindow::connectTo(const QString& spec, QString* error) {
+    disconnectSource();
+    std::string why;
+    auto source = factory_ ? factory_(spec.toStdString(), vehicle_, why) : nullptr;
+    if (!source) {
+        if (error) *error = QString::fromStdString(why);
+        toolbar_->setState(vehicle::LinkState::Disconnected, QString::fromStdString(why));
+        return false;
+    }
+    vehicle_.state().clear();
+    vehicle_.series().clear();
+    if (!source->start(why)) {
+        if (error) *error = QString::fromStdString(why);
+        toolbar_->setState(vehicle::LinkState::Disconnected, QString::fromStdString(why));
+        return false;
+    }
+    source_ = std::move(source);
+    spec_ = spec;
+    toolbar_->setSpec(spec);
+    toolbar_->setState(vehicle::LinkState::Connecting, spec);
+    return true;
 }
 
 void MainWindow::disconnectSource() {
-  if (!source_)
-    return;
-  source_->stop();
-  source_.reset();
-  toolbar_->setState(vehicle::LinkState::Disconnected, QString());
+    if (!source_) return;
+    source_->stop();
+    source_.reset();
+    toolbar_->setState(vehicle::LinkState::Disconnected, QString());
 }
 
-double MainWindow::chooseDeclination(const vehicle::VehicleSnapshot &s,
-                                     QString &source) const {
-  std::optional<double> magDecDeg, wmmAtFix;
-  if (const auto it = s.parameters.find("MAG_DEC"); it != s.parameters.end())
-    magDecDeg = double(it->second.value);
-  if (const auto &field = gps_->fieldAtFix())
-    wmmAtFix = field->declinationRad;
-  const DeclinationChoice choice = ui::chooseDeclination(magDecDeg, wmmAtFix);
-  source = choice.source;
-  return choice.rad;
+double MainWindow::chooseDeclination(const vehicle::VehicleSnapshot& s, QString& source) const {
+    std::optional<double> magDecDeg, wmmAtFix;
+    if (const auto it = s.parameters.find("MAG_DEC"); it != s.parameters.end())
+        magDecDeg = double(it->second.value);
+    if (const auto& field = gps_->fieldAtFix()) wmmAtFix = field->declinationRad;
+    const DeclinationChoice choice = ui::chooseDeclination(magDecDeg, wmmAtFix);
+    source = choice.source;
+    return choice.rad;
 }
 
 void MainWindow::tick() {
-  const double intervalMs = sinceLast_.nsecsElapsed() * 1e-6;
-  sinceLast_.restart();
-  QElapsedTimer work;
-  work.start();
+    const double intervalMs = sinceLast_.nsecsElapsed() * 1e-6;
+    sinceLast_.restart();
+    QElapsedTimer work;
+    work.start();
 
-  const double now = vehicle::monotonicSeconds();
-  const vehicle::VehicleSnapshot s = vehicle_.state().snapshot();
-  // Hidden views and docks (closed, or tabbed behind another) skip their work.
-  if (s.attitude.received() && view3d_->isVisible())
-    view3d_->setAttitude(s.attitude.value.q);
-  gps_->refresh(s, now, modelReady_);
-  QString declinationSource;
-  const double declination = chooseDeclination(s, declinationSource);
-  if (attitude_->isVisible())
-    attitude_->refresh(s, now, declination, declinationSource);
-  for (PlotPanel *p : plots_)
-    p->refresh(now);
-  params_->refresh(s, now);
-  if (refreshes_ % 8 == 0)
-    inspector_->refresh(vehicle_.messages().snapshot(now));
+    const double now = vehicle::monotonicSeconds();
+    const vehicle::VehicleSnapshot s = vehicle_.state().snapshot();
+    // Hidden views and docks (closed, or tabbed behind another) skip their work.
+    if (s.attitude.received() && view3d_->isVisible()) view3d_->setAttitude(s.attitude.value.q);
+    gps_->refresh(s, now, modelReady_);
+    QString declinationSource;
+    const double declination = chooseDeclination(s, declinationSource);
+    if (attitude_->isVisible()) attitude_->refresh(s, now, declination, declinationSource);
+    for (PlotPanel* p : plots_) p->refresh(now);
+    params_->refresh(s, now);
+    if (refreshes_ % 8 == 0) inspector_->refresh(vehicle_.messages().snapshot(now));
 
-  const vehicle::LinkHealth health = vehicle_.linkHealth();
-  if (source_)
-    toolbar_->setState(health.state == vehicle::LinkState::Disconnected
-                           ? vehicle::LinkState::Connecting
-                           : health.state,
-                       spec_);
-  const QString lastText =
-      s.statusTexts.empty()
-          ? QString()
-          : QStringLiteral("[%1] %2")
-                .arg(s.statusTexts.back().severity)
-                .arg(QString::fromStdString(s.statusTexts.back().text));
-  statusBar_->refresh(health, s.heartbeat.age(now), lastText);
-  ++refreshes_;
-  if (recordStats_) {
-    stats_.refreshMs.push_back(work.nsecsElapsed() * 1e-6);
-    stats_.intervalMs.push_back(intervalMs);
-  }
+    const vehicle::LinkHealth health = vehicle_.linkHealth();
+    if (source_)
+        toolbar_->setState(health.state == vehicle::LinkState::Disconnected
+                               ? vehicle::LinkState::Connecting
+                               : health.state,
+                           spec_);
+    const QString lastText = s.statusTexts.empty()
+                                 ? QString()
+                                 : QStringLiteral("[%1] %2")
+                                       .arg(s.statusTexts.back().severity)
+                                       .arg(QString::fromStdString(s.statusTexts.back().text));
+    statusBar_->refresh(health, s.heartbeat.age(now), lastText);
+    ++refreshes_;
+    if (recordStats_) {
+        stats_.refreshMs.push_back(work.nsecsElapsed() * 1e-6);
+        stats_.intervalMs.push_back(intervalMs);
+    }
 }
 
 void MainWindow::saveLayout() {
-  QSettings settings;
-  settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("mainWindow/state"),
-                    saveState(kLayoutVersion));
-  settings.setValue(QStringLiteral("mainWindow/lastSpec"), spec_);
+    QSettings settings;
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState(kLayoutVersion));
+    settings.setValue(QStringLiteral("mainWindow/lastSpec"), spec_);
 }
 
 void MainWindow::restoreLayout() {
-  QSettings settings;
-  restoreGeometry(
-      settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
-  // A layout saved by a version with other docks is ignored (restoreState
-  // checks the number).
-  restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(),
-               kLayoutVersion);
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    // A layout saved by a version with other docks is ignored (restoreState checks the number).
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kLayoutVersion);
 }
 
-void MainWindow::closeEvent(QCloseEvent *e) {
-  saveLayout();
-  disconnectSource();
-  QMainWindow::closeEvent(e);
+void MainWindow::closeEvent(QCloseEvent* e) {
+    saveLayout();
+    disconnectSource();
+    QMainWindow::closeEvent(e);
 }
 
-} // namespace imu::ui
+}  // namespace imu::ui
