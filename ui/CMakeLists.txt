@@ -28,6 +28,9 @@ target_sources(imuui PRIVATE
   calibration_wizard.cpp calibration_wizard_collect.cpp calibration_wizard_prepare.cpp
   calibration_wizard_result.cpp calibration_wizard_transport.cpp calibration_wizard_verify.cpp
   calibration_wizard_widgets.cpp calibration_wizard_write.cpp)
+# Logs (issue 7): recording every connection, replay of a .tlog, export.
+target_sources(imuui PRIVATE
+  export_dialog.cpp log_settings.cpp recording_controller.cpp replay_panel.cpp)
 target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(imuui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 target_link_libraries(imuui

@@ -1,5 +1,6 @@
 #include "ui/connection_toolbar.hpp"
 
+#include <QAction>
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
@@ -30,6 +31,12 @@ ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"
     addWidget(new QLabel(tr(" Baud "), this));
     addWidget(baud_);
     addWidget(connect_);
+    addSeparator();
+    record_ = addAction(tr("\u25CF Record"));
+    record_->setObjectName(QStringLiteral("recordAction"));
+    record_->setCheckable(true);
+    record_->setToolTip(
+        tr("Record every connection to a .tlog (folder and names: File > Log settings)"));
     addSeparator();
     addWidget(state_);
 

@@ -8,6 +8,7 @@
 #include "link/serial_ports.hpp"
 #include "vehicle/link_health.hpp"
 
+class QAction;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -31,6 +32,8 @@ class ConnectionToolbar : public QToolBar {
     const std::vector<link::PortInfo>& ports() const { return ports_; }
     // The text of a port in the list: "/dev/ttyUSB0  CP2102 USB to UART [10c4:ea60]".
     static QString portLabel(const link::PortInfo& port);
+    // The "Record" toggle (checkable): recording of every live connection on or off.
+    QAction* recordAction() const { return record_; }
 
   signals:
     void connectRequested(const QString& spec);
@@ -46,6 +49,7 @@ class ConnectionToolbar : public QToolBar {
     QComboBox* baud_;
     QPushButton* connect_;
     QLabel* state_;
+    QAction* record_;
     std::unique_ptr<link::PortWatcher> watcher_;
     std::vector<link::PortInfo> ports_;
     bool connected_ = false;

@@ -1,6 +1,8 @@
 #include "ui/link_status_bar.hpp"
 
+#include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 
 namespace imu::ui {
 
@@ -9,7 +11,7 @@ LinkStatusBar::LinkStatusBar(QWidget* parent) : QStatusBar(parent) {
     rates_ = new QLabel(this);
     loss_ = new QLabel(this);
     heartbeat_ = new QLabel(this);
-    recording_ = new QLabel(this);
+    recording_ = new QLabel(tr("not recording"), this);
     addWidget(text_, 1);
     for (QLabel* l : {rates_, loss_, heartbeat_, recording_}) {
         l->setMinimumWidth(110);
@@ -33,9 +35,28 @@ void LinkStatusBar::refresh(const vehicle::LinkHealth& h, double heartbeatAgeS,
         heartbeat_->setText(tr("<span style='color:%1'>heartbeat %2 s</span>")
                                 .arg(heartbeatAgeS > 3 ? "#c22" : "#1a8a2a")
                                 .arg(heartbeatAgeS, 0, 'f', 1));
-    recording_->setText(h.recording ? tr("<span style='color:#c22'>&#9679; REC</span> %1")
-                                          .arg(QString::fromStdString(h.recordingPath))
-                                    : tr("not recording"));
+}
+
+void LinkStatusBar::setRecording(bool active, const QString& path, quint64 bytes,
+                                 const QString& error) {
+    const QString name = QFileInfo(path).fileName();
+    QString text;
+    if (!error.isEmpty())
+        text = tr("<span style='color:#c22'>&#9888; not recording: %1</span>")
+                   .arg(error.toHtmlEscaped());
+    else if (active)
+        text = tr("<span style='color:#c22'>&#9679; REC</span> %1  %2")
+                   .arg(name.toHtmlEscaped(), QLocale::system().formattedDataSize(
+                                                  qint64(bytes), 1, QLocale::DataSizeSIFormat));
+    else
+        text = tr("not recording");
+    if (text == recording_->text()) return;
+    recording_->setText(text);
+    recording_->setToolTip(path);
+}
+
+QString LinkStatusBar::recordingText() const {
+    return recording_->text();
 }
 
 }  // namespace imu::ui

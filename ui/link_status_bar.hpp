@@ -1,6 +1,7 @@
 #pragma once
 // Link health at a glance: bytes/s, frames/s, loss, checksum errors, heartbeat age, recording.
 #include <QStatusBar>
+#include <QString>
 
 #include "vehicle/link_health.hpp"
 
@@ -14,6 +15,9 @@ class LinkStatusBar : public QStatusBar {
     explicit LinkStatusBar(QWidget* parent = nullptr);
     // heartbeatAgeS < 0: no heartbeat yet.
     void refresh(const vehicle::LinkHealth& h, double heartbeatAgeS, const QString& lastText);
+    // The recording field: "● REC name.tlog 1.2 MB", "not recording", or the error in red.
+    void setRecording(bool active, const QString& path, quint64 bytes, const QString& error);
+    QString recordingText() const;
 
   private:
     QLabel* rates_;

@@ -2,6 +2,8 @@
 
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QMenuBar>
 #include <QSettings>
 #include <QTimer>
@@ -13,11 +15,15 @@
 #include "ui/attitude_view_3d.hpp"
 #include "ui/calibration_wizard_transport.hpp"
 #include "ui/connection_toolbar.hpp"
+#include "ui/export_dialog.hpp"
 #include "ui/gps_panel.hpp"
 #include "ui/link_status_bar.hpp"
+#include "ui/log_settings.hpp"
 #include "ui/message_inspector.hpp"
 #include "ui/parameter_editor.hpp"
 #include "ui/plot_panel.hpp"
+#include "ui/recording_controller.hpp"
+#include "ui/replay_panel.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/mavlink_telemetry_source.hpp"
 
@@ -57,9 +63,12 @@ MainWindow::MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget
     setStatusBar(statusBar_);
     view3d_ = new AttitudeView3D(this);
     setCentralWidget(view3d_);
+    buildFileMenu();
+    buildLogDocks();
     buildDocks();
     resize(1560, 960);
     restoreLayout();
+    replayDock_->hide();  // shown while a log is replayed
 
     connect(toolbar_, &ConnectionToolbar::connectRequested, this, [this](const QString& spec) {
         QString error;
@@ -78,6 +87,52 @@ MainWindow::MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget
 MainWindow::~MainWindow() {
     disconnectSource();
     if (modelLoader_.joinable()) modelLoader_.join();
+}
+
+void MainWindow::buildFileMenu() {
+    fileMenu_ = menuBar()->addMenu(tr("&File"));
+    fileMenu_->addAction(tr("&Open log..."), QKeySequence::Open, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open a telemetry log"), recording_->settings().folder,
+            tr("Telemetry logs (*.tlog);;All files (*)"));
+        if (path.isEmpty()) return;
+        QString error;
+        if (!openLog(path, &error)) statusBar_->showMessage(error, 8000);
+    });
+    exportAction_ =
+        fileMenu_->addAction(tr("&Export log..."), this, [this] { openExportDialog(); });
+    exportAction_->setEnabled(false);
+    fileMenu_->addSeparator();
+    fileMenu_->addAction(tr("Log &settings..."), this, [this] {
+        LogSettingsDialog dialog(recording_->settings(), this);
+        if (dialog.exec() != QDialog::Accepted) return;
+        recording_->setSettings(dialog.settings());
+        toolbar_->recordAction()->setChecked(dialog.settings().recordByDefault);
+    });
+    fileMenu_->addSeparator();
+    fileMenu_->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::buildLogDocks() {
+    recording_ = new RecordingController(this);
+    connect(recording_, &RecordingController::statusChanged, this,
+            [this](const RecordingStatus& r) {
+                statusBar_->setRecording(r.active, r.path, r.bytes, r.error);
+            });
+    QAction* record = toolbar_->recordAction();
+    record->setChecked(recording_->enabled());
+    connect(record, &QAction::toggled, recording_, &RecordingController::setEnabled);
+
+    replay_ = new ReplayPanel(this);
+    replayDock_ = new QDockWidget(tr("Replay"), this);
+    replayDock_->setObjectName(QStringLiteral("replayDock"));
+    replayDock_->setWidget(replay_);
+    addDockWidget(Qt::TopDockWidgetArea, replayDock_);
+    connect(replay_, &ReplayPanel::exportRequested, this, [this] { openExportDialog(); });
+    // Going back in the log: the plots restart, so their time never runs backwards.
+    connect(replay_, &ReplayPanel::seeked, this, [this](double from, double to) {
+        if (to < from) vehicle_.series().clear();
+    });
 }
 
 void MainWindow::buildDocks() {
@@ -187,11 +242,49 @@ bool MainWindow::connectTo(const QString& spec, QString* error) {
     spec_ = spec;
     toolbar_->setSpec(spec);
     toolbar_->setState(vehicle::LinkState::Connecting, spec);
+    attachLogs();
     return true;
+}
+
+void MainWindow::attachLogs() {
+    auto* mavlink = dynamic_cast<vehicle::MavlinkTelemetrySource*>(source_.get());
+    if (!mavlink) return;
+    if (link::ReplayLink* replay = mavlink->replayLink()) {
+        // A replay is never recorded.
+        replay_->attach(replay);
+        replayDock_->show();
+        replayDock_->raise();
+        exportAction_->setEnabled(true);
+        setWindowTitle(tr("imustation — %1").arg(QFileInfo(spec_.mid(7)).fileName()));
+    } else {
+        recording_->attach(mavlink, spec_);
+    }
+}
+
+void MainWindow::detachLogs() {
+    recording_->detach();
+    replay_->detach();
+    exportAction_->setEnabled(false);
+    setWindowTitle(tr("imustation"));
+}
+
+bool MainWindow::openLog(const QString& path, QString* error) {
+    return connectTo(QStringLiteral("replay:") + path, error);
+}
+
+ExportDialog* MainWindow::openExportDialog() {
+    const auto file = replay_->file();
+    if (!file) return nullptr;
+    auto* dialog = new ExportDialog(file, replay_->selection(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowModality(Qt::NonModal);
+    dialog->show();
+    return dialog;
 }
 
 void MainWindow::disconnectSource() {
     if (!source_) return;
+    detachLogs();
     source_->stop();
     source_.reset();
     toolbar_->setState(vehicle::LinkState::Disconnected, QString());

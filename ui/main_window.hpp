@@ -14,6 +14,9 @@
 #include "vehicle/telemetry_source.hpp"
 #include "vehicle/vehicle.hpp"
 
+class QAction;
+class QMenu;
+class QDockWidget;
 class QTimer;
 
 namespace imu::ui {
@@ -21,11 +24,14 @@ namespace imu::ui {
 class AttitudePanel;
 class AttitudeView3D;
 class ConnectionToolbar;
+class ExportDialog;
 class GpsPanel;
 class LinkStatusBar;
 class MessageInspector;
 class ParameterEditor;
 class PlotPanel;
+class RecordingController;
+class ReplayPanel;
 
 // Makes the source for a connection spec ("synthetic:100", "tcp:host:port", ...), or says why not.
 using SourceFactory = std::function<std::unique_ptr<vehicle::TelemetrySource>(
@@ -45,13 +51,22 @@ class MainWindow : public QMainWindow {
     static constexpr int kDisplayIntervalMs = 33;
     // Bump whenever the docks or their default arrangement change: saved layouts of another
     // version are not restored.
-    static constexpr int kLayoutVersion = 2;
+    static constexpr int kLayoutVersion = 3;
 
     MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget* parent = nullptr);
     ~MainWindow() override;
 
     bool connectTo(const QString& spec, QString* error = nullptr);
     void disconnectSource();
+
+    // Logs (issue 7): live connections are recorded; a .tlog opens as a replay link.
+    bool openLog(const QString& path, QString* error = nullptr);  // = connectTo("replay:PATH")
+    // The export dialog for the replayed log (null when none is open); shown, not modal.
+    ExportDialog* openExportDialog();
+    RecordingController* recording() const { return recording_; }
+    ReplayPanel* replayPanel() const { return replay_; }
+    QDockWidget* replayDock() const { return replayDock_; }
+    LinkStatusBar* linkStatusBar() const { return statusBar_; }
 
     AttitudePanel* attitudePanel() const { return attitude_; }
     GpsPanel* gpsPanel() const { return gps_; }
@@ -67,7 +82,11 @@ class MainWindow : public QMainWindow {
     void closeEvent(QCloseEvent* e) override;
 
   private:
+    void buildFileMenu();
+    void buildLogDocks();
     void buildDocks();
+    void attachLogs();
+    void detachLogs();
     void tick();
     void saveLayout();
     void restoreLayout();
@@ -85,6 +104,11 @@ class MainWindow : public QMainWindow {
     MessageInspector* inspector_ = nullptr;
     ParameterEditor* params_ = nullptr;
     std::vector<PlotPanel*> plots_;
+    QMenu* fileMenu_ = nullptr;
+    RecordingController* recording_ = nullptr;
+    ReplayPanel* replay_ = nullptr;
+    QDockWidget* replayDock_ = nullptr;
+    QAction* exportAction_ = nullptr;
     QTimer* timer_;
     QElapsedTimer sinceLast_;
     unsigned long refreshes_ = 0;

@@ -23,7 +23,7 @@ void addOptions(QCommandLineParser& parser) {
                       QStringLiteral("name"), QStringLiteral("tumble")});
     parser.addOption({QStringLiteral("connect"),
                       QStringLiteral("Connect at start: serial:DEV:BAUD|auto, tcp:HOST:PORT, "
-                                     "udp:PORT."),
+                                     "udp:PORT, or replay:FILE.tlog to play a log back."),
                       QStringLiteral("spec")});
     parser.addOption({QStringLiteral("bench"),
                       QStringLiteral("Drive the window with 100 Hz and 1 kHz synthetic streams and "
