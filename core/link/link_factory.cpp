@@ -1,5 +1,6 @@
 #include "link/link_factory.hpp"
 
+#include "link/lossy_link.hpp"
 #include "link/replay_link.hpp"
 #include "link/serial_link.hpp"
 #include "link/tcp_link.hpp"
@@ -8,6 +9,11 @@
 namespace imu::link {
 
 std::unique_ptr<Link> makeLink(const LinkSpec& spec) {
+    if (spec.lossPercent > 0) {
+        LinkSpec inner = spec;
+        inner.lossPercent = 0;
+        return std::make_unique<LossyLink>(makeLink(inner), spec.lossPercent, spec.lossSeed);
+    }
     switch (spec.kind) {
         case LinkKind::Serial:
             return std::make_unique<SerialLink>(spec.path, spec.autoBaud ? 115200 : spec.baud);

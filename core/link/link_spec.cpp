@@ -97,6 +97,31 @@ LinkSpecResult parseNetwork(std::string_view spec, std::string_view rest, LinkKi
     return {out, {}};
 }
 
+LinkSpecResult parseLossy(std::string_view spec, std::string_view rest) {
+    const auto field = [&]() {
+        const auto colon = rest.find(':');
+        const std::string_view f = rest.substr(0, colon);
+        rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
+        return f;
+    };
+    const auto percent = parseNumber(field());
+    if (!percent || *percent < 0 || *percent > 100)
+        return failure(spec, "bad loss percentage (expected lossy:0..100[:SEED]:SPEC)");
+    unsigned seed = 1;
+    const std::string_view next = rest.substr(0, rest.find(':'));
+    if (const auto n = parseNumber(next); n && !next.empty()) {
+        field();
+        seed = unsigned(*n);
+    }
+    if (rest.empty()) return failure(spec, "missing the link to lose frames on (lossy:PCT:SPEC)");
+    LinkSpecResult inner = parseLinkSpec(rest);
+    if (!inner) return {std::nullopt, inner.error};
+    if (inner.spec->lossPercent > 0) return failure(spec, "lossy: inside lossy:");
+    inner.spec->lossPercent = *percent;
+    inner.spec->lossSeed = seed;
+    return inner;
+}
+
 }  // namespace
 
 LinkSpecResult parseLinkSpec(std::string_view text) {
@@ -111,6 +136,7 @@ LinkSpecResult parseLinkSpec(std::string_view text) {
     if (scheme == "serial") return parseSerial(text, rest);
     if (scheme == "tcp") return parseNetwork(text, rest, LinkKind::Tcp);
     if (scheme == "udp") return parseNetwork(text, rest, LinkKind::Udp);
+    if (scheme == "lossy") return parseLossy(text, rest);
     if (scheme == "replay") {
         if (rest.empty()) return failure(text, "missing log file (expected replay:PATH)");
         LinkSpec out;
@@ -123,6 +149,13 @@ LinkSpecResult parseLinkSpec(std::string_view text) {
 }
 
 std::string toString(const LinkSpec& spec) {
+    if (spec.lossPercent > 0) {
+        LinkSpec inner = spec;
+        inner.lossPercent = 0;
+        inner.lossSeed = 1;
+        return "lossy:" + std::to_string(spec.lossPercent) + ":" + std::to_string(spec.lossSeed) +
+               ":" + toString(inner);
+    }
     auto hostPort = [&] {
         const bool v6 = spec.host.find(':') != std::string::npos;
         return (v6 ? "[" + spec.host + "]" : spec.host) + ":" + std::to_string(spec.port);

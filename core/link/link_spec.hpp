@@ -3,6 +3,7 @@
 //   serial:/dev/ttyUSB0:921600   serial:/dev/ttyUSB0:auto   serial:/dev/ttyUSB0 (= auto)
 //   /dev/ttyUSB0[:BAUD|:auto]    tcp:HOST:PORT   udp:PORT (listen)   udp:HOST:PORT (send to)
 //   replay:PATH (a .tlog played back as a link)
+//   lossy:PCT[:SEED]:SPEC (SPEC losing PCT % of its MAVLink frames each way, for testing)
 // HOST may be a name, an IPv4 address or a bracketed IPv6 address ([::1]).
 #include <optional>
 #include <string>
@@ -19,6 +20,8 @@ struct LinkSpec {
     int port{0};       // tcp, udp
     int baud{0};       // serial; 0 with autoBaud
     bool autoBaud{false};
+    int lossPercent{0};  // lossy: frames dropped each way, 0..100 (0: not lossy)
+    unsigned lossSeed{1};
 
     bool operator==(const LinkSpec&) const = default;
 };
