@@ -10,9 +10,10 @@
 //     time stamps, each sensor applied only when its reading is good;
 //   - a state that became non-finite restarts the filter (initialised again from this sample);
 //   - a learned reference that every magnetometer sample has contradicted for
-//     kMismatchRelearnSamples is learned again, keeping attitude, rate and bias (it used to
-//     restart the whole filter, which made yaw and rate jump every few seconds when the
-//     magnetometer is not calibrated and the board tumbles).
+//     kMismatchRelearnSamples is learned again, keeping heading, rate and bias, the tilt set
+//     from the accelerometer when it reads gravity alone (Ekf::relearnMagneticReference). It
+//     used to restart the whole filter, which made yaw and rate jump every few seconds when
+//     the magnetometer is not calibrated and the board tumbles.
 // Header-only, no heap, no exceptions.
 #include <cmath>
 #include <cstdint>
@@ -73,8 +74,7 @@ class CycleEstimator {
     // again (attitude kept).
     void calibrationChanged() {
         if (!ekf_.initialised() || magnetic_.fieldUt > T(0)) return;
-        ekf_.relearnMagneticReference();
-        magMismatchRun_ = 0;
+        relearnPending_ = true;  // with the next sample's accelerometer
     }
 
     // Starts over (the next good sample initialises the attitude again).
@@ -86,6 +86,7 @@ class CycleEstimator {
                                            magnetic_.fieldUt * std::sin(magnetic_.inclinationRad)));
         hasTime_ = false;
         magMismatchRun_ = 0;
+        relearnPending_ = false;
         ++counters_.restarts;
     }
 
@@ -111,10 +112,12 @@ class CycleEstimator {
         const SensorVerdict v = ekf_.status().mag;
         const bool mismatch = v == SensorVerdict::NormMismatch || v == SensorVerdict::DipMismatch;
         if (s.magOk) magMismatchRun_ = mismatch ? magMismatchRun_ + 1 : 0;
-        if (magnetic_.fieldUt <= T(0) && magMismatchRun_ >= kMismatchRelearnSamples) {
+        if (magnetic_.fieldUt <= T(0) &&
+            (relearnPending_ || magMismatchRun_ >= kMismatchRelearnSamples)) {
             ++counters_.referenceRelearns;
-            ekf_.relearnMagneticReference();
+            ekf_.relearnMagneticReference(s.accel, s.accelOk);
             magMismatchRun_ = 0;
+            relearnPending_ = false;
         }
     }
 
@@ -144,6 +147,7 @@ class CycleEstimator {
     std::uint64_t lastUs_{0};
     bool hasTime_{false};
     std::uint32_t magMismatchRun_{0};
+    bool relearnPending_{false};
     CycleEstimatorCounters counters_{};
 };
 

@@ -77,12 +77,15 @@ class Ekf {
         return true;
     }
 
-    // Learns the field reference again from the next magnetometer samples, keeping attitude,
-    // rate and bias (nothing jumps): for a reference taken from the data that no longer fits
-    // (calibration changed). The filter's north stays where it is. No effect on an external
-    // reference.
-    void relearnMagneticReference() {
-        if (state_.magReferenceExternal) return;
+    // Learns the field reference again from the next magnetometer samples, for a reference
+    // taken from the data that no longer fits (calibration changed, or learned while the
+    // attitude was wrong, e.g. tilted by an accelerating start). Heading, rate and bias are
+    // kept (the filter's north stays where it is); when `accel` (specific force, m/s^2) reads
+    // gravity alone, the tilt is first set from it, so the new reference is not learned in a
+    // wrong tilt. No effect on an external reference.
+    void relearnMagneticReference(const Vec3& accel, bool accelUsable) {
+        if (state_.magReferenceExternal || !state_.initialised) return;
+        if (accelUsable) levelFromAccel(accel);
         startMagReference(true);
         ++status_.counters.referenceRelearns;
     }
@@ -415,6 +418,23 @@ class Ekf {
     }
 
     static bool zNormPositive(const Vec3& z) { return z.norm() > T(0); }
+
+    // Turns the attitude about a horizontal earth axis (heading unchanged) so the measured
+    // specific force points straight up; only when it is gravity alone (within 2% of g).
+    void levelFromAccel(const Vec3& accel) {
+        const T n = accel.norm();
+        if (!accel.allFinite() || !(std::abs(n - params_.gravity) < T(0.02) * params_.gravity))
+            return;
+        const Quat q = attitude();
+        const Vec3 downEarth = quat::rotateBodyToEarth<T>(q, Vec3(-accel / n));
+        const Vec3 axis = downEarth.cross(Vec3(T(0), T(0), T(1)));
+        const T s = axis.norm();
+        const T c = downEarth[2];
+        if (!(s > T(1e-9))) return;
+        const Vec3 rotation = axis / s * std::atan2(s, c);
+        state_.x.template segment<4>(ekf::kQ) =
+            quat::normalized<T>(quat::multiply(quat::fromRotationVector<T>(rotation), q));
+    }
 
     void startMagReference(bool keepEast) {
         state_.magReferenceSum.setZero();

@@ -2,6 +2,7 @@
 if(TARGET imu-sitl)
   imu_add_test(test_sitl
     SOURCES sitl_client.cpp test_sitl_end_to_end.cpp test_sitl_board.cpp
+            test_sitl_attitude_glitch.cpp test_sitl_host_ekf.cpp
     LIBS imu_sitl_host)
   target_compile_definitions(test_sitl PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
   add_dependencies(test_sitl imu-sitl)
