@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <thread>
@@ -23,6 +24,7 @@
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
 #include "protocol/parser.hpp"
+#include "protocol/text.hpp"
 
 namespace {
 
@@ -82,8 +84,15 @@ struct Recording {
     std::vector<mav::msg::RawImu> raw;
 };
 
-// Records from the SITL for `seconds` (or until it stops sending for 1 s) into `path`.
-Recording record(int port, const std::string& path, double seconds) {
+struct ParamToSet {
+    const char* id;
+    float value;
+};
+
+// Records from the SITL for `seconds` (or until it stops sending for 1 s) into `path`; after
+// `setAfterS` sends `sets` as PARAM_SET (recorded like everything sent).
+Recording record(int port, const std::string& path, double seconds,
+                 const std::vector<ParamToSet>& sets = {}, double setAfterS = 0.5) {
     Recording seen;
     TlogWriter writer;
     EXPECT_TRUE(writer.open(path)) << writer.lastError();
@@ -110,8 +119,24 @@ Recording record(int port, const std::string& path, double seconds) {
     EXPECT_TRUE(runner.send({frame, n}));
     recorder.sent({frame, n});
     const auto start = std::chrono::steady_clock::now();
+    bool setsSent = sets.empty();
     while (std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (!setsSent &&
+            std::chrono::steady_clock::now() - start > std::chrono::duration<double>(setAfterS)) {
+            for (const ParamToSet& p : sets) {
+                mav::msg::ParamSet set;
+                set.targetSystem = 1;
+                set.targetComponent = 1;
+                set.paramId = mav::makeText<16>(p.id);
+                set.paramValue = p.value;
+                set.paramType = 9;  // REAL32
+                const std::size_t m = gcs.encode(set, frame);
+                EXPECT_TRUE(runner.send({frame, m}));
+                recorder.sent({frame, m});
+            }
+            setsSent = true;
+        }
         std::lock_guard lock(mutex);
         if (std::chrono::steady_clock::now() - lastBytes > std::chrono::seconds(1)) break;
     }
@@ -156,23 +181,62 @@ TEST(LogSitl, RecordedLogHoldsWhatArrivedAndExports) {
                 file->size(), raw.size(), csv.files.size());
 }
 
+// The simulated earth field (NED, uT) from imu-sitl --truth-out.
+imu::quat::Vec3<double> simulatedField(const imu::test::TempDir& dir) {
+    const std::string truth = dir.file("truth.json");
+    const std::string cmd = std::string(IMU_SITL_PATH) +
+                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth + " > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    const std::string json = imu::test::readText(truth);
+    const auto at = json.find('[', json.find("\"earth_field_ned_ut\""));
+    imu::quat::Vec3<double> f = imu::quat::Vec3<double>::Zero();
+    EXPECT_NE(at, std::string::npos);
+    if (at == std::string::npos) return f;
+    char* p = const_cast<char*>(json.c_str()) + at + 1;
+    for (int i = 0; i < 3; ++i) {
+        f[i] = std::strtod(p, &p);
+        while (*p == ',' || *p == ' ') ++p;
+    }
+    return f;
+}
+
 TEST(LogSitl, HostEkfAgreesWithTheFirmwareOnTheDemoMotions) {
-    // "tumble" and "drive" do not agree yet (RMS 9 and 97 deg after 5 s): open issue, see the
-    // logs report; they are not asserted.
-    for (const char* motion : {"static", "ratetable"}) {
+    // The log starts while the firmware runs. With MAG_F = 0 the reference is learned from the
+    // data at start, and with the uncalibrated magnetometer of the simulation (tumble, drive)
+    // what is learned depends on the attitude at that moment: a host that starts later can keep
+    // a different north. (From boot the two are equal: tests/sitl SitlHostEkf.) So, like a user
+    // who entered the WMM field, the test sets MAG_F/MAG_INC: both filters restart at that
+    // parameter change (the host where the PARAM_VALUE echo is in the log) against the same
+    // fixed reference. 921600 baud, 100 Hz streams: no RAW_IMU may be lost.
+    imu::test::TempDir fieldDir;
+    const auto field = simulatedField(fieldDir);
+    const double fieldUt = field.norm();
+    const double inclinationDeg =
+        std::atan2(field[2], std::hypot(field[0], field[1])) * 180.0 / M_PI;
+    std::printf("simulated field %.2f uT, inclination %.2f deg\n", fieldUt, inclinationDeg);
+    ASSERT_GT(fieldUt, 10.0);
+    const std::vector<ParamToSet> sets{{"MAG_INC", float(inclinationDeg)},
+                                       {"MAG_F", float(fieldUt)}};
+    for (const char* motion : {"static", "ratetable", "tumble", "drive"}) {
         Sitl sitl({"--motion", motion, "--speed", "5", "--duration", "40"});
         ASSERT_GT(sitl.port(), 0);
         imu::test::TempDir dir;
-        record(sitl.port(), dir.file("m.tlog"), 12.0);
+        record(sitl.port(), dir.file("m.tlog"), 12.0, sets);
         std::string error;
         const auto file = TlogFile::open(dir.file("m.tlog"), error);
         ASSERT_TRUE(file) << error;
-        const auto r = runHostEkf(*file);
+        HostEkfOptions options;
+        options.settleS = 5.0;
+        const auto r = runHostEkf(*file, options);
         std::printf(
-            "%-9s %6llu samples, params %d: all RMS %.3f max %.3f deg; after 5 s RMS %.3f "
-            "max %.3f deg\n",
-            motion, static_cast<unsigned long long>(r.rawSamples), r.parameters.seen, r.all.rmsDeg,
-            r.all.maxDeg, r.settled.rmsDeg, r.settled.maxDeg);
+            "%-9s %6llu samples, %llu gaps, params %d (+%llu changes): all RMS %.4f max %.4f deg; "
+            "after 5 s RMS %.4f max %.4f deg\n",
+            motion, static_cast<unsigned long long>(r.rawSamples),
+            static_cast<unsigned long long>(r.gaps), r.parameters.seen,
+            static_cast<unsigned long long>(r.parameterChanges), r.all.rmsDeg, r.all.maxDeg,
+            r.settled.rmsDeg, r.settled.maxDeg);
+        EXPECT_EQ(r.gaps, 0u) << motion;
+        EXPECT_GE(r.parameterChanges, 2u) << motion;
         EXPECT_GT(r.settled.compared, 1000u) << motion;
         EXPECT_LT(r.settled.rmsDeg, 0.5) << motion;
     }
