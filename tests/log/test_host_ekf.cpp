@@ -50,3 +50,41 @@ TEST(HostEkf, LoggedParametersAreTheFirstValueOfEach) {
 }
 
 }  // namespace
+
+namespace {
+
+// Level, still, field north and down: counts as the firmware sends them.
+imu::log::RawImuSample levelSample(std::uint64_t timeUs) {
+    imu::log::RawImuSample s;
+    s.timeUs = timeUs;
+    s.accel = {0, 0, -256};
+    s.mag = {218, 0, 436};  // 20 uT north, 40 uT down
+    return s;
+}
+
+}  // namespace
+
+TEST(HostEkf, IncrementalStepNoiseChangeGapsAndTimeReset) {
+    HostEkf ekf;
+    std::uint64_t t = 1000000;
+    EXPECT_TRUE(ekf.step(levelSample(t)).has_value());  // initialised on the first sample
+    for (int i = 0; i < 200; ++i) ASSERT_TRUE(ekf.step(levelSample(t += 10000)));
+    HostEkfNoise noise = ekf.noise();
+    noise.accelNoise = 0.5;
+    ekf.setNoise(noise);  // while running: nothing restarts
+    EXPECT_FLOAT_EQ(ekf.estimator().params().accelNoise, 0.5f);
+    const auto e = ekf.step(levelSample(t += 30000));  // two frames lost
+    ASSERT_TRUE(e);
+    EXPECT_EQ(ekf.counters().gaps, 1u);
+    EXPECT_LT(imu::quat::angleBetween(e->q, imu::quat::identity<double>()), 0.01);
+    EXPECT_EQ(ekf.counters().restarts, 1u);
+    EXPECT_TRUE(ekf.step(levelSample(5000)));  // firmware restarted: time went back
+    EXPECT_EQ(ekf.counters().timeResets, 1u);
+    EXPECT_EQ(ekf.counters().restarts, 2u);
+    ekf.reset();
+    EXPECT_FALSE(ekf.initialised());
+    RawImuSample overflow = levelSample(20000);
+    overflow.mag[1] = kMagOverflowCount;
+    EXPECT_TRUE(ekf.step(overflow));
+    EXPECT_EQ(ekf.counters().magOverflows, 1u);
+}
