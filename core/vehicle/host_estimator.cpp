@@ -1,0 +1,200 @@
+#include "vehicle/host_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace imu::vehicle {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+// Host estimates older than this behind the newest are no longer matched (the vehicle keeps
+// the last VehicleState::kAttitudeHistory firmware attitudes).
+constexpr double kPendingS = 1.0;
+
+bool sameParameters(const log::LoggedParameters& a, const log::LoggedParameters& b) {
+    return a.magScale == b.magScale && a.magBias == b.magBias &&
+           a.declinationDeg == b.declinationDeg && a.inclinationDeg == b.inclinationDeg &&
+           a.fieldUt == b.fieldUt && a.ekf.gyroNoise == b.ekf.gyroNoise &&
+           a.ekf.accelNoise == b.ekf.accelNoise && a.ekf.magNoise == b.ekf.magNoise &&
+           a.ekf.rateRandomWalk == b.ekf.rateRandomWalk &&
+           a.ekf.biasRandomWalk == b.ekf.biasRandomWalk &&
+           a.ekf.accelRejectThreshold == b.ekf.accelRejectThreshold;
+}
+
+log::RawImuSample toSample(const RawImuInput& r, std::uint64_t us) {
+    log::RawImuSample s;
+    s.timeUs = us;
+    s.gyro = r.gyro;
+    s.accel = r.accel;
+    s.mag = r.mag;
+    return s;
+}
+
+}  // namespace
+
+log::LoggedParameters hostParameters(const std::map<std::string, ParameterEntry>& parameters) {
+    log::LoggedParameters p;
+    unsigned magMask = 0;
+    struct Entry {
+        const char* name;
+        double* target;
+        unsigned magBit;
+    };
+    const Entry entries[] = {
+        {"MAG_SX", &p.magScale[0], 1},
+        {"MAG_SY", &p.magScale[1], 2},
+        {"MAG_SZ", &p.magScale[2], 4},
+        {"MAG_BX", &p.magBias[0], 8},
+        {"MAG_BY", &p.magBias[1], 16},
+        {"MAG_BZ", &p.magBias[2], 32},
+        {"MAG_DEC", &p.declinationDeg, 0},
+        {"MAG_INC", &p.inclinationDeg, 0},
+        {"MAG_F", &p.fieldUt, 0},
+        {"EKF_GYR_NSE", &p.ekf.gyroNoise, 0},
+        {"EKF_ACC_NSE", &p.ekf.accelNoise, 0},
+        {"EKF_MAG_NSE", &p.ekf.magNoise, 0},
+        {"EKF_RATE_RW", &p.ekf.rateRandomWalk, 0},
+        {"EKF_BIAS_RW", &p.ekf.biasRandomWalk, 0},
+        {"EKF_ACC_REJ", &p.ekf.accelRejectThreshold, 0},
+    };
+    for (const Entry& e : entries) {
+        const auto it = parameters.find(e.name);
+        if (it == parameters.end() || !std::isfinite(it->second.value)) continue;
+        *e.target = double(it->second.value);
+        magMask |= e.magBit;
+        ++p.seen;
+    }
+    p.magCalibrationSeen = magMask == 63;
+    return p;
+}
+
+HostEstimator::HostEstimator(Vehicle& vehicle) : vehicle_(vehicle) {}
+
+void HostEstimator::setEnabled(bool on) {
+    if (on == enabled_) return;
+    enabled_ = on;
+    status_.enabled = on;
+    if (!on) return;
+    // From the oldest sample the tap still holds (the cursor jumps there; not counted as lost).
+    const auto& tap = vehicle_.rawImuTap();
+    cursor_ = tap.pushed() > tap.capacity() ? tap.pushed() - tap.capacity() : 0;
+    parametersVersion_ = ~0ul;
+    ekf_.reset();
+    hasLast_ = false;
+    resetComparison();
+}
+
+void HostEstimator::restart() {
+    ekf_.reset();
+    hasLast_ = false;
+    ++status_.restarts;
+    resetComparison();
+}
+
+void HostEstimator::setNoise(const log::HostEkfNoise& n) {
+    userNoise_ = n;
+    ekf_.setNoise(n);
+    status_.noiseOverridden = true;
+}
+
+void HostEstimator::useFirmwareNoise() {
+    userNoise_.reset();
+    ekf_.setNoise(log::HostEkfNoise::from(firmware_.ekf));
+    status_.noiseOverridden = false;
+}
+
+void HostEstimator::takeParameters() {
+    const unsigned long version = vehicle_.state().parametersVersion();
+    if (version == parametersVersion_) return;
+    parametersVersion_ = version;
+    const log::LoggedParameters p = hostParameters(vehicle_.state().snapshot().parameters);
+    status_.firmwareParameters = p.seen > 0;
+    if (sameParameters(p, firmware_) && sameParameters(p, ekf_.parameters())) return;
+    firmware_ = p;
+    ekf_.setParameters(p);
+    if (userNoise_) ekf_.setNoise(*userNoise_);
+}
+
+void HostEstimator::update() {
+    if (!enabled_) return;
+    takeParameters();
+    batch_.clear();
+    status_.lost += vehicle_.rawImuTap().readSince(cursor_, batch_);
+    for (const Received<RawImuInput>& r : batch_) step(r);
+    matchPending();
+    summarise();
+    status_.ekf = ekf_.counters();
+    status_.initialised = ekf_.initialised();
+}
+
+void HostEstimator::step(const Received<RawImuInput>& r) {
+    const auto us = static_cast<std::uint64_t>(std::llround(r.value.timeS * 1e6));
+    if (hasLast_ && us > lastUs_ && double(us - lastUs_) * 1e-6 > kDiscontinuityS) {
+        ekf_.reset();
+        ++status_.restarts;
+        resetComparison();
+    } else if (hasLast_ && us < lastUs_) {
+        resetComparison();  // the firmware restarted: HostEkf resets itself
+    }
+    hasLast_ = true;
+    lastUs_ = us;
+    ++status_.samples;
+    status_.sampleTimeS = double(us) * 1e-6;
+    const auto e = ekf_.step(toSample(r.value, us));
+    if (!e) return;
+    const Euler<double> euler = quat::toEuler(e->q);
+    status_.attitude = e->q;
+    status_.euler = euler;
+    static const char* const names[] = {series::kHostRoll, series::kHostPitch, series::kHostYaw};
+    const double values[] = {euler.roll, euler.pitch, euler.yaw};
+    vehicle_.series().append(names, values, 3, r.now);
+    // The firmware stamps ATTITUDE_QUATERNION of this cycle with time_boot_ms = time_usec/1000,
+    // converted by the adapter as ms * 1e-3: the same double.
+    const double timeBootS = double(static_cast<std::uint32_t>(us / 1000)) * 1e-3;
+    pending_.push_back({timeBootS, e->q, r.now});
+}
+
+void HostEstimator::matchPending() {
+    if (pending_.empty()) return;
+    const double newest = pending_.back().timeBootS;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+        const Pending& p = pending_[i];
+        if (const auto fw = vehicle_.state().attitudeAt(p.timeBootS)) {
+            const double deg = quat::angleBetween(p.q, quat::normalized(fw->q)) * kRadToDeg;
+            status_.differenceDeg = deg;
+            ++status_.compared;
+            window_.push_back({p.timeBootS, deg});
+            vehicle_.series().append(series::kHostDifference, p.now, deg / kRadToDeg);
+            continue;
+        }
+        if (newest - p.timeBootS > kPendingS) continue;
+        pending_[kept++] = p;
+    }
+    pending_.resize(kept);
+}
+
+void HostEstimator::summarise() {
+    if (window_.empty()) return;
+    const double newest = window_.back().t;
+    while (!window_.empty() && newest - window_.front().t > kDifferenceWindowS) window_.pop_front();
+    double maxDeg = 0, sumSq = 0;
+    for (const Difference& d : window_) {
+        maxDeg = std::max(maxDeg, d.deg);
+        sumSq += d.deg * d.deg;
+    }
+    status_.differenceMaxDeg = maxDeg;
+    status_.differenceRmsDeg = std::sqrt(sumSq / double(window_.size()));
+}
+
+void HostEstimator::resetComparison() {
+    window_.clear();
+    pending_.clear();
+    status_.differenceDeg.reset();
+    status_.differenceRmsDeg = 0;
+    status_.differenceMaxDeg = 0;
+    status_.compared = 0;
+}
+
+}  // namespace imu::vehicle
