@@ -142,8 +142,8 @@ TEST(Replay, PlaysSeeksAndEveryViewFollows) {
 
     // Screenshot of the replay in progress, for the README.
     panel->setSpeed(1);
-    panel->play();
     panel->seek(20.0);
+    panel->play();
     panel->setSelection({10.0, 40.0});
     QTest::qWait(2500);
     const QString shot = QStringLiteral(IMU_TEST_REPLAY_SCREENSHOT);
