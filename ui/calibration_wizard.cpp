@@ -23,13 +23,21 @@ CalibrationWizard::CalibrationWizard(vehicle::Vehicle& vehicle,
     setPage(Write, write_);
     setPage(Verify, verify_);
     resize(900, 760);
-    // Cancel while writing restores the previous values; before that nothing was sent.
-    connect(this, &QWizard::rejected, this, [this] {
-        collect_->stopCollecting();
-        write_->cancelWrite();
-    });
 }
 
 CalibrationWizard::~CalibrationWizard() = default;
+
+// Cancel before Write sends nothing; while writing, the write-back restores the previous values;
+// after a verified write (on Verify) they are written back: cancel never keeps a change, Finish
+// does. Here rather than on rejected(): QWizard resets its pages (currentId -1) before that.
+void CalibrationWizard::done(int result) {
+    if (result == QDialog::Rejected) {
+        collect_->stopCollecting();
+        verify_->stopChecking();
+        write_->cancelWrite();
+        if (currentId() == Verify) write_->restorePrevious();
+    }
+    QWizard::done(result);
+}
 
 }  // namespace imu::ui

@@ -52,6 +52,7 @@ class CalibrationWizard : public QWizard {
     ResultPage* resultPage() const { return result_; }
     WritePage* writePage() const { return write_; }
     VerifyPage* verifyPage() const { return verify_; }
+    void done(int result) override;
 
   private:
     std::unique_ptr<CalibrationWizardContext> ctx_;

@@ -1,5 +1,7 @@
-// Collect: RAW_IMU into the live session, polled from a timer; the bars, loci, coverage, hint
-// and warnings follow the session's status. Nothing is sent to the device here.
+// Collect: every RAW_IMU into the live session, read from the vehicle's tap at each timer tick
+// (none is skipped between ticks; a reader that falls behind the ring is told how many it lost).
+// The bars, loci, coverage, hint and warnings follow the session's status. Nothing is sent to
+// the device here.
 #include <qcustomplot.h>
 #include <QGridLayout>
 #include <QLabel>
@@ -16,6 +18,7 @@ namespace imu::ui {
 
 namespace {
 constexpr double kStaleS = 1.0;  // no new RAW_IMU for this long: the link dropped, pause
+constexpr double kRateWindowS = 1.0;
 const char* const kPlaneNames[3] = {"XY", "YZ", "ZX"};
 const int kPlaneAxes[3][2] = {{0, 1}, {1, 2}, {2, 0}};
 }  // namespace
@@ -57,6 +60,9 @@ CollectPage::CollectPage(CalibrationWizardContext& ctx, QWidget* parent)
     hint_ = new QLabel(this);
     hint_->setObjectName(QStringLiteral("hint"));
     hint_->setWordWrap(true);
+    blocker_ = new QLabel(this);
+    blocker_->setObjectName(QStringLiteral("blocker"));
+    blocker_->setWordWrap(true);
     counts_ = new QLabel(this);
     warnings_ = new QLabel(this);
     warnings_->setWordWrap(true);
@@ -65,6 +71,7 @@ CollectPage::CollectPage(CalibrationWizardContext& ctx, QWidget* parent)
     progress_->setRange(0, 100);
     layout->addWidget(coverageLabel_);
     layout->addWidget(hint_);
+    layout->addWidget(blocker_);
     layout->addWidget(counts_);
     layout->addWidget(warnings_);
     layout->addWidget(progress_);
@@ -78,7 +85,12 @@ void CollectPage::initializePage() {
     settings.expected = ctx_.wmm;
     ctx_.session = std::make_unique<calibration::LiveCalibrationSession>(settings);
     ctx_.report.reset();
-    lastRawTime_ = -1;
+    cursor_ = ctx_.vehicle->rawImuTap().cursorAtEnd();
+    lost_ = 0;
+    lastArrival_ = vehicle::monotonicSeconds();
+    rateWindowStart_ = lastArrival_;
+    rateWindowCount_ = 0;
+    arrivalRateHz_ = 0;
     plotted_ = 0;
     for (QCustomPlot* p : loci_) p->graph(0)->data()->clear();
     refresh();
@@ -100,17 +112,37 @@ double CollectPage::progress() const {
 void CollectPage::poll() {
     if (!ctx_.session) return;
     const double now = vehicle::monotonicSeconds();
-    const vehicle::VehicleSnapshot s = ctx_.vehicle->state().snapshot();
-    const bool fresh = s.rawImu.received() && s.rawImu.age(now) < kStaleS;
-    if (!fresh && !ctx_.session->paused()) ctx_.session->pause();
-    if (fresh && ctx_.session->paused()) ctx_.session->resume();
+    batch_.clear();
+    lost_ += ctx_.vehicle->rawImuTap().readSince(cursor_, batch_);
     const bool wasComplete = isComplete();
-    if (fresh && s.rawImu.value.timeS != lastRawTime_) {
-        lastRawTime_ = s.rawImu.value.timeS;
-        ctx_.session->addRawImu(s.rawImu.value.timeS, s.rawImu.value.mag, s.rawImu.value.accel);
+    if (!batch_.empty()) {
+        if (ctx_.session->paused()) ctx_.session->resume();
+        for (const auto& r : batch_)
+            ctx_.session->addRawImu(r.value.timeS, r.value.mag, r.value.accel);
+        lastArrival_ = batch_.back().now;
+        rateWindowCount_ += batch_.size();
+    } else if (now - lastArrival_ > kStaleS && !ctx_.session->paused()) {
+        ctx_.session->pause();
+    }
+    if (now - rateWindowStart_ >= kRateWindowS) {
+        arrivalRateHz_ = double(rateWindowCount_) / (now - rateWindowStart_);
+        rateWindowStart_ = now;
+        rateWindowCount_ = 0;
     }
     refresh();
     if (wasComplete != isComplete()) emit completeChanged();
+}
+
+bool CollectPage::linkPaused() const {
+    return ctx_.session && ctx_.session->paused();
+}
+
+QString CollectPage::hintText() const {
+    return hint_->text();
+}
+
+QString CollectPage::countsText() const {
+    return counts_->text();
 }
 
 void CollectPage::refresh() {
@@ -157,19 +189,60 @@ void CollectPage::refresh() {
                                 .arg(st.coveredCells)
                                 .arg(st.cellCount)
                                 .arg(st.coveredFraction * 100, 0, 'f', 0));
-    hint_->setText(st.paused ? tr("<b>Link lost: collection paused, it resumes on reconnect.</b>")
+    hint_->setText(st.paused ? tr("<b>Link lost \u2014 paused.</b> No RAW_IMU for over %1 s; "
+                                  "collection resumes on reconnect, nothing collected is lost.")
+                                   .arg(kStaleS, 0, 'f', 0)
                              : tr("<b>Next:</b> ") + QString::fromStdString(st.hint));
     hint_->setToolTip(QString::fromStdString(st.hintDetail));
-    counts_->setText(tr("Samples: %1 received, %2 accepted, %3 spikes, %4 overflow; %5 Hz")
+    counts_->setText(tr("Samples: %1 received, %2 accepted, %3 spikes, %4 overflow, %5 lost; "
+                        "%6 Hz arriving (%7 Hz device clock)")
                          .arg(st.received)
                          .arg(st.accepted)
                          .arg(st.spikes)
                          .arg(st.overflow)
+                         .arg(lost_)
+                         .arg(arrivalRateHz_, 0, 'f', 1)
                          .arg(st.rateHz, 0, 'f', 1));
+    counts_->setStyleSheet(lost_ > 0 ? QStringLiteral("color:#b05000") : QString());
+    blocker_->setText(st.progress >= 100 ? QString() : tr("Not complete yet: ") + blockerText(st));
     QStringList w;
     for (const auto& x : st.warnings) w << QString::fromStdString(x.text);
     warnings_->setText(w.join(QStringLiteral("\n")));
     progress_->setValue(int(std::floor(st.progress)));
+}
+
+// Why progress is not at 100 yet, named like the final verdict would name it.
+QString CollectPage::blockerText(const calibration::LiveStatus& st) const {
+    using calibration::MagVerdict;
+    const calibration::LiveSessionSettings& set = ctx_.session->settings();
+    auto named = [](MagVerdict v, const QString& why) {
+        return QStringLiteral("<b>%1</b> \u2014 %2")
+            .arg(QLatin1String(calibration::toString(v)), why);
+    };
+    if (st.paused) return tr("the link is down.");
+    const auto& fit = ctx_.session->lastFit();
+    if (fit && !fit->good() && !fit->issues.empty())
+        return named(fit->verdict, QString::fromStdString(fit->issues.front().reason));
+    if (st.coveredFraction < set.quality.minCoverageFraction)
+        return named(MagVerdict::InsufficientCoverage,
+                     tr("%1 % of the field directions covered, %2 % needed.")
+                         .arg(st.coveredFraction * 100, 0, 'f', 0)
+                         .arg(set.quality.minCoverageFraction * 100, 0, 'f', 0));
+    for (int a = 0; a < 3; ++a)
+        if (st.axisSpread.spread[a] < set.quality.minAxisSpread)
+            return named(MagVerdict::InsufficientCoverage,
+                         tr("the field hardly moves along body %1 (spread %2, %3 needed).")
+                             .arg(QChar("XYZ"[a]))
+                             .arg(st.axisSpread.spread[a], 0, 'f', 2)
+                             .arg(set.quality.minAxisSpread, 0, 'f', 2));
+    const std::size_t need = std::max(set.quality.minSamples, set.targetSamples);
+    if (st.accepted < need)
+        return named(MagVerdict::TooFewSamples, tr("%1 of %2 samples.").arg(st.accepted).arg(need));
+    return tr("the fit is running.");
+}
+
+QString CollectPage::blockerText() const {
+    return blocker_->text();
 }
 
 bool CollectPage::isComplete() const {

@@ -1,5 +1,6 @@
 // Result: the paper's S/B and the ellipsoid (with its diagonal) side by side, the quality
-// figures and the verdict; the user picks which per-axis S/B the firmware gets.
+// figures and the verdict; the user picks which per-axis S/B the firmware gets. The option with
+// the lowest predicted heading error among those that pass is preselected, and the page says why.
 #include <QButtonGroup>
 #include <QHeaderView>
 #include <QLabel>
@@ -7,6 +8,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "ui/calibration_wizard_choice.hpp"
 #include "ui/calibration_wizard_pages.hpp"
 
 namespace imu::ui {
@@ -39,10 +41,18 @@ ResultPage::ResultPage(CalibrationWizardContext& ctx, QWidget* parent)
     table_->setHorizontalHeaderLabels({tr("Paper (min/max, eq. 2-3)"), tr("Ellipsoid fit")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    layout->addWidget(table_, 1);
+    table_->setWordWrap(false);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 10);
+    table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    layout->addWidget(table_);
     summary_ = new QLabel(this);
     summary_->setWordWrap(true);
     layout->addWidget(summary_);
+    preselectWhy_ = new QLabel(this);
+    preselectWhy_->setObjectName(QStringLiteral("preselectWhy"));
+    preselectWhy_->setWordWrap(true);
+    layout->addWidget(preselectWhy_);
     choice_ = new QButtonGroup(this);
     const std::pair<calibration::ScaleBiasSource, QString> options[] = {
         {calibration::ScaleBiasSource::Paper,
@@ -50,13 +60,29 @@ ResultPage::ResultPage(CalibrationWizardContext& ctx, QWidget* parent)
         {calibration::ScaleBiasSource::PaperSymmetric,
          tr("Write the paper's S/B with the corrected S_x (symmetric eq. 2)")},
         {calibration::ScaleBiasSource::Diagonal,
-         tr("Write the diagonal of the ellipsoid fit (best per-axis S/B)")}};
+         tr("Write the diagonal of the ellipsoid fit (per-axis S/B)")}};
     for (const auto& [source, text] : options) {
         auto* b = new QRadioButton(text, this);
+        b->setObjectName(
+            QStringLiteral("choice-%1").arg(QLatin1String(calibration::toString(source))));
+        baseText_[int(source)] = text;
         choice_->addButton(b, int(source));
         layout->addWidget(b);
     }
+    layout->addStretch(1);
     choice_->button(int(calibration::ScaleBiasSource::Paper))->setChecked(true);
+}
+
+calibration::ScaleBiasSource ResultPage::selected() const {
+    return calibration::ScaleBiasSource(choice_->checkedId());
+}
+
+void ResultPage::select(calibration::ScaleBiasSource source) {
+    choice_->button(int(source))->setChecked(true);
+}
+
+QString ResultPage::preselectionText() const {
+    return preselectWhy_->text();
 }
 
 void ResultPage::initializePage() {
@@ -92,6 +118,11 @@ void ResultPage::initializePage() {
                                      2));
     row(tr("Fit status"), s.paperValid ? tr("valid") : tr("invalid"),
         QString::fromStdString(s.ellipsoidStatus));
+    const ScaleBiasChoice choice = chooseByQuality(*ctx_.report, ctx_.sessionSettings.quality);
+    row(tr("Heading error as written (per-axis S/B)"),
+        QStringLiteral("%1 deg").arg(choice.options[0].headingErrorRmsRad * kDeg, 0, 'f', 2),
+        QStringLiteral("%1 deg (diagonal)")
+            .arg(choice.options[2].headingErrorRmsRad * kDeg, 0, 'f', 2));
     summary_->setText(tr("Coverage %1 % of %2 cells, sample thickness %3; samples %4 used of %5 "
                          "(%6 spikes, %7 overflow).")
                           .arg(s.coverageFraction * 100, 0, 'f', 0)
@@ -101,7 +132,18 @@ void ResultPage::initializePage() {
                           .arg(s.totalSamples)
                           .arg(s.spikeSamples)
                           .arg(s.overflowSamples));
+    for (const ScaleBiasOption& o : choice.options) {
+        QAbstractButton* b = choice_->button(int(o.source));
+        b->setText(baseText_[int(o.source)] +
+                   QStringLiteral(": %1 deg, %2")
+                       .arg(o.headingErrorRmsRad * kDeg, 0, 'f', 2)
+                       .arg(o.passes ? tr("passes") : tr("does not pass")));
+    }
+    choice_->button(int(choice.preselected))->setChecked(true);
+    preselectWhy_->setText(QString::fromStdString(choice.why));
     verdict_->setText(verdictText());
+    table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
+                           table_->verticalHeader()->length() + 2 * table_->frameWidth());
     verdict_->setStyleSheet(s.good ? QStringLiteral("color:#207020; font-weight:bold")
                                    : QStringLiteral("color:#b03020; font-weight:bold"));
 }

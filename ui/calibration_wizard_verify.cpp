@@ -1,5 +1,6 @@
-// Verify: a short rotation on the calibrated stream (SCALED_IMU): the field norm should stay
-// constant whatever the orientation. Pass when its spread is within the session's residual gate.
+// Verify: a short rotation on the calibrated stream (every SCALED_IMU, from the vehicle's tap):
+// the field norm should stay constant whatever the orientation. Pass when its spread is within
+// the session's residual gate. A dropped link pauses the check until samples flow again.
 #include <QLabel>
 #include <QProgressBar>
 #include <QTimer>
@@ -10,11 +11,22 @@
 #include <numeric>
 
 #include "ui/calibration_wizard_pages.hpp"
+#include "vehicle/clock.hpp"
 
 namespace imu::ui {
 
 namespace {
-constexpr std::size_t kVerifySamples = 200;
+constexpr std::size_t kVerifySamples = 200;  // at least this many SCALED_IMU
+constexpr int kWantedSweepDeg = 270;         // and this much of the heading circle,
+constexpr double kMaxSpanS = 20.0;           // or this long on the device clock
+constexpr double kStaleS = 1.0;
+
+// How much of the circle the level-heading proxy covered (45 deg bins).
+int sweptDegrees(const std::vector<double>& headings) {
+    std::array<bool, 8> bins{};
+    for (double h : headings) bins[std::size_t(std::floor((h + M_PI) / (M_PI / 4))) % 8] = true;
+    return int(std::count(bins.begin(), bins.end(), true)) * 45;
+}
 }  // namespace
 
 VerifyPage::VerifyPage(CalibrationWizardContext& ctx, QWidget* parent)
@@ -22,10 +34,11 @@ VerifyPage::VerifyPage(CalibrationWizardContext& ctx, QWidget* parent)
     setTitle(tr("Verify"));
     setSubTitle(
         tr("Turn the IMU once more through a few orientations: the calibrated field "
-           "strength must stay the same."));
+           "strength must stay the same. Finish keeps the new calibration, Cancel puts the "
+           "previous one back."));
     auto* layout = new QVBoxLayout(this);
     progress_ = new QProgressBar(this);
-    progress_->setRange(0, int(kVerifySamples));
+    progress_->setRange(0, 100);
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("verifyStatus"));
     status_->setWordWrap(true);
@@ -39,45 +52,82 @@ VerifyPage::VerifyPage(CalibrationWizardContext& ctx, QWidget* parent)
 void VerifyPage::initializePage() {
     norms_.clear();
     headings_.clear();
-    lastTime_ = -1;
+    cursor_ = ctx_.vehicle->scaledImuTap().cursorAtEnd();
+    lost_ = 0;
+    lastArrival_ = vehicle::monotonicSeconds();
+    paused_ = false;
     passed_ = finished_ = false;
+    status_->setStyleSheet(QString());
     status_->setText(tr("Collecting SCALED_IMU..."));
     timer_->start(ctx_.pollIntervalMs);
 }
 
 void VerifyPage::cleanupPage() {
+    stopChecking();
+}
+
+void VerifyPage::stopChecking() {
     timer_->stop();
 }
 
+QString VerifyPage::statusText() const {
+    return status_->text();
+}
+
 void VerifyPage::poll() {
-    const vehicle::VehicleSnapshot s = ctx_.vehicle->state().snapshot();
-    if (s.scaledImu.received() && s.scaledImu.value.timeBootS != lastTime_) {
-        lastTime_ = s.scaledImu.value.timeBootS;
-        const vehicle::Vec3& m = s.scaledImu.value.mag;
+    batch_.clear();
+    lost_ += ctx_.vehicle->scaledImuTap().readSince(cursor_, batch_);
+    for (const auto& r : batch_) {
+        if (norms_.empty()) firstTime_ = r.value.timeBootS;
+        lastTime_ = r.value.timeBootS;
+        const vehicle::Vec3& m = r.value.mag;
         norms_.push_back(m.norm());
         headings_.push_back(std::atan2(-m.y(), m.x()));
     }
-    progress_->setValue(int(norms_.size()));
-    if (norms_.size() < kVerifySamples) return;
+    const double now = vehicle::monotonicSeconds();
+    if (!batch_.empty()) lastArrival_ = batch_.back().now;
+    paused_ = batch_.empty() && now - lastArrival_ > kStaleS;
+    const int swept = sweptDegrees(headings_);
+    const double span = norms_.empty() ? 0 : lastTime_ - firstTime_;
+    const double sampleShare = std::min(1.0, double(norms_.size()) / double(kVerifySamples));
+    const double turnShare =
+        std::max(std::min(1.0, double(swept) / kWantedSweepDeg), std::min(1.0, span / kMaxSpanS));
+    progress_->setValue(int(100 * std::min(sampleShare, turnShare)));
+    if (sampleShare < 1 || turnShare < 1) {
+        status_->setText(paused_ ? tr("<b>Link lost \u2014 paused.</b> The check resumes on "
+                                      "reconnect (%1 samples so far).")
+                                       .arg(norms_.size())
+                                 : tr("Collecting SCALED_IMU: %1 samples, %2 lost; heading "
+                                      "turned through %3 of %4 deg.")
+                                       .arg(norms_.size())
+                                       .arg(lost_)
+                                       .arg(swept)
+                                       .arg(kWantedSweepDeg));
+        return;
+    }
     timer_->stop();
+    judge();
+}
+
+void VerifyPage::judge() {
     finished_ = true;
     const double mean = std::accumulate(norms_.begin(), norms_.end(), 0.0) / double(norms_.size());
     double var = 0;
     for (double n : norms_) var += (n - mean) * (n - mean);
     const double spread = std::sqrt(var / double(norms_.size())) / std::max(1e-9, mean);
-    // Heading sweep: how much of the circle the level-heading proxy covered (45 deg bins).
-    std::array<bool, 8> bins{};
-    for (double h : headings_) bins[std::size_t(std::floor((h + M_PI) / (M_PI / 4))) % 8] = true;
-    const int swept = int(std::count(bins.begin(), bins.end(), true)) * 45;
+    const int swept = sweptDegrees(headings_);
     const double limit = ctx_.sessionSettings.quality.maxResidualRelative;
     passed_ = spread <= limit;
     status_->setText(tr("%1: field norm %2 uT, spread %3 % (limit %4 %), heading sweep %5 deg "
-                        "of 360.")
+                        "of 360; %6 samples over %7 s, %8 lost.")
                          .arg(passed_ ? tr("PASS") : tr("FAIL"))
                          .arg(mean, 0, 'f', 2)
                          .arg(spread * 100, 0, 'f', 2)
                          .arg(limit * 100, 0, 'f', 1)
-                         .arg(swept));
+                         .arg(swept)
+                         .arg(norms_.size())
+                         .arg(lastTime_ - firstTime_, 0, 'f', 1)
+                         .arg(lost_));
     status_->setStyleSheet(passed_ ? QStringLiteral("color:#207020; font-weight:bold")
                                    : QStringLiteral("color:#b03020; font-weight:bold"));
 }

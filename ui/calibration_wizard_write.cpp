@@ -89,6 +89,12 @@ void WritePage::initializePage() {
 }
 
 bool WritePage::startWrite() {
+    restoring_ = false;
+    const calibration::ScaleBias sb = chosenScaleBias(ctx_);
+    return startWriteback(sb.scale, sb.offset);
+}
+
+bool WritePage::startWriteback(const Eigen::Vector3d& scale, const Eigen::Vector3d& offset) {
     vehicle::CalibrationTransport* transport = ctx_.transport ? ctx_.transport() : nullptr;
     if (!transport) {
         outcome_->setText(tr("No link to a device: nothing was written."));
@@ -100,13 +106,25 @@ bool WritePage::startWrite() {
     const vehicle::VehicleSnapshot s = ctx_.vehicle->state().snapshot();
     for (const auto& [name, entry] : s.parameters) seenParamAt_[name] = entry.updatedAt;
     seenAckAt_ = s.commandAck.updatedAt;
-    const calibration::ScaleBias sb = chosenScaleBias(ctx_);
-    writeback_->start(sb.scale, sb.offset, vehicle::monotonicSeconds());
+    writeback_->start(scale, offset, vehicle::monotonicSeconds());
     writeButton_->setEnabled(false);
     timer_->start(ctx_.pollIntervalMs);
     refresh();
     emit completeChanged();
     return true;
+}
+
+bool WritePage::restorePrevious() {
+    if (!writeback_ || writeback_->busy()) return false;
+    const vehicle::WritebackOutcome& o = writeback_->outcome();
+    if (o.state != vehicle::DeviceCalibrationState::NewStored) return false;
+    Eigen::Vector3d scale, offset;
+    for (std::size_t i = 0; i < vehicle::kMagCalParamCount; ++i) {
+        if (!o.params[i].previousKnown) return false;
+        (i < 3 ? scale[int(i)] : offset[int(i) - 3]) = o.params[i].previous;
+    }
+    restoring_ = true;
+    return startWriteback(scale, offset);
 }
 
 void WritePage::cancelWrite() {
@@ -162,9 +180,12 @@ void WritePage::refresh() {
                                                       : QStringLiteral("-")));
         table_->setItem(int(i), 3, new QTableWidgetItem(QLatin1String(vehicle::toString(p.holds))));
     }
-    outcome_->setText(o.finished
-                          ? QString::fromStdString(o.message)
-                          : tr("Working: %1").arg(QLatin1String(vehicle::toString(o.phase))));
+    const QString prefix = restoring_ ? tr("Cancelled after the write, putting the previous "
+                                           "calibration back: ")
+                                      : QString();
+    outcome_->setText(
+        prefix + (o.finished ? QString::fromStdString(o.message)
+                             : tr("Working: %1").arg(QLatin1String(vehicle::toString(o.phase)))));
     outcome_->setStyleSheet(o.finished
                                 ? (o.success ? QStringLiteral("color:#207020; font-weight:bold")
                                              : QStringLiteral("color:#b03020; font-weight:bold"))

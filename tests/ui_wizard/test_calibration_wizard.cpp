@@ -1,132 +1,121 @@
 // The calibration wizard against the real firmware (imu-sitl --motion tumble --speed 4 over
-// TCP): Prepare sees the device, Collect reaches 100 % only through the session, Result is good,
-// Write stores the chosen S/B verified by the write-back, Verify checks the calibrated stream.
-// Each page is saved to build/screenshots/wizard-<page>.png.
-#include <gtest/gtest.h>
-
-#include <QDir>
-#include <QTest>
-#include <cstdio>
-
-#include "qt_app.hpp"
-#include "ui/calibration_wizard.hpp"
-#include "ui/calibration_wizard_pages.hpp"
-#include "ui/calibration_wizard_transport.hpp"
-#include "ui/screenshot.hpp"
-#include "ui/sitl_launcher.hpp"
-#include "vehicle/clock.hpp"
-#include "vehicle/mavlink_telemetry_source.hpp"
+// TCP): Prepare sees the device, Collect reaches 100 % only through the session, Result
+// preselects by quality, Write stores the chosen S/B verified by the write-back, Verify checks the
+// calibrated stream; after a restart of imu-sitl on the same storage file the device holds the
+// chosen values, within 2 % of the simulator's distortions. Each page is saved to
+// build/screenshots/wizard-<page>.png.
+#include "../support/sim_truth.hpp"
+#include "wizard_harness.hpp"
 
 using namespace imu;
+using namespace imu::wizard_test;
 
-namespace {
-
-template <typename Pred>
-bool waitUntil(Pred pred, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 20) {
-        if (pred()) return true;
-        QTest::qWait(20);
-    }
-    return pred();
-}
-
-void shoot(QWidget* w, const char* page) {
-    QTest::qWait(300);  // let the plots replot and the window settle
-    const QString dir = QStringLiteral(IMU_TEST_SCREENSHOT_DIR);
-    QDir().mkpath(dir);
-    const QString path = dir + QStringLiteral("/wizard-%1.png").arg(QLatin1String(page));
-    QString error;
-    EXPECT_TRUE(ui::saveScreenshot(w, path, &error)) << error.toStdString();
-    std::printf("screenshot %s\n", qPrintable(path));
-}
-
-}  // namespace
-
-TEST(CalibrationWizard, TumbleThroughEveryPageAgainstTheFirmware) {
+TEST(CalibrationWizard, TumbleThroughEveryPageStoredAcrossARestartWithin2PercentOfTruth) {
 #ifndef IMU_SITL_PATH
     GTEST_SKIP() << "imu-sitl is not part of this build";
 #else
-    qtApp();
-    ui::SitlLauncher sitl;
-    QString qerror;
-    ASSERT_TRUE(sitl.start(QStringLiteral(IMU_SITL_PATH),
-                           {QStringLiteral("--motion"), QStringLiteral("tumble"),
-                            QStringLiteral("--speed"), QStringLiteral("4")},
-                           &qerror))
-        << qerror.toStdString();
-    ASSERT_TRUE(sitl.waitReady(10000)) << sitl.output().toStdString();
+    const std::string storage = tempPath("wizard_params.bin");
+    const std::string truthPath = tempPath("wizard_truth.json");
+    std::remove(storage.c_str());
+    MagCal written{};
+    {
+        SitlDevice dev;
+        ASSERT_TRUE(dev.start({"--motion", "tumble", "--speed", "4", "--storage",
+                               QString::fromStdString(storage), "--truth-out",
+                               QString::fromStdString(truthPath)}))
+            << dev.error();
+        ui::CalibrationWizard w(dev.vehicle(), dev.transportFn());
+        w.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
 
-    vehicle::Vehicle v;
-    std::string error;
-    auto source = vehicle::MavlinkTelemetrySource::fromSpec(sitl.spec().toStdString(), v, error);
-    ASSERT_TRUE(source) << error;
-    ASSERT_TRUE(source->start(error)) << error;
-    ui::MavlinkCalibrationTransport transport(*source);
+        // Prepare: the device is there and its current calibration was read.
+        ASSERT_TRUE(passPrepare(w));
+        QTest::qWait(500);
+        shoot(&w, "prepare");
+        w.next();
+        ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Collect);
 
-    ui::CalibrationWizard w(v, [&]() -> vehicle::CalibrationTransport* { return &transport; });
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+        // Collect: Next is only possible at 100 %, and 100 % only comes from the session; every
+        // RAW_IMU is taken (none lost between polls).
+        ui::CollectPage* collect = w.collectPage();
+        EXPECT_FALSE(collect->isComplete());
+        ASSERT_TRUE(collectToComplete(w, 120000));
+        EXPECT_TRUE(collect->isComplete());
+        EXPECT_EQ(collect->lostSamples(), 0u);
+        EXPECT_GT(collect->arrivalRateHz(), 0);
+        EXPECT_TRUE(collect->blockerText().isEmpty()) << collect->blockerText().toStdString();
+        shoot(&w, "collect");
+        w.next();
+        ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Result);
 
-    // Prepare: the device is there and its current calibration was read.
-    auto* prepare = dynamic_cast<ui::PreparePage*>(w.currentPage());
-    ASSERT_NE(prepare, nullptr);
-    ASSERT_TRUE(waitUntil([&] { return prepare->connected(); }, 15000));
-    ASSERT_TRUE(waitUntil(
-        [&] {
-            for (const auto& p : w.context().deviceCalibration)
-                if (!p) return false;
-            return true;
-        },
-        15000));
-    QTest::qWait(500);
-    shoot(&w, "prepare");
-    w.next();
-    ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Collect);
+        // Result: a good verdict, both methods shown, the lower heading error preselected.
+        ASSERT_TRUE(w.context().report);
+        EXPECT_TRUE(w.context().report->good()) << w.resultPage()->verdictText().toStdString();
+        std::printf("result: %s\n%s\n", qPrintable(w.resultPage()->verdictText()),
+                    qPrintable(w.resultPage()->preselectionText()));
+        EXPECT_EQ(w.resultPage()->selected(), calibration::ScaleBiasSource::Diagonal);
+        EXPECT_TRUE(w.resultPage()->preselectionText().contains(QStringLiteral("lowest")));
+        shoot(&w, "result");
+        w.next();
+        ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Write);
+        ASSERT_EQ(w.context().chosen, calibration::ScaleBiasSource::Diagonal);
 
-    // Collect: Next is only possible at 100 %, and 100 % only comes from the session.
-    ui::CollectPage* collect = w.collectPage();
-    EXPECT_FALSE(collect->isComplete());
-    ASSERT_TRUE(waitUntil([&] { return collect->progress() >= 100; }, 180000))
-        << "progress " << collect->progress() << ", hint " << w.context().session->status().hint;
-    const auto st = w.context().session->status();
-    std::printf("collect: %zu samples, %.1f Hz, coverage %.0f %%, progress %.0f\n", st.received,
-                st.rateHz, st.coveredFraction * 100, st.progress);
-    EXPECT_TRUE(collect->isComplete());
-    shoot(&w, "collect");
-    w.next();
-    ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Result);
+        // Write: verified, stored; the outcome says so.
+        ui::WritePage* write = w.writePage();
+        ASSERT_TRUE(write->startWrite());
+        ASSERT_TRUE(waitUntil([&] { return !write->writeback()->busy(); }, 60000));
+        const auto& outcome = write->writeback()->outcome();
+        EXPECT_TRUE(outcome.success) << outcome.message;
+        EXPECT_EQ(outcome.state, vehicle::DeviceCalibrationState::NewStored);
+        std::printf("write: %s (%lu requests)\n", outcome.message.c_str(), outcome.requestsSent);
+        const calibration::ScaleBias chosen =
+            calibration::chooseScaleBias(*w.context().report, w.context().chosen);
+        written = toParams(chosen.scale, chosen.offset);
+        shoot(&w, "write");
+        QString qerror;
+        const QString json =
+            QStringLiteral(IMU_TEST_SCREENSHOT_DIR) + QStringLiteral("/wizard.json");
+        EXPECT_TRUE(write->exportJson(json, &qerror)) << qerror.toStdString();
+        EXPECT_TRUE(write->importJson(json, &qerror)) << qerror.toStdString();
+        w.next();
+        ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Verify);
 
-    // Result: a good verdict, both methods shown.
-    ASSERT_TRUE(w.context().report);
-    EXPECT_TRUE(w.context().report->good()) << w.resultPage()->verdictText().toStdString();
-    std::printf("result: %s\n", qPrintable(w.resultPage()->verdictText()));
-    shoot(&w, "result");
-    w.next();
-    ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Write);
+        // Verify: the calibrated stream's field norm stays put.
+        ui::VerifyPage* verify = w.verifyPage();
+        ASSERT_TRUE(waitUntil([&] { return verify->finishedCheck(); }, 60000));
+        EXPECT_TRUE(verify->passed()) << verify->statusText().toStdString();
+        EXPECT_EQ(verify->lostSamples(), 0u);
+        std::printf("verify: %s\n", qPrintable(verify->statusText()));
+        shoot(&w, "verify");
+        w.accept();  // Finish keeps the new calibration
+        QTest::qWait(200);
+    }
 
-    // Write: verified, stored; the outcome says so.
-    ui::WritePage* write = w.writePage();
-    ASSERT_TRUE(write->startWrite());
-    ASSERT_TRUE(waitUntil([&] { return !write->writeback()->busy(); }, 60000));
-    const auto& outcome = write->writeback()->outcome();
-    EXPECT_TRUE(outcome.success) << outcome.message;
-    EXPECT_EQ(outcome.state, vehicle::DeviceCalibrationState::NewStored);
-    std::printf("write: %s (%lu requests)\n", outcome.message.c_str(), outcome.requestsSent);
-    shoot(&w, "write");
-    const QString json = QStringLiteral(IMU_TEST_SCREENSHOT_DIR) + QStringLiteral("/wizard.json");
-    EXPECT_TRUE(write->exportJson(json, &qerror)) << qerror.toStdString();
-    EXPECT_TRUE(write->importJson(json, &qerror)) << qerror.toStdString();
-    w.next();
-    ASSERT_EQ(w.currentId(), ui::CalibrationWizard::Verify);
+    // Restart on the same storage: the device holds exactly what was chosen...
+    const auto stored = storedCalibration(storage);
+    ASSERT_TRUE(stored);
+    printParams("written", written);
+    printParams("stored after restart", *stored);
+    for (std::size_t i = 0; i < written.size(); ++i)
+        EXPECT_FLOAT_EQ((*stored)[i], written[i]) << vehicle::kMagCalParamNames[i];
 
-    // Verify: the calibrated stream's field norm stays put.
-    ui::VerifyPage* verify = w.verifyPage();
-    ASSERT_TRUE(waitUntil([&] { return verify->finishedCheck(); }, 60000));
-    EXPECT_TRUE(verify->passed());
-    shoot(&w, "verify");
-
-    w.close();
-    source->stop();
+    // ... and that is within 2 % of the simulator's distortions.
+    const auto truth = testing_support::readTrueScaleBias(truthPath);
+    ASSERT_TRUE(truth) << truthPath;
+    for (int i = 0; i < 3; ++i) {
+        const double s = (*stored)[std::size_t(i)], b = (*stored)[std::size_t(i) + 3];
+        const double sErr = std::abs(s - truth->scale[i]) / truth->scale[i];
+        const double bErr = std::abs(b - truth->offset[i]) / truth->fieldUt;
+        std::printf(
+            "axis %c: S %.4f (truth %.4f) error %.2f %%; B %.3f uT (truth %.3f) error "
+            "%.2f %% of F = %.1f uT\n",
+            "XYZ"[i], s, truth -> scale[i], 100 * sErr, b, truth -> offset[i], 100 * bErr,
+            truth -> fieldUt);
+        EXPECT_LT(sErr, 0.02);
+        EXPECT_LT(bErr, 0.02);
+    }
+    std::remove(storage.c_str());
+    std::remove(truthPath.c_str());
 #endif
 }
 
