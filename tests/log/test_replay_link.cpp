@@ -89,7 +89,7 @@ TEST_F(ReplayFixture, PauseStopsTheClockAndSeekJumps) {
     EXPECT_DOUBLE_EQ(link.logTime(), pausedAt);
     EXPECT_EQ(link.recordsDelivered(), delivered);
 
-    link.seek(12.5);
+    link.seek(12.5);  // paused: the clock stands at the seek target
     EXPECT_NEAR(link.logTime(), 12.5, 1e-6);
     link.play();
     std::uint8_t buf[512];
@@ -97,8 +97,8 @@ TEST_F(ReplayFixture, PauseStopsTheClockAndSeekJumps) {
     const auto next = file->lowerBound(file->startUs() + 12'500'000);
     EXPECT_GT(link.recordsDelivered(), delivered);
     EXPECT_GE(file->timeUs(next), file->startUs() + 12'500'000);
-    link.seek(-3);
-    EXPECT_DOUBLE_EQ(link.logTime(), 0.0);
+    link.seek(-3);  // still playing: the clock may have moved on a little since the seek
+    EXPECT_NEAR(link.logTime(), 0.0, 0.05);
     link.seek(1e9);
     EXPECT_NEAR(link.logTime(), file->durationS(), 1e-5);
 }
