@@ -1,7 +1,6 @@
 // imustation-cli magcal end to end: CSV in, exit code and printed figures out.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -10,39 +9,24 @@
 #include <fstream>
 #include <string>
 
+#include "../support/run_cli.hpp"
 #include "synthetic_mag.hpp"
-
-#ifndef IMU_CLI_PATH
-#define IMU_CLI_PATH ""
-#endif
 
 namespace imu::calibration {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int exitCode = -1;
-    std::string out;
-};
+using testing_support::CliRun;
 
 CliRun run(const std::string& args) {
-    CliRun r;
-    const std::string cmd = std::string(IMU_CLI_PATH) + " magcal " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return testing_support::runCli("magcal", args);
 }
 
 class MagcalCli : public ::testing::Test {
   protected:
     void SetUp() override {
-        if (std::string(IMU_CLI_PATH).empty()) GTEST_SKIP() << "imustation-cli not built";
+        if (!testing_support::cliBuilt()) GTEST_SKIP() << "imustation-cli not built";
         dir_ = fs::temp_directory_path() / ("magcal_cli_" + std::to_string(::getpid()));
         fs::create_directories(dir_);
     }

@@ -1,42 +1,26 @@
 // imustation-cli magcal --in cal.json: the wizard's export is accepted and fitted again.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "../support/run_cli.hpp"
 #include "calibration/cal_json.hpp"
 #include "sim/simulator.hpp"
-
-#ifndef IMU_CLI_PATH
-#define IMU_CLI_PATH ""
-#endif
 
 namespace imu::calibration {
 namespace {
 
-struct CliRun {
-    int exitCode = -1;
-    std::string out;
-};
+using testing_support::CliRun;
 
 CliRun run(const std::string& args) {
-    CliRun r;
-    const std::string cmd = std::string(IMU_CLI_PATH) + " magcal " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return testing_support::runCli("magcal", args);
 }
 
 TEST(MagcalCliJson, AcceptsTheWizardsExport) {
-    if (std::string(IMU_CLI_PATH).empty()) GTEST_SKIP() << "imustation-cli not built";
+    if (!testing_support::cliBuilt()) GTEST_SKIP() << "imustation-cli not built";
     sim::SimConfig config;
     config.durationS = 30;
     sim::Simulator simulator(sim::ProfileKind::Tumble, config, 42);

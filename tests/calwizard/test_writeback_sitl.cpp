@@ -7,9 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
+#include "../support/sim_truth.hpp"
 #include "calibration/cal_json.hpp"
 #include "calibration/live_session.hpp"
 #include "sitl_client.hpp"
@@ -46,25 +45,6 @@ void feed(vehicle::CalibrationWriteback& w, const mavlink::Frame& f) {
     w.tick(now);
 }
 
-// The first `n` numbers after "key" in the simulator's truth JSON.
-std::vector<double> truthNumbers(const std::string& text, const std::string& key, int n) {
-    std::vector<double> out;
-    auto at = text.find("\"" + key + "\"");
-    if (at == std::string::npos) return out;
-    at += key.size() + 2;
-    while (static_cast<int>(out.size()) < n && at < text.size()) {
-        const char c = text[at];
-        if (c == '-' || (c >= '0' && c <= '9')) {
-            char* end = nullptr;
-            out.push_back(std::strtod(text.c_str() + at, &end));
-            at = static_cast<std::size_t>(end - text.c_str());
-        } else {
-            ++at;
-        }
-    }
-    return out;
-}
-
 }  // namespace
 
 TEST(WritebackSitl, TumbleCalibrationWrittenStoredAndSurvivesARestart) {
@@ -96,25 +76,14 @@ TEST(WritebackSitl, TumbleCalibrationWrittenStoredAndSurvivesARestart) {
         ASSERT_TRUE(report.good());
         chosen = calibration::chooseScaleBias(report, calibration::ScaleBiasSource::Diagonal);
 
-        // Against the simulator's distortions: S = diag(W) of the det-1 true model, B = -S b.
-        std::ifstream truthFile(truthPath);
-        std::stringstream truthText;
-        truthText << truthFile.rdbuf();
-        const auto b = truthNumbers(truthText.str(), "mag_hard_iron_ut", 3);
-        const auto w = truthNumbers(truthText.str(), "mag_soft_iron_inverse", 9);
-        ASSERT_EQ(b.size(), 3u);
-        ASSERT_EQ(w.size(), 9u);
-        const Eigen::Matrix3d winv =
-            Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.data());
-        const double norm = std::cbrt(winv.determinant());
-        const auto e = truthNumbers(truthText.str(), "earth_field_ned_ut", 3);
-        ASSERT_EQ(e.size(), 3u);
-        const double field = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        // Against the simulator's distortions.
+        const auto truth = testing_support::readTrueScaleBias(truthPath);
+        ASSERT_TRUE(truth) << truthPath;
         for (int i = 0; i < 3; ++i) {
-            const double trueS = winv(i, i) / norm;
-            const double trueB = -trueS * b[static_cast<std::size_t>(i)];
+            const double trueS = truth->scale[i];
+            const double trueB = truth->offset[i];
             const double sErr = std::abs(chosen.scale[i] - trueS) / trueS;
-            const double bErr = std::abs(chosen.offset[i] - trueB) / field;
+            const double bErr = std::abs(chosen.offset[i] - trueB) / truth->fieldUt;
             std::printf(
                 "  axis %d: S %.4f (truth %.4f, %.2f %%), B %.3f uT (truth %.3f, %.2f %% of F)\n",
                 i, chosen.scale[i], trueS, 100 * sErr, chosen.offset[i], trueB, 100 * bErr);
