@@ -1,0 +1,1 @@
+imu_add_bench(bench_host_estimator SOURCES bench_host_estimator.cpp LIBS imucore)
