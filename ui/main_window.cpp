@@ -17,6 +17,7 @@
 #include "ui/connection_toolbar.hpp"
 #include "ui/export_dialog.hpp"
 #include "ui/gps_panel.hpp"
+#include "ui/host_ekf_panel.hpp"
 #include "ui/link_status_bar.hpp"
 #include "ui/log_settings.hpp"
 #include "ui/message_inspector.hpp"
@@ -159,6 +160,10 @@ void MainWindow::buildDocks() {
     // GPS, messages and parameters share the right column as tabs: each gets its full height.
     tabifyDockWidget(gpsDock, inspectorDock);
     tabifyDockWidget(inspectorDock, paramsDock);
+    hostEkf_ = new HostEkfPanel(vehicle_, view3d_, this);
+    QDockWidget* hostEkfDock =
+        dock(tr("Host EKF"), QStringLiteral("hostEkfDock"), hostEkf_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(paramsDock, hostEkfDock);
     gpsDock->raise();
     (void)attitudeDock;
 
@@ -310,6 +315,7 @@ void MainWindow::tick() {
     const vehicle::VehicleSnapshot s = vehicle_.state().snapshot();
     // Hidden views and docks (closed, or tabbed behind another) skip their work.
     if (s.attitude.received() && view3d_->isVisible()) view3d_->setAttitude(s.attitude.value.q);
+    hostEkf_->refresh(now);  // the host EKF steps even while its dock is hidden
     gps_->refresh(s, now, modelReady_);
     QString declinationSource;
     const double declination = chooseDeclination(s, declinationSource);

@@ -26,6 +26,7 @@ class AttitudeView3D;
 class ConnectionToolbar;
 class ExportDialog;
 class GpsPanel;
+class HostEkfPanel;
 class LinkStatusBar;
 class MessageInspector;
 class ParameterEditor;
@@ -51,7 +52,7 @@ class MainWindow : public QMainWindow {
     static constexpr int kDisplayIntervalMs = 33;
     // Bump whenever the docks or their default arrangement change: saved layouts of another
     // version are not restored.
-    static constexpr int kLayoutVersion = 3;
+    static constexpr int kLayoutVersion = 4;
 
     MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -70,6 +71,7 @@ class MainWindow : public QMainWindow {
 
     AttitudePanel* attitudePanel() const { return attitude_; }
     GpsPanel* gpsPanel() const { return gps_; }
+    HostEkfPanel* hostEkfPanel() const { return hostEkf_; }
     ParameterEditor* parameterEditor() const { return params_; }
     MessageInspector* messageInspector() const { return inspector_; }
     const std::vector<PlotPanel*>& plots() const { return plots_; }
@@ -101,6 +103,7 @@ class MainWindow : public QMainWindow {
     AttitudeView3D* view3d_;
     AttitudePanel* attitude_ = nullptr;
     GpsPanel* gps_ = nullptr;
+    HostEkfPanel* hostEkf_ = nullptr;
     MessageInspector* inspector_ = nullptr;
     ParameterEditor* params_ = nullptr;
     std::vector<PlotPanel*> plots_;
