@@ -32,7 +32,12 @@ WritePage::WritePage(CalibrationWizardContext& ctx, QWidget* parent)
     for (std::size_t i = 0; i < vehicle::kMagCalParamCount; ++i)
         table_->setVerticalHeaderItem(
             int(i), new QTableWidgetItem(QLatin1String(vehicle::kMagCalParamNames[i])));
-    layout->addWidget(table_, 1);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 10);
+    table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
+                           table_->verticalHeader()->length() + 2 * table_->frameWidth());
+    layout->addWidget(table_);
     outcome_ = new QLabel(this);
     outcome_->setObjectName(QStringLiteral("outcome"));
     outcome_->setWordWrap(true);
@@ -46,6 +51,7 @@ WritePage::WritePage(CalibrationWizardContext& ctx, QWidget* parent)
     buttons->addWidget(exportButton);
     buttons->addWidget(importButton);
     layout->addLayout(buttons);
+    layout->addStretch(1);
     connect(writeButton_, &QPushButton::clicked, this, [this] { startWrite(); });
     connect(exportButton, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Export calibration"), QString(),
