@@ -64,7 +64,8 @@ TEST(LinkSpec, TcpAndUdp) {
 TEST(LinkSpec, RoundTrip) {
     for (const char* text :
          {"serial:/dev/ttyUSB0:921600", "serial:/dev/ttyACM0:auto", "tcp:127.0.0.1:5760",
-          "tcp:[::1]:5760", "udp:14550", "udp:10.0.0.1:14550"}) {
+          "tcp:[::1]:5760", "udp:14550", "udp:10.0.0.1:14550", "replay:/tmp/run.tlog",
+          "replay:/logs/a:b.tlog"}) {
         const auto r = parseLinkSpec(text);
         ASSERT_TRUE(r) << text << ": " << r.error;
         EXPECT_EQ(toString(*r.spec), text);
@@ -87,7 +88,8 @@ TEST(LinkSpec, BadInputsGiveClearErrors) {
           Case{"serial:/dev/ttyUSB0:0", "bad baud rate '0'"}, Case{"tcp:5760", "missing TCP host"},
           Case{"tcp:host:", "bad TCP port ''"}, Case{"tcp:host:70000", "bad TCP port '70000'"},
           Case{"tcp:host:abc", "bad TCP port 'abc'"}, Case{"tcp:[::1]5760", "bad TCP address"},
-          Case{"udp:0", "bad UDP port '0'"}, Case{"udp:host:x", "bad UDP port 'x'"}}) {
+          Case{"udp:0", "bad UDP port '0'"}, Case{"udp:host:x", "bad UDP port 'x'"},
+          Case{"replay:", "missing log file"}}) {
         const auto r = parseLinkSpec(c.text);
         EXPECT_FALSE(r) << c.text;
         EXPECT_NE(r.error.find(c.mentions), std::string::npos)

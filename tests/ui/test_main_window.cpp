@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "qt_app.hpp"
+#include "qt_wait.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/gps_panel.hpp"
 #include "ui/main_window.hpp"
@@ -26,19 +27,6 @@ ui::SourceFactory syntheticFactory(bool gpsFix = true) {
         s.gpsFix = gpsFix;
         return std::make_unique<vehicle::SyntheticSource>(v, s);
     };
-}
-
-template <typename Pred>
-bool waitUntil(Pred pred, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 20) {
-        if (pred()) return true;
-        QTest::qWait(20);
-    }
-    return pred();
-}
-
-double wrap180(double d) {
-    return std::remainder(d, 360.0);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "qt_app.hpp"
+#include "qt_wait.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/host_ekf_panel.hpp"
 #include "ui/main_window.hpp"
@@ -22,15 +23,6 @@
 using namespace imu;
 
 namespace {
-
-template <typename Pred>
-bool waitUntil(Pred pred, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 20) {
-        if (pred()) return true;
-        QTest::qWait(20);
-    }
-    return pred();
-}
 
 struct Watch {
     double worstDeg = 0;

@@ -11,8 +11,8 @@
 #include <QTemporaryDir>
 
 #include "../ui/qt_app.hpp"
+#include "../ui/qt_wait.hpp"
 #include "log/tlog_reader.hpp"
-#include "logs_test_util.hpp"
 #include "ui/link_status_bar.hpp"
 #include "ui/main_window.hpp"
 #include "ui/recording_controller.hpp"

@@ -13,9 +13,9 @@
 #include <cmath>
 
 #include "../ui/qt_app.hpp"
+#include "../ui/qt_wait.hpp"
 #include "link/replay_link.hpp"
 #include "log/synthetic_tlog.hpp"
-#include "logs_test_util.hpp"
 #include "math/euler.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/export_dialog.hpp"

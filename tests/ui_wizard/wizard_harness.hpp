@@ -16,6 +16,7 @@
 #include <string>
 
 #include "qt_app.hpp"
+#include "qt_wait.hpp"
 #include "ui/calibration_wizard.hpp"
 #include "ui/calibration_wizard_pages.hpp"
 #include "ui/calibration_wizard_transport.hpp"
@@ -35,15 +36,6 @@ inline bool sitlBuilt() {
 }
 
 using MagCal = std::array<float, vehicle::kMagCalParamCount>;
-
-template <typename Pred>
-bool waitUntil(Pred pred, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 20) {
-        if (pred()) return true;
-        QTest::qWait(20);
-    }
-    return pred();
-}
 
 inline void shoot(QWidget* w, const char* page) {
     QTest::qWait(300);  // let the plots replot and the window settle
