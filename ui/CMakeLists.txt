@@ -4,7 +4,8 @@ if(NOT IMU_BUILD_GUI)
 endif()
 
 set(CMAKE_AUTOMOC ON)
-find_package(Qt6 REQUIRED COMPONENTS Widgets Gui PrintSupport 3DCore 3DRender 3DExtras 3DInput Test)
+find_package(Qt6 REQUIRED COMPONENTS
+  Widgets Gui PrintSupport 3DCore 3DRender 3DExtras 3DInput 3DLogic Test)
 # Debian ships QCustomPlot twice: the "QCustomPlot" config is the Qt5 build (libQCustomPlot.so,
 # links Qt5::Widgets); the Qt6 build has its own config and target.
 find_package(QCustomPlotQt6 REQUIRED)
@@ -37,4 +38,4 @@ target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(imuui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 target_link_libraries(imuui
   PUBLIC imucore Qt6::Widgets Qt6::Gui QCustomPlotQt6::QCustomPlotQt6
-  PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput)
+  PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic)

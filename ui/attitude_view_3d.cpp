@@ -5,9 +5,13 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QQuaternion>
+#include <QResizeEvent>
 #include <QVBoxLayout>
+#include <QWindow>
+#include <Qt3DCore/QAspectEngine>
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
+#include <Qt3DCore/QCoreAspect>
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
@@ -20,9 +24,13 @@
 #include <Qt3DExtras/QOrbitCameraController>
 #include <Qt3DExtras/QPhongMaterial>
 #include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DInput/QInputAspect>
+#include <Qt3DInput/QInputSettings>
+#include <Qt3DLogic/QLogicAspect>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QRenderAspect>
 #include <Qt3DRender/QRenderCapabilities>
 #include <Qt3DRender/QRenderSettings>
 #include <cmath>
@@ -247,23 +255,62 @@ QQuaternion sceneRotation(const quat::Quat<double>& qNed) {
     return toQQuaternion(kSceneFromNed * quat::toRotationMatrix(quat::normalized(qNed)));
 }
 
+bool isInput(QEvent::Type type) {
+    switch (type) {
+        case QEvent::MouseButtonPress:
+        case QEvent::MouseButtonRelease:
+        case QEvent::MouseButtonDblClick:
+        case QEvent::MouseMove:
+        case QEvent::Wheel:
+        case QEvent::KeyPress:
+        case QEvent::KeyRelease:
+        case QEvent::TouchBegin:
+        case QEvent::TouchUpdate:
+        case QEvent::TouchEnd:
+            return true;
+        default:
+            return false;
+    }
+}
+
 }  // namespace
 
 AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
-    window_ = new Qt3DExtras::Qt3DWindow();
-    // Qt3DWindow asks for 4x MSAA; on a software rasteriser that multiplies the fill cost.
+    // What Qt3DExtras::Qt3DWindow sets up, except that the frame loop is ours (Manual run mode):
+    // under Xvfb or without vsync, Qt3D's own loop runs its aspect jobs at 60 Hz even with
+    // nothing to draw. The render aspect submits right after the jobs of each processFrame().
+    window_ = new QWindow();
+    Qt3DExtras::setupWindowSurface(window_, Qt3DRender::API::RHI);
+    // setupWindowSurface asks for 4x MSAA; on a software rasteriser that multiplies the fill cost.
     if (isSoftwareGl(probeGlRenderer())) {
         QSurfaceFormat format = window_->format();
         format.setSamples(0);
         window_->setFormat(format);
     }
-    window_->defaultFrameGraph()->setClearColor(QColor(38, 46, 60));
-    // Render only when something changed: at rest the view costs nothing.
-    window_->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+    engine_ = new Qt3DCore::QAspectEngine(this);
+    engine_->registerAspect(new Qt3DCore::QCoreAspect());
+    engine_->registerAspect(new Qt3DRender::QRenderAspect(Qt3DRender::QRenderAspect::Automatic));
+    engine_->registerAspect(new Qt3DInput::QInputAspect());
+    engine_->registerAspect(new Qt3DLogic::QLogicAspect());  // frame actions: the orbit controller
+    engine_->setRunMode(Qt3DCore::QAspectEngine::Manual);
 
-    auto* root = new Qt3DCore::QEntity();
-    const auto addLight = [root](QVector3D direction, float intensity) {
-        auto* e = new Qt3DCore::QEntity(root);
+    root_ = new Qt3DCore::QEntity();
+    camera_ = new Qt3DRender::QCamera(root_);
+    auto* frameGraph = new Qt3DExtras::QForwardRenderer();
+    frameGraph->setCamera(camera_);
+    frameGraph->setSurface(window_);
+    frameGraph->setClearColor(QColor(38, 46, 60));
+    renderSettings_ = new Qt3DRender::QRenderSettings();
+    renderSettings_->setActiveFrameGraph(frameGraph);
+    // Every processFrame() is one we asked for because something changed: draw it.
+    renderSettings_->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
+    auto* inputSettings = new Qt3DInput::QInputSettings();
+    inputSettings->setEventSource(window_);
+    root_->addComponent(renderSettings_);
+    root_->addComponent(inputSettings);
+
+    const auto addLight = [this](QVector3D direction, float intensity) {
+        auto* e = new Qt3DCore::QEntity(root_);
         auto* light = new Qt3DRender::QDirectionalLight();
         light->setWorldDirection(direction);
         light->setIntensity(intensity);
@@ -272,13 +319,13 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     addLight({-0.4f, -1.0f, -0.5f}, 1.0f);
     addLight({0.6f, 0.3f, 0.8f}, 0.45f);
 
-    auto* board = new Qt3DCore::QEntity(root);
+    auto* board = new Qt3DCore::QEntity(root_);
     boardTransform_ = new Qt3DCore::QTransform();
     board->addComponent(boardTransform_);
     buildBoard(board);
-    buildGround(root);
+    buildGround(root_);
     // Last in the tree: translucent parts are drawn after the opaque ones they let show through.
-    reference_ = new Qt3DCore::QEntity(root);
+    reference_ = new Qt3DCore::QEntity(root_);
     referenceTransform_ = new Qt3DCore::QTransform();
     reference_->addComponent(referenceTransform_);
     buildReferenceBoard(reference_);
@@ -286,14 +333,17 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     boardTransform_->setRotation(sceneRotation(drawn_));
     referenceTransform_->setRotation(sceneRotation(referenceDrawn_));
 
-    auto* camera = window_->camera();
-    camera->lens()->setPerspectiveProjection(40.0f, 16.0f / 9.0f, 0.1f, 100.0f);
+    camera_->lens()->setPerspectiveProjection(40.0f, 16.0f / 9.0f, 0.1f, 100.0f);
     resetCamera();
-    auto* controller = new Qt3DExtras::QOrbitCameraController(root);
-    controller->setCamera(camera);
+    auto* controller = new Qt3DExtras::QOrbitCameraController(root_);
+    controller->setCamera(camera_);
     controller->setLinearSpeed(8.0f);
     controller->setLookSpeed(180.0f);
-    window_->setRootEntity(root);
+
+    frameTimer_.setInterval(kInputFrameIntervalMs);
+    frameTimer_.setTimerType(Qt::PreciseTimer);
+    connect(&frameTimer_, &QTimer::timeout, this, &AttitudeView3D::renderFrame);
+    window_->installEventFilter(this);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -303,12 +353,76 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     layout->addWidget(container);
 }
 
+AttitudeView3D::~AttitudeView3D() {
+    frameTimer_.stop();
+    window_->removeEventFilter(this);
+    // The engine goes first, while the window it draws into still exists.
+    delete engine_;
+    engine_ = nullptr;
+    if (!started_) delete root_;
+}
+
+void AttitudeView3D::startEngine() {
+    if (started_) return;
+    started_ = true;
+    engine_->setRootEntity(Qt3DCore::QEntityPtr(root_));
+}
+
+void AttitudeView3D::requestFrames(int frames) {
+    framesDue_ = std::max(framesDue_, frames);
+    if (!frameTimer_.isActive()) frameTimer_.start();
+}
+
+void AttitudeView3D::renderFrame() {
+    if (!started_ || !window_->isExposed()) {
+        frameTimer_.stop();  // the next Expose asks again; framesDue_ is kept
+        return;
+    }
+    engine_->processFrame();
+    ++framesRendered_;
+    sinceFrame_.start();
+    // Qt3D's input handler filters the window's events once its first frame ran; ours goes in
+    // front of it again so that a first input after a pause can be preceded by a frame.
+    if (framesRendered_ == 1) window_->installEventFilter(this);
+    if (framesDue_ > 0) --framesDue_;
+    const bool animating = sinceInput_.isValid() && sinceInput_.elapsed() < kInputLingerMs;
+    if (framesDue_ == 0 && !animating) frameTimer_.stop();
+}
+
+bool AttitudeView3D::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != window_) return QWidget::eventFilter(watched, event);
+    const QEvent::Type type = event->type();
+    if (type == QEvent::Show || type == QEvent::Expose) {
+        startEngine();
+        // A first frame loads buffers and shaders; the second one has everything in place.
+        if (window_->isExposed()) requestFrames(started_ && framesRendered_ == 0 ? 3 : 1);
+    } else if (type == QEvent::Resize) {
+        const QSize size = static_cast<QResizeEvent*>(event)->size();
+        camera_->setAspectRatio(float(size.width()) / float(std::max(1, size.height())));
+        requestFrames(1);
+    } else if (isInput(type)) {
+        // The camera controller moves by speed x frame time: after a pause, the frame time of
+        // the first frame would be the whole pause. A frame now, before Qt3D sees this event,
+        // makes the next one short.
+        if (!frameTimer_.isActive() && framesRendered_ > 0 &&
+            (!sinceFrame_.isValid() || sinceFrame_.elapsed() > 2 * kInputFrameIntervalMs) &&
+            window_->isExposed()) {
+            engine_->processFrame();
+            ++framesRendered_;
+            sinceFrame_.start();
+        }
+        sinceInput_.start();
+        requestFrames(1);
+    }
+    return false;
+}
+
 void AttitudeView3D::resetCamera() {
-    auto* camera = window_->camera();
     // From south-east and above, looking north at the board.
-    camera->setPosition(QVector3D(2.8f, 2.6f, 4.6f));
-    camera->setUpVector(QVector3D(0, 1, 0));
-    camera->setViewCenter(QVector3D(0, -0.2f, 0));
+    camera_->setPosition(QVector3D(2.8f, 2.6f, 4.6f));
+    camera_->setUpVector(QVector3D(0, 1, 0));
+    camera_->setViewCenter(QVector3D(0, -0.2f, 0));
+    requestFrames(1);
 }
 
 bool AttitudeView3D::updateTransform(Qt3DCore::QTransform* t, quat::Quat<double>& drawn,
@@ -317,6 +431,7 @@ bool AttitudeView3D::updateTransform(Qt3DCore::QTransform* t, quat::Quat<double>
     drawn = quat::normalized(qNed);
     t->setRotation(sceneRotation(drawn));
     ++sceneUpdates_;
+    requestFrames(1);
     return true;
 }
 
@@ -340,10 +455,11 @@ void AttitudeView3D::setReferenceVisible(bool visible) {
         referencePending_ = false;
     }
     reference_->setEnabled(visible);
+    requestFrames(1);
 }
 
 QString AttitudeView3D::glRenderer() const {
-    const auto* caps = window_->renderSettings()->renderCapabilities();
+    const auto* caps = renderSettings_->renderCapabilities();
     if (caps && caps->isValid() && !caps->renderer().isEmpty()) return caps->renderer();
     return probeGlRenderer();
 }

@@ -86,13 +86,12 @@ QString GpsPanel::fixText() const {
 void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool modelReady) {
     if (!s.gps.received()) {
         fix_->setText(tr("NO GPS DATA"));
-        fix_->setStyleSheet(QStringLiteral("color: #c22;"));
+        setFixColour(false);
         return;
     }
     const auto& g = s.gps.value;
     fix_->setText(fixName(g.fixType));
-    fix_->setStyleSheet(g.hasFix() ? QStringLiteral("color: #1a8a2a;")
-                                   : QStringLiteral("color: #c22;"));
+    setFixColour(g.hasFix());
     sats_->setText(QString::number(g.satellites));
     hdop_->setText(g.hdop < 0 ? tr("unknown") : QString::number(g.hdop, 'f', 2));
     if (s.lastFixAt < 0) {
@@ -118,6 +117,16 @@ void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool model
                       : tr("<b style='color:#c22'>fix lost %1 s ago</b>").arg(age, 0, 'f', 1));
     if (modelReady) updateField(f, now);
     updateTrack(f, s.lastFixAt);
+}
+
+void GpsPanel::setFixColour(bool hasFix) {
+    // A style sheet change re-polishes the label (and its layout): only when the state flips.
+    const int state = hasFix ? 1 : 0;
+    if (state == fixColourState_) return;
+    fixColourState_ = state;
+    ++styleChanges_;
+    fix_->setStyleSheet(hasFix ? QStringLiteral("color: #1a8a2a;")
+                               : QStringLiteral("color: #c22;"));
 }
 
 void GpsPanel::updateField(const vehicle::GpsInput& fix, double now) {

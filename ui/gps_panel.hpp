@@ -29,8 +29,11 @@ class GpsPanel : public QWidget {
     // The WMM field at the last fix, when there is one.
     const std::optional<FieldAtFix>& fieldAtFix() const { return field_; }
     QString fixText() const;
+    // How many times the fix label changed colour (a style sheet is set only on a change).
+    unsigned long styleChanges() const { return styleChanges_; }
 
   private:
+    void setFixColour(bool hasFix);
     void updateField(const vehicle::GpsInput& fix, double now);
     void updateTrack(const vehicle::GpsInput& fix, double fixAt);
 
@@ -48,6 +51,8 @@ class GpsPanel : public QWidget {
     double fieldComputedAt_ = -1e9;
     std::optional<GeographicLib::LocalCartesian> origin_;
     double lastTrackFixAt_ = -1;
+    int fixColourState_ = -1;  // -1 none yet, 0 red, 1 green
+    unsigned long styleChanges_ = 0;
 };
 
 }  // namespace imu::ui

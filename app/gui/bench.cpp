@@ -6,6 +6,8 @@
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -86,16 +88,27 @@ std::string threadShares(const std::map<std::string, double>& before,
     return text;
 }
 
+// The 1-minute load average: the machine may be shared, so the CPU figures come with it.
+double loadAverage() {
+    std::ifstream in("/proc/loadavg");
+    double load = -1;
+    in >> load;
+    return load;
+}
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v[std::min(v.size() - 1, std::size_t(p / 100.0 * double(v.size())))];
 }
 
-void waitFor(QApplication& app, double seconds) {
-    QElapsedTimer t;
-    t.start();
-    while (t.elapsed() < seconds * 1000) app.processEvents(QEventLoop::AllEvents, 20);
+// Runs the event loop as app.exec() would: sleeping until an event comes (a loop of
+// processEvents(AllEvents, ms) returns at once when nothing is pending, and would measure itself
+// spinning at 100 % of a core).
+void waitFor(QApplication&, double seconds) {
+    QEventLoop loop;
+    QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
+    loop.exec();
 }
 
 struct Phase {
@@ -199,9 +212,9 @@ int runBench(QApplication& app, double secondsPerPhase) {
                 ui::MainWindow::kDisplayIntervalMs);
     std::printf("GL renderer: %s%s\n", renderer.isEmpty() ? "unknown" : qPrintable(renderer),
                 software ? "  (SOFTWARE GL: the 3D figures are CPU rasterisation)" : "");
-    std::printf("%-24s %8s %8s %8s %9s %9s %10s %10s %9s %7s %9s\n", "phase", "draw_p50",
+    std::printf("%-24s %8s %8s %8s %9s %9s %10s %10s %9s %9s %7s %9s %6s\n", "phase", "draw_p50",
                 "draw_p90", "draw_p99", "frame_p50", "frame_p99", "replot_ms", "replot_%",
-                "3d_upd/s", "cpu_%", "msgs/s");
+                "3d_upd/s", "3d_fps", "cpu_%", "msgs/s", "load");
     for (const Phase& phase : phases) {
         window.view3d()->setVisible(phase.show3d);
         for (ui::PlotPanel* p : window.plots())
@@ -219,6 +232,7 @@ int runBench(QApplication& app, double secondsPerPhase) {
         const Queues q0 = measureQueues(vehicle, link);
         const unsigned long msgs0 = vehicle.messages().total();
         const unsigned long updates0 = window.view3d()->sceneUpdates();
+        const unsigned long frames0 = window.view3d()->framesRendered();
         const auto threads0 = cpuByThread();
         const double cpu0 = cpuSeconds();
         QElapsedTimer wall;
@@ -233,12 +247,14 @@ int runBench(QApplication& app, double secondsPerPhase) {
         for (ui::PlotPanel* p : window.plots()) replotMs += p->replotMsTotal();
         const auto& st = window.frameStats();
         const double frames = std::max<double>(1, double(st.refreshMs.size()));
-        std::printf("%-24s %8.2f %8.2f %8.2f %9.1f %9.1f %10.2f %10.1f %9.1f %7.1f %9.0f\n",
-                    phase.name, percentile(st.refreshMs, 50), percentile(st.refreshMs, 90),
-                    percentile(st.refreshMs, 99), percentile(st.intervalMs, 50),
-                    percentile(st.intervalMs, 99), replotMs / frames, replotMs / (wallS * 10),
-                    (window.view3d()->sceneUpdates() - updates0) / wallS, cpu,
-                    (vehicle.messages().total() - msgs0) / wallS);
+        std::printf(
+            "%-24s %8.2f %8.2f %8.2f %9.1f %9.1f %10.2f %10.1f %9.1f %9.1f %7.1f %9.0f %6.2f\n",
+            phase.name, percentile(st.refreshMs, 50), percentile(st.refreshMs, 90),
+            percentile(st.refreshMs, 99), percentile(st.intervalMs, 50),
+            percentile(st.intervalMs, 99), replotMs / frames, replotMs / (wallS * 10),
+            (window.view3d()->sceneUpdates() - updates0) / wallS,
+            (window.view3d()->framesRendered() - frames0) / wallS, cpu,
+            (vehicle.messages().total() - msgs0) / wallS, loadAverage());
         std::printf("    cpu %% by thread: %s\n", threadShares(threads0, threads1, wallS).c_str());
         if (phase.reportQueues) {
             printQueues("start", q0, link != nullptr);
@@ -251,7 +267,9 @@ int runBench(QApplication& app, double secondsPerPhase) {
         "draw = ms in one display refresh (GUI thread, replots excluded: they are queued); frame = "
         "ms between refreshes; replot_ms = QCustomPlot replot time per display frame, all plots; "
         "replot_%% = replots as %% of one core; 3d_upd/s = attitude changes that moved the 3D "
-        "scene (each one renders a frame); cpu = whole imustation process (imu-sitl not "
+        "scene; 3d_fps = Qt3D frames processed and drawn (only when something changed); load = "
+        "1-minute load average of the machine at the end of the phase; cpu = whole imustation "
+        "process (imu-sitl not "
         "included), %% of one core\n");
     window.disconnectSource();
     sitl.stop();
