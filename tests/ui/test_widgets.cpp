@@ -1,12 +1,75 @@
+// Single widgets: the plot panel, the 3D view (frames only on a change, still drawing the board),
+// the GPS panel's fix colour and the declination choice.
 #include <gtest/gtest.h>
 
+#include <QtWidgets/qtestsupport_widgets.h>
+#include <QImage>
+#include <QPixmap>
+#include <QScreen>
 #include <QTest>
+#include <cmath>
 
+#include "math/euler.hpp"
 #include "qt_app.hpp"
+#include "ui/attitude_panel.hpp"
+#include "ui/attitude_view_3d.hpp"
+#include "ui/gps_panel.hpp"
 #include "ui/plot_panel.hpp"
 #include "vehicle/series_store.hpp"
 
 using namespace imu;
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+template <typename Pred>
+bool waitUntil(Pred pred, int timeoutMs) {
+    for (int waited = 0; waited < timeoutMs; waited += 10) {
+        if (pred()) return true;
+        QTest::qWait(10);
+    }
+    return pred();
+}
+
+quat::Quat<double> yawBy(double rad) {
+    return quat::fromEuler(0.0, 0.0, rad);
+}
+
+// The view as the X server shows it (Qt3D draws into a native child window: QWidget::grab
+// would not see it).
+QImage screenImage(QWidget& w) {
+    QScreen* screen = w.screen();
+    return screen ? screen->grabWindow(w.winId()).toImage().convertToFormat(QImage::Format_RGB32)
+                  : QImage();
+}
+
+// Share of the pixels in the middle third that are not the clear colour (38, 46, 60).
+double nonBackgroundShare(const QImage& image) {
+    int other = 0, all = 0;
+    for (int y = image.height() / 3; y < 2 * image.height() / 3; ++y)
+        for (int x = image.width() / 3; x < 2 * image.width() / 3; ++x, ++all) {
+            const QColor c = image.pixelColor(x, y);
+            if (std::abs(c.red() - 38) + std::abs(c.green() - 46) + std::abs(c.blue() - 60) > 24)
+                ++other;
+        }
+    return all ? double(other) / all : 0;
+}
+
+double differingShare(const QImage& a, const QImage& b) {
+    if (a.size() != b.size() || a.isNull()) return 1;
+    int differ = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            if (a.pixel(x, y) != b.pixel(x, y)) ++differ;
+    return double(differ) / (a.width() * a.height());
+}
+
+bool onXcb() {
+    return QGuiApplication::platformName() == QLatin1String("xcb");
+}
+
+}  // namespace
 
 TEST(PlotPanel, ReadsTheStoreAndPauses) {
     qtApp();
@@ -23,4 +86,166 @@ TEST(PlotPanel, ReadsTheStoreAndPauses) {
     store.append("a.x", 5.1, 0);
     panel.refresh(5.1);  // paused: keeps what it shows
     EXPECT_GT(panel.pointsShown(), 100);
+}
+
+TEST(PlotPanel, ScrollingRedrawsTheCurvesOnly) {
+    qtApp();
+    vehicle::SeriesStore store(20000);
+    ui::PlotPanel panel(store, QStringLiteral("u"), 1.0, {{QStringLiteral("X"), "a.x", Qt::red}});
+    panel.resize(600, 300);
+    panel.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+    double t = 0;
+    const auto feed = [&](int frames) {
+        for (int f = 0; f < frames; ++f) {
+            for (int i = 0; i < 3; ++i, t += 0.01) store.append("a.x", t, std::sin(2 * t));
+            panel.refresh(t);
+            QTest::qWait(1);  // the queued replots run
+        }
+    };
+    feed(100);  // the autoscale settles on the sine's range
+    panel.resetReplotStats();
+    feed(300);
+    std::printf("PlotPanel: 300 refreshes, %lu curve-layer redraws, %lu full replots\n",
+                panel.replots(), panel.fullReplots());
+    EXPECT_GE(panel.replots(), 250u);
+    EXPECT_LE(panel.fullReplots(), 5u);
+}
+
+TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
+    qtApp();
+    ui::AttitudeView3D view;
+    view.resize(480, 360);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    ASSERT_TRUE(waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000))
+        << "the view never drew its first frames";
+
+    // Nothing changes: no frames at all (Qt3D's own loop would draw about 60 a second).
+    const unsigned long idle0 = view.framesRendered();
+    QTest::qWait(400);
+    EXPECT_EQ(view.framesRendered(), idle0);
+
+    // A 0.01 deg turn is below kMinTurnRad: no scene update, no frame.
+    const unsigned long updates0 = view.sceneUpdates();
+    view.setAttitude(yawBy(0.01 * kDegToRad));
+    EXPECT_EQ(view.sceneUpdates(), updates0);
+    EXPECT_FALSE(view.framePending());
+
+    // A 1 deg turn moves the board and draws it.
+    view.setAttitude(yawBy(1.0 * kDegToRad));
+    EXPECT_EQ(view.sceneUpdates(), updates0 + 1);
+    EXPECT_TRUE(view.framePending());
+    EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+    EXPECT_GT(view.framesRendered(), idle0);
+    const unsigned long after = view.framesRendered();
+    QTest::qWait(200);
+    EXPECT_EQ(view.framesRendered(), after) << "frames kept coming after the change was drawn";
+}
+
+TEST(AttitudeView3D, ReferenceBoardShowsAndHides) {
+    qtApp();
+    ui::AttitudeView3D view;
+    view.resize(480, 360);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    ASSERT_TRUE(
+        waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000));
+    EXPECT_FALSE(view.referenceVisible());
+
+    // Hidden, the reference follows without a scene update or a frame.
+    const unsigned long updates0 = view.sceneUpdates();
+    view.setReferenceAttitude(yawBy(60 * kDegToRad));
+    EXPECT_EQ(view.sceneUpdates(), updates0);
+    EXPECT_FALSE(view.framePending());
+
+    view.setReferenceVisible(true);
+    EXPECT_TRUE(view.referenceVisible());
+    EXPECT_TRUE(view.framePending());
+    EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+    view.setReferenceVisible(false);
+    EXPECT_FALSE(view.referenceVisible());
+    EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+}
+
+TEST(AttitudeView3D, ManualFramesStillDrawTheBoard) {
+    qtApp();
+    if (!onXcb())
+        GTEST_SKIP() << "needs an X server to read the GL window back (run under xvfb-run)";
+    ui::AttitudeView3D view;
+    view.resize(480, 360);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    ASSERT_TRUE(
+        waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000));
+    QTest::qWait(100);
+    const QImage level = screenImage(view);
+    ASSERT_FALSE(level.isNull());
+    const double share = nonBackgroundShare(level);
+    std::printf("3D view: %.0f %% of the middle third is board, axes or grid\n", share * 100);
+    EXPECT_GT(share, 0.10) << "the middle of the view is all background";
+
+    // The board turned 90 deg in yaw: a manual frame shows it.
+    view.setAttitude(yawBy(90 * kDegToRad));
+    ASSERT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+    QTest::qWait(100);
+    const QImage turned = screenImage(view);
+    const double moved = differingShare(level, turned);
+    std::printf("3D view: %.0f %% of the pixels changed after a 90 deg yaw\n", moved * 100);
+    EXPECT_GT(moved, 0.02);
+
+    // The reference board (translucent magenta) shows when asked, and goes again.
+    view.setReferenceAttitude(quat::identity<double>());
+    view.setReferenceVisible(true);
+    ASSERT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+    QTest::qWait(100);
+    const QImage withReference = screenImage(view);
+    EXPECT_GT(differingShare(turned, withReference), 0.01);
+    view.setReferenceVisible(false);
+    ASSERT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+    QTest::qWait(100);
+    EXPECT_LT(differingShare(turned, screenImage(view)), 0.002);
+}
+
+TEST(GpsPanel, FixColourIsSetOnlyWhenTheFixChanges) {
+    qtApp();
+    ui::GpsPanel panel;
+    vehicle::VehicleSnapshot s;
+    s.gps.updatedAt = 1;
+    s.gps.value.fixType = 3;
+    s.gps.value.latDeg = 48.8;
+    s.gps.value.lonDeg = 2.3;
+    s.lastFixAt = 1;
+    s.lastFix = s.gps.value;
+    for (int i = 0; i < 50; ++i) panel.refresh(s, 1 + i * 0.03, false);
+    EXPECT_EQ(panel.styleChanges(), 1u);
+    s.gps.value.fixType = 1;  // lost
+    for (int i = 0; i < 50; ++i) panel.refresh(s, 3 + i * 0.03, false);
+    EXPECT_EQ(panel.styleChanges(), 2u);
+    EXPECT_EQ(panel.fixText(), QStringLiteral("NO FIX"));
+}
+
+TEST(ChooseDeclination, NonZeroMagDecWins) {
+    const auto c = ui::chooseDeclination(2.5, 1.0 * kDegToRad);
+    EXPECT_NEAR(c.rad, 2.5 * kDegToRad, 1e-12);
+    EXPECT_TRUE(c.source.contains(QStringLiteral("MAG_DEC")));
+}
+
+TEST(ChooseDeclination, ZeroMagDecWithAFixUsesTheWmm) {
+    const auto c = ui::chooseDeclination(0.0, 1.2 * kDegToRad);
+    EXPECT_NEAR(c.rad, 1.2 * kDegToRad, 1e-12);
+    EXPECT_TRUE(c.source.contains(QStringLiteral("WMM")));
+    const auto noParam = ui::chooseDeclination(std::nullopt, -3.0 * kDegToRad);
+    EXPECT_NEAR(noParam.rad, -3.0 * kDegToRad, 1e-12);
+    EXPECT_TRUE(noParam.source.contains(QStringLiteral("WMM")));
+}
+
+TEST(ChooseDeclination, NoFixFallsBackToMagDec) {
+    const auto zero = ui::chooseDeclination(0.0, std::nullopt);
+    EXPECT_EQ(zero.rad, 0.0);
+    EXPECT_TRUE(zero.source.contains(QStringLiteral("MAG_DEC")));
+    const auto set = ui::chooseDeclination(-4.0, std::nullopt);
+    EXPECT_NEAR(set.rad, -4.0 * kDegToRad, 1e-12);
+    const auto nothing = ui::chooseDeclination(std::nullopt, std::nullopt);
+    EXPECT_TRUE(std::isnan(nothing.rad));
 }
