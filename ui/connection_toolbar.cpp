@@ -15,6 +15,7 @@ ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"
     type_->addItem(tr("Serial"), QStringLiteral("serial"));
     type_->addItem(tr("TCP"), QStringLiteral("tcp"));
     type_->addItem(tr("UDP"), QStringLiteral("udp"));
+    type_->addItem(tr("Log file"), QStringLiteral("replay"));  // a .tlog played as a link
     target_ = new QComboBox(this);
     target_->setEditable(true);
     target_->setMinimumContentsLength(34);
@@ -35,8 +36,7 @@ ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"
     record_ = addAction(tr("\u25CF Record"));
     record_->setObjectName(QStringLiteral("recordAction"));
     record_->setCheckable(true);
-    record_->setToolTip(
-        tr("Record every connection to a .tlog (folder and names: File > Log settings)"));
+    setRecordingAllowed(true);
     addSeparator();
     addWidget(state_);
 
@@ -88,6 +88,9 @@ void ConnectionToolbar::typeChanged() {
     ports_.clear();
     if (type == QLatin1String("tcp")) target_->setEditText(QStringLiteral("localhost:5760"));
     if (type == QLatin1String("udp")) target_->setEditText(QStringLiteral("14550"));
+    target_->setToolTip(type == QLatin1String("replay")
+                            ? tr("Path of a .tlog (or File > Open log...)")
+                            : QString());
     updateWatcher();
 }
 
@@ -150,6 +153,13 @@ void ConnectionToolbar::setSpec(const QString& spec) {
         }
     }
     target_->setEditText(rest);
+}
+
+void ConnectionToolbar::setRecordingAllowed(bool allowed) {
+    record_->setEnabled(allowed);
+    record_->setToolTip(
+        allowed ? tr("Record every connection to a .tlog (folder and names: File > Log settings)")
+                : tr("Replays are not recorded"));
 }
 
 void ConnectionToolbar::setState(vehicle::LinkState state, const QString& detail) {

@@ -34,6 +34,8 @@ class ConnectionToolbar : public QToolBar {
     static QString portLabel(const link::PortInfo& port);
     // The "Record" toggle (checkable): recording of every live connection on or off.
     QAction* recordAction() const { return record_; }
+    // A replay is never recorded: the toggle is greyed out and says so.
+    void setRecordingAllowed(bool allowed);
 
   signals:
     void connectRequested(const QString& spec);

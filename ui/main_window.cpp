@@ -130,9 +130,10 @@ void MainWindow::buildLogDocks() {
     replayDock_->setWidget(replay_);
     addDockWidget(Qt::TopDockWidgetArea, replayDock_);
     connect(replay_, &ReplayPanel::exportRequested, this, [this] { openExportDialog(); });
-    // Going back in the log: the plots restart, so their time never runs backwards.
+    // A jump in the log restarts the plots: going back, their time would run backwards; going
+    // forward, the gap would be drawn as a straight line.
     connect(replay_, &ReplayPanel::seeked, this, [this](double from, double to) {
-        if (to < from) vehicle_.series().clear();
+        if (to < from || to - from > kSeekClearsPlotsS) vehicle_.series().clear();
     });
 }
 
@@ -256,6 +257,7 @@ void MainWindow::attachLogs() {
     if (!mavlink) return;
     if (link::ReplayLink* replay = mavlink->replayLink()) {
         // A replay is never recorded.
+        toolbar_->setRecordingAllowed(false);
         replay_->attach(replay);
         replayDock_->show();
         replayDock_->raise();
@@ -268,6 +270,7 @@ void MainWindow::attachLogs() {
 
 void MainWindow::detachLogs() {
     recording_->detach();
+    toolbar_->setRecordingAllowed(true);
     replay_->detach();
     exportAction_->setEnabled(false);
     setWindowTitle(tr("imustation"));

@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
     static constexpr int kDisplayIntervalMs = 33;
+    // A replay seek forward by more than this clears the plots (a backward one always does).
+    static constexpr double kSeekClearsPlotsS = 2.0;
     // Bump whenever the docks or their default arrangement change: saved layouts of another
     // version are not restored.
     static constexpr int kLayoutVersion = 4;

@@ -4,6 +4,7 @@
 // and GPX from the GUI; a damaged log opens, counts its damage and exports what is readable.
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -85,6 +86,9 @@ TEST(Replay, PlaysSeeksAndEveryViewFollows) {
     ASSERT_NE(panel->replayLink(), nullptr);
     EXPECT_TRUE(w.replayDock()->isVisible());
     EXPECT_FALSE(w.recording()->status().active) << "a replay is never recorded";
+    QAction* record = w.findChild<QAction*>(QStringLiteral("recordAction"));
+    ASSERT_NE(record, nullptr);
+    EXPECT_FALSE(record->isEnabled()) << "the Record toggle is greyed out during a replay";
     EXPECT_NEAR(panel->replayLink()->durationS(), 60.0, 0.1);
     EXPECT_TRUE(panel->damageText().contains("no damage")) << panel->damageText().toStdString();
 
@@ -152,6 +156,7 @@ TEST(Replay, PlaysSeeksAndEveryViewFollows) {
     std::printf("screenshot: %s\n", qPrintable(shot));
     w.disconnectSource();
     EXPECT_EQ(panel->replayLink(), nullptr);
+    EXPECT_TRUE(record->isEnabled());
     EXPECT_FALSE(w.replayDock()->isVisible() && panel->isEnabled() && panel->replayLink());
 }
 
