@@ -7,6 +7,8 @@
 #include <QPixmap>
 #include <QScreen>
 #include <QTest>
+#include <QWheelEvent>
+#include <QWindow>
 #include <cmath>
 
 #include "math/euler.hpp"
@@ -141,6 +143,32 @@ TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
     const unsigned long after = view.framesRendered();
     QTest::qWait(200);
     EXPECT_EQ(view.framesRendered(), after) << "frames kept coming after the change was drawn";
+}
+
+TEST(AttitudeView3D, CameraInputKeepsFramesComingForAMoment) {
+    qtApp();
+    ui::AttitudeView3D view;
+    view.resize(480, 360);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    ASSERT_TRUE(
+        waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000));
+    QWindow* scene = nullptr;  // the Qt3D window inside the view's container
+    for (QWindow* w : QGuiApplication::allWindows())
+        if (w->surfaceType() == QSurface::OpenGLSurface && w->isExposed() && w->parent()) scene = w;
+    ASSERT_NE(scene, nullptr);
+    const unsigned long before = view.framesRendered();
+    QWheelEvent wheel(QPointF(240, 180), scene->mapToGlobal(QPointF(240, 180)), QPoint(),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QGuiApplication::sendEvent(scene, &wheel);
+    EXPECT_TRUE(view.framePending());
+    QTest::qWait(250);  // within kInputLingerMs: still animating
+    EXPECT_TRUE(view.framePending());
+    EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
+    const unsigned long frames = view.framesRendered() - before;
+    std::printf("3D view: %lu frames for one wheel step (%d ms of camera animation)\n", frames,
+                ui::AttitudeView3D::kInputLingerMs);
+    EXPECT_GE(frames, 5u);
 }
 
 TEST(AttitudeView3D, ReferenceBoardShowsAndHides) {
