@@ -21,7 +21,7 @@ namespace {
 
 const char* kUsage =
     "usage: imustation-cli record SPEC [--out FILE.tlog | --folder DIR] [--duration S]\n"
-    "                              [--no-params]\n"
+    "                              [--no-params] [--until-closed]\n"
     "Records the MAVLink stream of a device into a standard .tlog ([uint64 big-endian us since\n"
     "the Unix epoch][frame] per record; received and sent frames in arrival order).\n"
     "  SPEC         serial:/dev/ttyUSB0:921600 | tcp:HOST:PORT | udp:PORT | udp:HOST:PORT\n"
@@ -29,6 +29,7 @@ const char* kUsage =
     "  --folder DIR a new YYYY-MM-DD_HH-MM-SS.tlog in DIR (default: current folder)\n"
     "  --duration S stop after S seconds (default 10; 0 = until Ctrl-C)\n"
     "  --no-params  do not request the parameter list at start (the host EKF replay uses it)\n"
+    "  --until-closed  stop when the device closes the link (e.g. imu-sitl --duration ended)\n"
     "The file is flushed to disk every 250 ms. Exit code 1 when nothing was received or the\n"
     "file could not be written.\n";
 
@@ -44,7 +45,7 @@ int fail(int code, const std::string& message) {
 
 int runRecord(const std::vector<std::string>& argv) {
     using namespace imu::cli;
-    Args args(argv, {"out", "folder", "duration"}, {"no-params"});
+    Args args(argv, {"out", "folder", "duration"}, {"no-params", "until-closed"});
     const double seconds = args.number("duration", 10);
     if (!args.ok()) return fail(kExitUsage, args.error());
     if (args.positional().size() != 1) return fail(kExitUsage, "expected one link SPEC");
@@ -71,8 +72,13 @@ int runRecord(const std::vector<std::string>& argv) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     bool paramsRequested = args.has("no-params");
+    const bool untilClosed = args.has("until-closed");
+    bool wasOpen = false;
     while (!gStop &&
            (seconds == 0 || Clock::now() - start < std::chrono::duration<double>(seconds))) {
+        const bool open = runner.state() == imu::link::LinkState::Open;
+        if (untilClosed && wasOpen && !open) break;
+        wasOpen = wasOpen || open;
         if (!paramsRequested && runner.state() == imu::link::LinkState::Open) {
             imu::mavlink::Encoder encoder(255, 190);  // a ground station's ids
             imu::mavlink::msg::ParamRequestList request;

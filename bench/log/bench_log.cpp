@@ -49,34 +49,49 @@ std::string fmt(const char* f, double v) {
 int main(int argc, char** argv) {
     double minutes = 60;
     std::string base = std::filesystem::temp_directory_path().string();
+    std::string given;  // --tlog FILE: measure on that log (e.g. recorded from imu-sitl --speed 0)
     for (int i = 1; i + 1 < argc; i += 2) {
         if (std::strcmp(argv[i], "--minutes") == 0) minutes = std::atof(argv[i + 1]);
         if (std::strcmp(argv[i], "--dir") == 0) base = argv[i + 1];
+        if (std::strcmp(argv[i], "--tlog") == 0) given = argv[i + 1];
     }
     const std::string dir = base + "/imu_bench_log_" + std::to_string(::getpid());
     std::filesystem::create_directories(dir);
-    const std::string path = dir + "/hour.tlog";
+    const std::string path = given.empty() ? dir + "/hour.tlog" : given;
 
-    imu::log::SyntheticTlogOptions o;
-    o.seconds = minutes * 60;
     imu::log::SyntheticTlogCounts counts;
     gCpuMark = cpuNow();
     auto t = Clock::now();
-    if (!imu::log::writeSyntheticTlog(path, o, &counts)) {
-        std::fprintf(stderr, "bench_log: cannot write %s\n", path.c_str());
-        return 1;
+    double genS = 0;
+    if (given.empty()) {
+        imu::log::SyntheticTlogOptions o;
+        o.seconds = minutes * 60;
+        if (!imu::log::writeSyntheticTlog(path, o, &counts)) {
+            std::fprintf(stderr, "bench_log: cannot write %s\n", path.c_str());
+            return 1;
+        }
+        genS = since(t);
+        std::printf("synthetic log: %.0f min, %llu records, %.1f MB (%s)\n\n", minutes,
+                    static_cast<unsigned long long>(counts.records), double(counts.bytes) / 1e6,
+                    path.c_str());
+    } else {
+        std::error_code ec;
+        counts.bytes = std::filesystem::file_size(path, ec);
+        if (ec) {
+            std::fprintf(stderr, "bench_log: cannot read %s: %s\n", path.c_str(),
+                         ec.message().c_str());
+            return 1;
+        }
+        std::printf("log: %s, %.1f MB\n\n", path.c_str(), double(counts.bytes) / 1e6);
     }
-    const double genS = since(t);
-    std::printf("synthetic log: %.0f min, %llu records, %.1f MB (%s)\n\n", minutes,
-                static_cast<unsigned long long>(counts.records), double(counts.bytes) / 1e6,
-                path.c_str());
     std::printf("| %-32s | %10s | %10s | %-26s | %-6s |\n", "step", "wall", "cpu", "figure",
                 "target");
     std::printf("|%s|%s|%s|%s|%s|\n", std::string(34, '-').c_str(), std::string(12, '-').c_str(),
                 std::string(12, '-').c_str(), std::string(28, '-').c_str(),
                 std::string(8, '-').c_str());
-    row("generate (encoder + fwrite)", genS, fmt("%.2f M records/s", counts.records / genS / 1e6),
-        "");
+    if (given.empty())
+        row("generate (encoder + fwrite)", genS,
+            fmt("%.2f M records/s", counts.records / genS / 1e6), "");
 
     std::string error;
     double bestIndex = 1e9;
@@ -96,6 +111,9 @@ int main(int argc, char** argv) {
     gCpuMark = cpuNow() - (cpuNow() - cpuBefore) / 3;  // cpu column: mean of the 3
     row("open + index (best of 3)", bestIndex,
         fmt("%.0f MB/s", double(counts.bytes) / bestIndex / 1e6), "< 1 s");
+    if (!given.empty())
+        std::printf("|   %zu records, %.1f s of log time, %s\n", file->size(), file->durationS(),
+                    file->report().summary().c_str());
 
     t = Clock::now();
     const auto csv = imu::log::exportCsv(*file, dir + "/csv");

@@ -31,6 +31,7 @@ constexpr const char* kUsage =
     "  --motion NAME        static|ratetable|tumble|drive|oneaxis (default static)\n"
     "  --seed N             simulation seed (default 1)\n"
     "  --speed X            simulated time X times real time; 0 = as fast as the consumer reads\n"
+    "                       (with --no-pty: nothing runs until a TCP client connects)\n"
     "  --duration S         stop after S simulated seconds (default: run until SIGINT/SIGTERM)\n"
     "  --gps-nmea FILE      feed a recorded NMEA stream to COM1 instead of the simulated GPS\n"
     "  --gps-rate HZ        simulated GPS fix rate, 1..5 (default 1)\n"
@@ -190,9 +191,11 @@ int main(int argc, char** argv) {
             // Never more than 100 ms of simulated time per round, so input stays responsive.
             if (target > board.nowUs() + 100000) target = board.nowUs() + 100000;
         } else {
-            // As fast as the consumer reads: wait while the consumer has not taken the last bytes.
+            // As fast as the consumer reads: wait while the consumer has not taken the last bytes,
+            // and for a consumer at all when COM2 is TCP only (nothing would be read).
+            const bool consumer = tcp.connected() || pty.fd() >= 0;
             const std::size_t backlog = tcp.connected() ? tcp.pending() : pty.pending();
-            target = backlog > 16384 ? board.nowUs() : board.nowUs() + kChunkUs;
+            target = !consumer || backlog > 16384 ? board.nowUs() : board.nowUs() + kChunkUs;
         }
         const bool advance = target > board.nowUs();
         if (advance) {
