@@ -11,6 +11,7 @@
 #include "ui/calibration_wizard.hpp"
 
 class QButtonGroup;
+class QCPBars;
 class QCustomPlot;
 class QDoubleSpinBox;
 class QLabel;
@@ -163,12 +164,17 @@ class VerifyPage : public QWizardPage {
   private:
     void poll();
     void judge();
+    void showPlots();
     CalibrationWizardContext& ctx_;
     QLabel* status_;
     QProgressBar* progress_;
+    QCustomPlot* normPlot_;
+    QCustomPlot* sweepPlot_;
+    QCPBars* sweepBars_;
     QTimer* timer_;
     std::vector<double> norms_;
     std::vector<double> headings_;
+    std::vector<double> times_;  // device time since the first sample, s
     std::uint64_t cursor_ = 0;
     std::uint64_t lost_ = 0;
     std::vector<vehicle::Received<vehicle::ScaledImuInput>> batch_;

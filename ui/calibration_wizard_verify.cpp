@@ -1,6 +1,9 @@
 // Verify: a short rotation on the calibrated stream (every SCALED_IMU, from the vehicle's tap):
 // the field norm should stay constant whatever the orientation. Pass when its spread is within
 // the session's residual gate. A dropped link pauses the check until samples flow again.
+#include <qcustomplot.h>
+
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QTimer>
@@ -21,11 +24,26 @@ constexpr int kWantedSweepDeg = 270;         // and this much of the heading cir
 constexpr double kMaxSpanS = 20.0;           // or this long on the device clock
 constexpr double kStaleS = 1.0;
 
+constexpr int kHeadingBins = 8;  // 45 deg each
+
+std::size_t headingBin(double headingRad) {
+    return std::size_t(std::floor((headingRad + M_PI) / (2 * M_PI / kHeadingBins))) % kHeadingBins;
+}
+
 // How much of the circle the level-heading proxy covered (45 deg bins).
 int sweptDegrees(const std::vector<double>& headings) {
-    std::array<bool, 8> bins{};
-    for (double h : headings) bins[std::size_t(std::floor((h + M_PI) / (M_PI / 4))) % 8] = true;
-    return int(std::count(bins.begin(), bins.end(), true)) * 45;
+    std::array<bool, kHeadingBins> bins{};
+    for (double h : headings) bins[headingBin(h)] = true;
+    return int(std::count(bins.begin(), bins.end(), true)) * (360 / kHeadingBins);
+}
+
+QCustomPlot* smallPlot(QWidget* parent, const QString& x, const QString& y) {
+    auto* plot = new QCustomPlot(parent);
+    plot->setMinimumHeight(220);
+    plot->xAxis->setLabel(x);
+    plot->yAxis->setLabel(y);
+    plot->setNotAntialiasedElements(QCP::aeAll);
+    return plot;
 }
 }  // namespace
 
@@ -44,6 +62,32 @@ VerifyPage::VerifyPage(CalibrationWizardContext& ctx, QWidget* parent)
     status_->setWordWrap(true);
     layout->addWidget(progress_);
     layout->addWidget(status_);
+
+    // What the verdict is made of: the calibrated field strength over the rotation with the
+    // allowed band, and which heading sectors the turn went through.
+    normPlot_ = smallPlot(this, tr("device time (s)"), tr("|m| (uT)"));
+    normPlot_->setObjectName(QStringLiteral("verifyNormPlot"));
+    normPlot_->addGraph();
+    normPlot_->graph(0)->setPen(QPen(QColor(30, 90, 200)));
+    normPlot_->graph(0)->setName(tr("calibrated field strength"));
+    for (int i = 0; i < 2; ++i) {
+        normPlot_->addGraph();
+        normPlot_->graph(i + 1)->setPen(QPen(QColor(200, 60, 40), 1, Qt::DashLine));
+    }
+    normPlot_->graph(1)->setName(tr("mean ± RMS-spread limit"));
+    normPlot_->legend->setVisible(true);
+    normPlot_->legend->removeItem(2);
+    sweepPlot_ = smallPlot(this, tr("heading (deg, level proxy)"), tr("samples"));
+    sweepPlot_->setObjectName(QStringLiteral("verifySweepPlot"));
+    sweepBars_ = new QCPBars(sweepPlot_->xAxis, sweepPlot_->yAxis);
+    sweepBars_->setWidth(360.0 / kHeadingBins * 0.9);
+    sweepBars_->setBrush(QColor(60, 150, 80));
+    sweepBars_->setPen(Qt::NoPen);
+    sweepPlot_->xAxis->setRange(-180, 180);
+    auto* plots = new QHBoxLayout;
+    plots->addWidget(normPlot_, 3);
+    plots->addWidget(sweepPlot_, 2);
+    layout->addLayout(plots);
     layout->addStretch();
     timer_ = new QTimer(this);
     connect(timer_, &QTimer::timeout, this, &VerifyPage::poll);
@@ -52,6 +96,11 @@ VerifyPage::VerifyPage(CalibrationWizardContext& ctx, QWidget* parent)
 void VerifyPage::initializePage() {
     norms_.clear();
     headings_.clear();
+    times_.clear();
+    for (int i = 0; i < normPlot_->graphCount(); ++i) normPlot_->graph(i)->data()->clear();
+    sweepBars_->data()->clear();
+    normPlot_->replot();
+    sweepPlot_->replot();
     cursor_ = ctx_.vehicle->scaledImuTap().cursorAtEnd();
     lost_ = 0;
     lastArrival_ = vehicle::monotonicSeconds();
@@ -83,7 +132,9 @@ void VerifyPage::poll() {
         const vehicle::Vec3& m = r.value.mag;
         norms_.push_back(m.norm());
         headings_.push_back(std::atan2(-m.y(), m.x()));
+        times_.push_back(lastTime_ - firstTime_);
     }
+    if (!batch_.empty()) showPlots();
     const double now = vehicle::monotonicSeconds();
     if (!batch_.empty()) lastArrival_ = batch_.back().now;
     paused_ = batch_.empty() && now - lastArrival_ > kStaleS;
@@ -107,6 +158,32 @@ void VerifyPage::poll() {
     }
     timer_->stop();
     judge();
+}
+
+void VerifyPage::showPlots() {
+    if (norms_.empty()) return;
+    const QVector<double> t(times_.begin(), times_.end());
+    const QVector<double> n(norms_.begin(), norms_.end());
+    normPlot_->graph(0)->setData(t, n, true);
+    const double mean = std::accumulate(norms_.begin(), norms_.end(), 0.0) / double(norms_.size());
+    const double limit = ctx_.sessionSettings.quality.maxResidualRelative;
+    const QVector<double> ends{0.0, t.back()};
+    normPlot_->graph(1)->setData(ends, {mean * (1 + limit), mean * (1 + limit)}, true);
+    normPlot_->graph(2)->setData(ends, {mean * (1 - limit), mean * (1 - limit)}, true);
+    normPlot_->xAxis->setRange(0, std::max(1.0, t.back()));
+    normPlot_->yAxis->setRange(mean * (1 - 3 * limit), mean * (1 + 3 * limit));
+    normPlot_->replot(QCustomPlot::rpQueuedReplot);
+
+    std::array<double, kHeadingBins> counts{};
+    for (double h : headings_) counts[headingBin(h)] += 1;
+    QVector<double> centres, values;
+    for (int i = 0; i < kHeadingBins; ++i) {
+        centres.push_back(-180.0 + (i + 0.5) * 360.0 / kHeadingBins);
+        values.push_back(counts[std::size_t(i)]);
+    }
+    sweepBars_->setData(centres, values, true);
+    sweepPlot_->yAxis->setRange(0, std::max(1.0, *std::max_element(values.begin(), values.end())));
+    sweepPlot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void VerifyPage::judge() {
