@@ -1,5 +1,9 @@
 #pragma once
 // A 2D artificial horizon: sky and ground, pitch ladder every 10 deg, roll scale and pointer.
+//
+// The pitch ladder (lines and numbers) and the fixed parts (roll scale, aircraft symbol, rim) are
+// drawn once into pixmaps for each size; a frame fills sky and ground and blits the ladder moved.
+#include <QPixmap>
 #include <QWidget>
 
 namespace imu::ui {
@@ -14,9 +18,14 @@ class ArtificialHorizon : public QWidget {
 
   protected:
     void paintEvent(QPaintEvent*) override;
+    void resizeEvent(QResizeEvent*) override;
 
   private:
+    void renderLadder(double r);
+    void renderOverlay(double r);
     double roll_ = 0, pitch_ = 0;
+    QPixmap ladder_;   // centred on the 0 deg line; empty when it must be drawn again
+    QPixmap overlay_;  // centred on the widget
 };
 
 }  // namespace imu::ui

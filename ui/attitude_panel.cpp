@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/artificial_horizon.hpp"
@@ -13,6 +14,9 @@ namespace imu::ui {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
+// Rates, quaternion and age are read, not watched: 10 times a second is plenty (each change of a
+// word-wrapped label costs a text layout of the panel).
+constexpr double kDetailIntervalS = 0.1;
 
 QLabel* bigValue(QWidget* parent) {
     auto* l = new QLabel(QStringLiteral("--"), parent);
@@ -23,7 +27,13 @@ QLabel* bigValue(QWidget* parent) {
     f.setFamily(QStringLiteral("DejaVu Sans Mono"));
     l->setFont(f);
     l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    l->setMinimumWidth(l->fontMetrics().horizontalAdvance(QStringLiteral("-179.9°")) + 8);
+    // A fixed size: a new number every frame then only repaints the label; a label whose size
+    // may change makes every setText() lay the whole panel out again.
+    const QFontMetrics m = l->fontMetrics();
+    l->setFixedSize(std::max(m.horizontalAdvance(QStringLiteral("-179.9°")),
+                             m.horizontalAdvance(AttitudePanel::tr("unknown"))) +
+                        8,
+                    l->sizeHint().height());
     return l;
 }
 
@@ -100,6 +110,7 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
                             const QString& declinationSource) {
     if (!s.attitude.received()) {
         age_->setText(tr("No attitude received yet."));
+        detailsAt_ = -1e9;
         return;
     }
     const auto& a = s.attitude.value;
@@ -112,6 +123,10 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
     yaw_->setText(QString::asprintf("%.1f°", displayed_.yawDeg));
     trueHeading_->setText(knownDeclination ? QString::asprintf("%.1f°", displayed_.trueHeadingDeg)
                                            : tr("unknown"));
+    horizon_->setAttitude(a.euler.roll, a.euler.pitch);
+    heading_->setHeading(trueHeading, declinationRad);
+    if (std::abs(now - detailsAt_) < kDetailIntervalS) return;
+    detailsAt_ = now;
     declination_->setText(knownDeclination
                               ? tr("Declination %1° (%2)")
                                     .arg(declinationRad * kDeg, 0, 'f', 2)
@@ -130,8 +145,6 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
     age_->setText(age > 1.0
                       ? tr("<b style='color:#d33'>Attitude stale: %1 s old</b>").arg(age, 0, 'f', 1)
                       : tr("Attitude age %1 ms").arg(age * 1000, 0, 'f', 0));
-    horizon_->setAttitude(a.euler.roll, a.euler.pitch);
-    heading_->setHeading(trueHeading, declinationRad);
 }
 
 }  // namespace imu::ui

@@ -52,6 +52,7 @@ class AttitudePanel : public QWidget {
     QLabel* quaternion_;
     QLabel* age_;
     DisplayedAttitude displayed_;
+    double detailsAt_ = -1e9;  // when rates, quaternion and age were last written
 };
 
 }  // namespace imu::ui

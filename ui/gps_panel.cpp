@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 constexpr int kMaxTrackPoints = 3000;
+constexpr double kTextIntervalS = 0.2;
 
 QString fixName(int fixType) {
     switch (fixType) {
@@ -92,6 +93,18 @@ void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool model
     const auto& g = s.gps.value;
     fix_->setText(fixName(g.fixType));
     setFixColour(g.hasFix());
+    // Tabbed away, or less than kTextIntervalS since the last text: only what others read (the
+    // field at the fix) and the track keep going. (The age ticks every 0.1 s; each new text lays
+    // the form out again.)
+    const bool textDue = std::abs(now - textAt_) >= kTextIntervalS;
+    if (!isVisible() || !textDue) {
+        if (s.lastFixAt >= 0) {
+            if (modelReady) updateField(s.lastFix, now);
+            updateTrack(s.lastFix, s.lastFixAt);
+        }
+        return;
+    }
+    textAt_ = now;
     sats_->setText(QString::number(g.satellites));
     hdop_->setText(g.hdop < 0 ? tr("unknown") : QString::number(g.hdop, 'f', 2));
     if (s.lastFixAt < 0) {

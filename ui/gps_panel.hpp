@@ -52,6 +52,7 @@ class GpsPanel : public QWidget {
     std::optional<GeographicLib::LocalCartesian> origin_;
     double lastTrackFixAt_ = -1;
     int fixColourState_ = -1;  // -1 none yet, 0 red, 1 green
+    double textAt_ = -1e9;     // when the labels other than the fix were last written
     unsigned long styleChanges_ = 0;
 };
 

@@ -1,6 +1,11 @@
 #pragma once
 // A compass card that turns under a fixed lubber line: shows the true heading, with a marker for
 // magnetic north when the declination is known.
+//
+// The card (ticks, letters, magnetic marker) and the fixed symbols are drawn once into pixmaps
+// when the size or the declination changes; a frame only blits the card turned and one number.
+#include <QPixmap>
+#include <QStaticText>
 #include <QWidget>
 
 namespace imu::ui {
@@ -16,10 +21,17 @@ class HeadingIndicator : public QWidget {
 
   protected:
     void paintEvent(QPaintEvent*) override;
+    void resizeEvent(QResizeEvent*) override;
 
   private:
+    void renderCard(double r);
+    void renderOverlay(double r);
     double heading_ = 0;
     double declination_ = 0;
+    QPixmap card_;     // turns with the heading; empty when it must be drawn again
+    QPixmap overlay_;  // lubber line and aircraft, fixed
+    QStaticText headingText_;
+    int headingShown_ = -1;  // whole degrees in headingText_
 };
 
 }  // namespace imu::ui

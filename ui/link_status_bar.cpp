@@ -21,6 +21,10 @@ LinkStatusBar::LinkStatusBar(QWidget* parent) : QStatusBar(parent) {
 
 void LinkStatusBar::refresh(const vehicle::LinkHealth& h, double heartbeatAgeS,
                             const QString& lastText) {
+    // Numbers that change every frame, some in rich text: four times a second reads as live and
+    // spares the text layout of the whole bar at display rate.
+    if (sinceRefresh_.isValid() && sinceRefresh_.elapsed() < kRefreshIntervalMs) return;
+    sinceRefresh_.start();
     text_->setText(lastText);
     rates_->setText(
         tr("%1 kB/s  %2 frames/s").arg(h.bytesPerS / 1000, 0, 'f', 1).arg(h.framesPerS, 0, 'f', 0));

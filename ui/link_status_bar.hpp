@@ -1,5 +1,6 @@
 #pragma once
 // Link health at a glance: bytes/s, frames/s, loss, checksum errors, heartbeat age, recording.
+#include <QElapsedTimer>
 #include <QStatusBar>
 #include <QString>
 
@@ -18,6 +19,7 @@ class LinkStatusBar : public QStatusBar {
     // The recording field: "● REC name.tlog 1.2 MB", "not recording", or the error in red.
     void setRecording(bool active, const QString& path, quint64 bytes, const QString& error);
     QString recordingText() const;
+    static constexpr int kRefreshIntervalMs = 250;
 
   private:
     QLabel* rates_;
@@ -25,6 +27,7 @@ class LinkStatusBar : public QStatusBar {
     QLabel* heartbeat_;
     QLabel* recording_;
     QLabel* text_;
+    QElapsedTimer sinceRefresh_;
 };
 
 }  // namespace imu::ui

@@ -8,6 +8,9 @@
 #include <QLabel>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace imu::ui {
 
@@ -139,17 +142,8 @@ void PlotPanel::updateReadout(double x) {
 }
 
 bool PlotPanel::autoscaleRange(double& lower, double& upper) const {
-    bool found = false;
-    QCPRange data;
-    for (int i = 0; i < plot_->graphCount(); ++i) {
-        if (!plot_->graph(i)->visible()) continue;
-        bool ok = false;
-        const QCPRange r = plot_->graph(i)->getValueRange(ok);
-        if (!ok) continue;
-        data = found ? QCPRange(std::min(data.lower, r.lower), std::max(data.upper, r.upper)) : r;
-        found = true;
-    }
-    if (!found) return false;
+    if (!(dataLower_ <= dataUpper_)) return false;  // nothing shown
+    const QCPRange data(dataLower_, dataUpper_);
     const QCPRange shown = plot_->yAxis->range();
     const double span = std::max(1e-6, data.size());
     // Keep the range while the data fit inside it and use at least half of it:
@@ -167,16 +161,25 @@ void PlotPanel::refresh(double now) {
     // One point per horizontal pixel: min/max decimation happens in the store.
     const std::size_t maxPoints = std::size_t(std::max(200, plot_->width()));
     pointsShown_ = 0;
+    // The value range of what is shown, for autoscale (instead of a second pass over the graphs).
+    dataLower_ = std::numeric_limits<double>::infinity();
+    dataUpper_ = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < specs_.size(); ++i) {
         QCPGraph* g = plot_->graph(int(i));
         if (!g->visible()) continue;
         scratch_.clear();
         store_.copyWindow(specs_[i].series, t0, now, maxPoints, scratch_);
-        // Refilled in place: the container keeps its capacity from frame to frame.
+        // Refilled in place: the container keeps its capacity from frame to frame, and the points
+        // come in time order, so each add is an append.
         QCPGraphDataContainer& data = *g->data();
         data.clear();
-        for (const vehicle::SeriesPoint& p : scratch_)
-            data.add(QCPGraphData(p.t - now, p.value * scale_));
+        for (const vehicle::SeriesPoint& p : scratch_) {
+            const double v = p.value * scale_;
+            data.add(QCPGraphData(p.t - now, v));  // a NaN is a gap in the curve
+            if (std::isnan(v)) continue;
+            dataLower_ = std::min(dataLower_, v);
+            dataUpper_ = std::max(dataUpper_, v);
+        }
         pointsShown_ += int(scratch_.size());
     }
     bool full = fullReplotPending_;

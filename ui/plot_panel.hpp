@@ -71,6 +71,8 @@ class PlotPanel : public QWidget {
     int pointsShown_ = 0;
     unsigned long replots_ = 0, fullReplots_ = 0;
     double replotMsTotal_ = 0;
+    double dataLower_ = 0,
+           dataUpper_ = -1;  // value range of the last refresh; empty: lower > upper
     std::vector<vehicle::SeriesPoint> scratch_;
     QString readoutText_;
 };

@@ -37,13 +37,25 @@ std::size_t SeriesBuffer::lowerBound(double time) const {
     return lo;
 }
 
+std::size_t SeriesBuffer::upperBound(double time) const {
+    std::size_t lo = 0, hi = size_;
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (at(mid).t <= time)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 void SeriesBuffer::copyWindow(double t0, double t1, std::size_t maxPoints,
                               std::vector<SeriesPoint>& out) const {
     const std::size_t first = lowerBound(t0);
-    std::size_t last = first;
-    while (last < size_ && at(last).t <= t1) ++last;
+    const std::size_t last = std::max(first, upperBound(t1));
     const std::size_t count = last - first;
     if (count == 0) return;
+    out.reserve(out.size() + std::min(count, std::max<std::size_t>(maxPoints, 4) + 1));
     maxPoints = std::max<std::size_t>(maxPoints, 4);
     if (count <= maxPoints) {
         for (std::size_t i = first; i < last; ++i) out.push_back(at(i));

@@ -22,12 +22,17 @@ class SeriesBuffer {
     std::size_t capacity() const { return data_.size(); }
     unsigned long droppedOutOfOrder() const { return droppedOutOfOrder_; }
     // i = 0 is the oldest sample kept.
-    const SeriesPoint& at(std::size_t i) const { return data_[(head_ + i) % data_.size()]; }
+    const SeriesPoint& at(std::size_t i) const {
+        const std::size_t k = head_ + i;  // < 2 * capacity for i < size(): no division needed
+        return data_[k < data_.size() ? k : k - data_.size()];
+    }
     bool empty() const { return size_ == 0; }
     double newestTime() const { return empty() ? 0 : at(size_ - 1).t; }
 
     // Index of the first sample with t >= time (size() when none).
     std::size_t lowerBound(double time) const;
+    // Index of the first sample with t > time (size() when none).
+    std::size_t upperBound(double time) const;
 
     // Appends the samples with t in [t0, t1] to out. When there are more than maxPoints, buckets
     // of consecutive samples are reduced to their min and max (in time order), so spikes survive.
