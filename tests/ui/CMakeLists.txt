@@ -6,6 +6,7 @@ endif()
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 imu_add_test(test_ui SOURCES test_main_window.cpp test_widgets.cpp test_demo_window.cpp
              LIBS imuui Qt6::Test)
+imu_add_test(test_ui_pixels SERIAL SOURCES test_view3d_pixels.cpp LIBS imuui Qt6::Test)
 target_compile_definitions(test_ui PRIVATE
   IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/main-window.png"
   IMU_TEST_SCREENSHOT_SYNTHETIC="${CMAKE_BINARY_DIR}/screenshots/main-window-synthetic.png")
