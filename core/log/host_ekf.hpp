@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 #include "estimation/cycle_estimator.hpp"
 #include "estimation/ekf_params.hpp"
@@ -45,6 +46,53 @@ struct LoggedParameters {
     int seen = 0;                          // how many of them the log had
     bool magCalibrationSeen = false;       // all six MAG_S*/MAG_B*
 };
+
+// Sets the field behind one firmware parameter (PARAM_VALUE name, value in the parameter's
+// units); false for a name the host EKF does not use. magMask gets one bit per MAG_SX..MAG_BZ
+// (63 = all six).
+inline bool applyFirmwareParameter(std::string_view name, double v, LoggedParameters& p,
+                                   unsigned& magMask) {
+    struct Entry {
+        std::string_view name;
+        double* target;
+        unsigned magBit;
+    };
+    const Entry entries[] = {
+        {"MAG_SX", &p.magScale[0], 1},
+        {"MAG_SY", &p.magScale[1], 2},
+        {"MAG_SZ", &p.magScale[2], 4},
+        {"MAG_BX", &p.magBias[0], 8},
+        {"MAG_BY", &p.magBias[1], 16},
+        {"MAG_BZ", &p.magBias[2], 32},
+        {"MAG_DEC", &p.declinationDeg, 0},
+        {"MAG_INC", &p.inclinationDeg, 0},
+        {"MAG_F", &p.fieldUt, 0},
+        {"EKF_GYR_NSE", &p.ekf.gyroNoise, 0},
+        {"EKF_ACC_NSE", &p.ekf.accelNoise, 0},
+        {"EKF_MAG_NSE", &p.ekf.magNoise, 0},
+        {"EKF_RATE_RW", &p.ekf.rateRandomWalk, 0},
+        {"EKF_BIAS_RW", &p.ekf.biasRandomWalk, 0},
+        {"EKF_ACC_REJ", &p.ekf.accelRejectThreshold, 0},
+    };
+    for (const Entry& e : entries) {
+        if (e.name != name) continue;
+        *e.target = v;
+        magMask |= e.magBit;
+        return true;
+    }
+    return false;
+}
+
+// The same calibration and filter settings (the counters seen/magCalibrationSeen aside).
+inline bool sameParameters(const LoggedParameters& a, const LoggedParameters& b) {
+    return a.magScale == b.magScale && a.magBias == b.magBias &&
+           a.declinationDeg == b.declinationDeg && a.inclinationDeg == b.inclinationDeg &&
+           a.fieldUt == b.fieldUt && a.ekf.gyroNoise == b.ekf.gyroNoise &&
+           a.ekf.accelNoise == b.ekf.accelNoise && a.ekf.magNoise == b.ekf.magNoise &&
+           a.ekf.rateRandomWalk == b.ekf.rateRandomWalk &&
+           a.ekf.biasRandomWalk == b.ekf.biasRandomWalk &&
+           a.ekf.accelRejectThreshold == b.ekf.accelRejectThreshold;
+}
 
 // The EKF settings behind the firmware's EKF_* parameters.
 struct HostEkfNoise {

@@ -17,51 +17,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
-bool applyParameter(std::string_view name, double v, LoggedParameters& p, unsigned& magMask) {
-    struct Entry {
-        std::string_view name;
-        double* target;
-        unsigned magBit;
-    };
-    const Entry entries[] = {
-        {"MAG_SX", &p.magScale[0], 1},
-        {"MAG_SY", &p.magScale[1], 2},
-        {"MAG_SZ", &p.magScale[2], 4},
-        {"MAG_BX", &p.magBias[0], 8},
-        {"MAG_BY", &p.magBias[1], 16},
-        {"MAG_BZ", &p.magBias[2], 32},
-        {"MAG_DEC", &p.declinationDeg, 0},
-        {"MAG_INC", &p.inclinationDeg, 0},
-        {"MAG_F", &p.fieldUt, 0},
-        {"EKF_GYR_NSE", &p.ekf.gyroNoise, 0},
-        {"EKF_ACC_NSE", &p.ekf.accelNoise, 0},
-        {"EKF_MAG_NSE", &p.ekf.magNoise, 0},
-        {"EKF_RATE_RW", &p.ekf.rateRandomWalk, 0},
-        {"EKF_BIAS_RW", &p.ekf.biasRandomWalk, 0},
-        {"EKF_ACC_REJ", &p.ekf.accelRejectThreshold, 0},
-    };
-    for (const Entry& e : entries) {
-        if (e.name != name) continue;
-        *e.target = v;
-        magMask |= e.magBit;
-        return true;
-    }
-    return false;
-}
-
 double angleDeg(const quat::Quat<double>& a, const quat::Quat<double>& b) {
     const double dot = std::min(1.0, std::abs(a.dot(b)));
     return 2.0 * std::acos(dot) / kDegToRad;
-}
-
-bool sameParameters(const LoggedParameters& a, const LoggedParameters& b) {
-    return a.magScale == b.magScale && a.magBias == b.magBias &&
-           a.declinationDeg == b.declinationDeg && a.inclinationDeg == b.inclinationDeg &&
-           a.fieldUt == b.fieldUt && a.ekf.gyroNoise == b.ekf.gyroNoise &&
-           a.ekf.accelNoise == b.ekf.accelNoise && a.ekf.magNoise == b.ekf.magNoise &&
-           a.ekf.rateRandomWalk == b.ekf.rateRandomWalk &&
-           a.ekf.biasRandomWalk == b.ekf.biasRandomWalk &&
-           a.ekf.accelRejectThreshold == b.ekf.accelRejectThreshold;
 }
 
 void accumulate(AttitudeDifference& d, double deg, double& sumSq) {
@@ -99,7 +57,7 @@ LoggedParameters loggedParameters(const TlogFile& file) {
         if (!pv) continue;
         const std::string name = paramName(*pv);
         if (done.count(name) || !std::isfinite(pv->paramValue)) continue;
-        if (applyParameter(name, pv->paramValue, p, magMask)) {
+        if (applyFirmwareParameter(name, pv->paramValue, p, magMask)) {
             done[name] = true;
             ++p.seen;
         }
@@ -123,7 +81,7 @@ HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
                 LoggedParameters next = current;
                 unsigned mask = 0;
                 if (std::isfinite(pv->paramValue) &&
-                    applyParameter(paramName(*pv), pv->paramValue, next, mask) &&
+                    applyFirmwareParameter(paramName(*pv), pv->paramValue, next, mask) &&
                     !sameParameters(next, current)) {
                     current = next;
                     ekf.setParameters(current);

@@ -12,16 +12,6 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 // the last VehicleState::kAttitudeHistory firmware attitudes).
 constexpr double kPendingS = 1.0;
 
-bool sameParameters(const log::LoggedParameters& a, const log::LoggedParameters& b) {
-    return a.magScale == b.magScale && a.magBias == b.magBias &&
-           a.declinationDeg == b.declinationDeg && a.inclinationDeg == b.inclinationDeg &&
-           a.fieldUt == b.fieldUt && a.ekf.gyroNoise == b.ekf.gyroNoise &&
-           a.ekf.accelNoise == b.ekf.accelNoise && a.ekf.magNoise == b.ekf.magNoise &&
-           a.ekf.rateRandomWalk == b.ekf.rateRandomWalk &&
-           a.ekf.biasRandomWalk == b.ekf.biasRandomWalk &&
-           a.ekf.accelRejectThreshold == b.ekf.accelRejectThreshold;
-}
-
 log::RawImuSample toSample(const RawImuInput& r, std::uint64_t us) {
     log::RawImuSample s;
     s.timeUs = us;
@@ -36,35 +26,10 @@ log::RawImuSample toSample(const RawImuInput& r, std::uint64_t us) {
 log::LoggedParameters hostParameters(const std::map<std::string, ParameterEntry>& parameters) {
     log::LoggedParameters p;
     unsigned magMask = 0;
-    struct Entry {
-        const char* name;
-        double* target;
-        unsigned magBit;
-    };
-    const Entry entries[] = {
-        {"MAG_SX", &p.magScale[0], 1},
-        {"MAG_SY", &p.magScale[1], 2},
-        {"MAG_SZ", &p.magScale[2], 4},
-        {"MAG_BX", &p.magBias[0], 8},
-        {"MAG_BY", &p.magBias[1], 16},
-        {"MAG_BZ", &p.magBias[2], 32},
-        {"MAG_DEC", &p.declinationDeg, 0},
-        {"MAG_INC", &p.inclinationDeg, 0},
-        {"MAG_F", &p.fieldUt, 0},
-        {"EKF_GYR_NSE", &p.ekf.gyroNoise, 0},
-        {"EKF_ACC_NSE", &p.ekf.accelNoise, 0},
-        {"EKF_MAG_NSE", &p.ekf.magNoise, 0},
-        {"EKF_RATE_RW", &p.ekf.rateRandomWalk, 0},
-        {"EKF_BIAS_RW", &p.ekf.biasRandomWalk, 0},
-        {"EKF_ACC_REJ", &p.ekf.accelRejectThreshold, 0},
-    };
-    for (const Entry& e : entries) {
-        const auto it = parameters.find(e.name);
-        if (it == parameters.end() || !std::isfinite(it->second.value)) continue;
-        *e.target = double(it->second.value);
-        magMask |= e.magBit;
-        ++p.seen;
-    }
+    for (const auto& [name, entry] : parameters)
+        if (std::isfinite(entry.value) &&
+            log::applyFirmwareParameter(name, double(entry.value), p, magMask))
+            ++p.seen;
     p.magCalibrationSeen = magMask == 63;
     return p;
 }
@@ -110,7 +75,7 @@ void HostEstimator::takeParameters() {
     parametersVersion_ = version;
     const log::LoggedParameters p = hostParameters(vehicle_.state().snapshot().parameters);
     status_.firmwareParameters = p.seen > 0;
-    if (sameParameters(p, firmware_) && sameParameters(p, ekf_.parameters())) return;
+    if (log::sameParameters(p, firmware_) && log::sameParameters(p, ekf_.parameters())) return;
     firmware_ = p;
     ekf_.setParameters(p);
     if (userNoise_) ekf_.setNoise(*userNoise_);
