@@ -14,6 +14,7 @@ add_library(imuui STATIC
   artificial_horizon.cpp
   attitude_panel.cpp
   attitude_view_3d.cpp
+  scene_mesh.cpp
   connection_toolbar.cpp
   gps_panel.cpp
   heading_indicator.cpp

@@ -4,6 +4,7 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QPainter>
 #include <QQuaternion>
 #include <QResizeEvent>
 #include <QVBoxLayout>
@@ -15,14 +16,9 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
-#include <Qt3DExtras/QConeMesh>
-#include <Qt3DExtras/QCuboidMesh>
-#include <Qt3DExtras/QCylinderMesh>
 #include <Qt3DExtras/QDiffuseSpecularMaterial>
-#include <Qt3DExtras/QExtrudedTextMesh>
 #include <Qt3DExtras/QForwardRenderer>
 #include <Qt3DExtras/QOrbitCameraController>
-#include <Qt3DExtras/QPhongMaterial>
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DInput/QInputAspect>
 #include <Qt3DInput/QInputSettings>
@@ -30,12 +26,15 @@
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QPaintedTextureImage>
 #include <Qt3DRender/QRenderAspect>
 #include <Qt3DRender/QRenderCapabilities>
 #include <Qt3DRender/QRenderSettings>
+#include <Qt3DRender/QTexture>
 #include <cmath>
 
 #include "math/quaternion.hpp"
+#include "ui/scene_mesh.hpp"
 
 namespace imu::ui {
 namespace {
@@ -82,173 +81,96 @@ bool isSoftwareGl(const QString& renderer) {
            renderer.contains(QLatin1String("swrast"), Qt::CaseInsensitive);
 }
 
-// Boxes and arrows get their look from a Style: opaque Phong, or the reference board's one shared
-// translucent material.
-struct Style {
-    Qt3DRender::QMaterial* shared = nullptr;  // when set, every part uses it
-
-    Qt3DRender::QMaterial* material(QColor color, float shininess, int darker) const {
-        if (shared) return shared;
-        auto* m = new Qt3DExtras::QPhongMaterial();
-        m->setDiffuse(color);
-        m->setAmbient(color.darker(darker));
-        m->setShininess(shininess);
-        return m;
+// The palette row of scene::palette(), as the diffuse colours or as the specular grey levels.
+class PaletteImage : public Qt3DRender::QPaintedTextureImage {
+  public:
+    enum class Channel { Diffuse, Specular };
+    explicit PaletteImage(Channel channel) : channel_(channel) {
+        setSize(QSize(int(scene::palette().size()), 1));
     }
-};
 
-// Positions in the helper below are in the parent's coordinates.
-Qt3DCore::QEntity* addBox(Qt3DCore::QEntity* parent, QVector3D size, QVector3D at, QColor color,
-                          const Style& style, float shininess = 20) {
-    auto* e = new Qt3DCore::QEntity(parent);
-    auto* mesh = new Qt3DExtras::QCuboidMesh();
-    mesh->setXExtent(size.x());
-    mesh->setYExtent(size.y());
-    mesh->setZExtent(size.z());
-    auto* t = new Qt3DCore::QTransform();
-    t->setTranslation(at);
-    e->addComponent(mesh);
-    e->addComponent(style.material(color, shininess, 250));
-    e->addComponent(t);
-    return e;
-}
-
-// An arrow along +axis (unit vector in the parent's coordinates) from the origin.
-void addArrow(Qt3DCore::QEntity* parent, QVector3D axis, float length, QColor color,
-              const Style& style) {
-    Qt3DRender::QMaterial* material = style.material(color, 20, 200);
-    // Qt3D cylinders and cones run along their local +y.
-    const QQuaternion along = QQuaternion::rotationTo(QVector3D(0, 1, 0), axis);
-    auto* shaft = new Qt3DCore::QEntity(parent);
-    auto* shaftMesh = new Qt3DExtras::QCylinderMesh();
-    shaftMesh->setRadius(0.025f);
-    shaftMesh->setLength(length);
-    auto* shaftT = new Qt3DCore::QTransform();
-    shaftT->setRotation(along);
-    shaftT->setTranslation(axis * (length / 2));
-    shaft->addComponent(shaftMesh);
-    shaft->addComponent(material);
-    shaft->addComponent(shaftT);
-    auto* tip = new Qt3DCore::QEntity(parent);
-    auto* tipMesh = new Qt3DExtras::QConeMesh();
-    tipMesh->setBottomRadius(0.07f);
-    tipMesh->setLength(0.2f);
-    auto* tipT = new Qt3DCore::QTransform();
-    tipT->setRotation(along);
-    tipT->setTranslation(axis * (length + 0.1f));
-    tip->addComponent(tipMesh);
-    tip->addComponent(material);
-    tip->addComponent(tipT);
-}
-
-// The GY-85 board in body FRD coordinates: x forward, y right, z down (so "up" is -z).
-void buildBoard(Qt3DCore::QEntity* board) {
-    const Style opaque;
-    const float thickness = 0.06f;
-    addBox(board, {2.2f, 1.5f, thickness}, {0, 0, 0}, QColor(20, 120, 45), opaque, 5);
-    const float top = -thickness / 2;
-    // Chips: gyro (ITG-3205), accelerometer (ADXL345), magnetometer (HMC5883L), regulator.
-    addBox(board, {0.32f, 0.32f, 0.08f}, {0.45f, -0.35f, top - 0.04f}, QColor(25, 25, 28), opaque);
-    addBox(board, {0.28f, 0.22f, 0.06f}, {0.45f, 0.35f, top - 0.03f}, QColor(35, 35, 40), opaque);
-    addBox(board, {0.26f, 0.26f, 0.06f}, {-0.15f, 0.0f, top - 0.03f}, QColor(30, 30, 34), opaque);
-    addBox(board, {0.2f, 0.12f, 0.07f}, {-0.35f, 0.5f, top - 0.035f}, QColor(50, 50, 55), opaque);
-    // A row of gold pads and a black pin header along the back edge.
-    addBox(board, {0.12f, 1.3f, 0.14f}, {-0.98f, 0, top - 0.07f}, QColor(15, 15, 15), opaque);
-    for (int i = 0; i < 8; ++i) {
-        const float y = -0.56f + i * 0.16f;
-        addBox(board, {0.03f, 0.03f, 0.32f}, {-0.98f, y, top - 0.16f}, QColor(212, 175, 55), opaque,
-               80);
-    }
-    // A white silk-screen arrow near the front edge marks the forward direction.
-    addBox(board, {0.35f, 0.04f, 0.005f}, {0.85f, 0, top - 0.003f}, QColor(235, 235, 235), opaque);
-    // Body axes: X red forward, Y green right, Z blue down.
-    addArrow(board, {1, 0, 0}, 1.6f, QColor(220, 40, 40), opaque);
-    addArrow(board, {0, 1, 0}, 1.3f, QColor(40, 200, 60), opaque);
-    addArrow(board, {0, 0, 1}, 1.0f, QColor(50, 90, 230), opaque);
-}
-
-// The reference board: the same outline and a forward arrow, in one translucent colour.
-void buildReferenceBoard(Qt3DCore::QEntity* board) {
-    auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(board);
-    material->setAlphaBlendingEnabled(true);
-    material->setDiffuse(QColor(255, 140, 230, 90));  // translucent magenta
-    material->setAmbient(QColor(120, 50, 110));
-    material->setSpecular(QColor(40, 40, 40));
-    material->setShininess(10);
-    const Style translucent{material};
-    addBox(board, {2.24f, 1.54f, 0.08f}, {0, 0, 0}, {}, translucent);
-    addArrow(board, {1, 0, 0}, 1.6f, {}, translucent);
-}
-
-// Thin flat strips lying in the plane y = const, merged into one mesh: the whole ground grid is
-// one draw call (a box per line cost 42).
-Qt3DCore::QEntity* addStrips(Qt3DCore::QEntity* parent, const std::vector<QRectF>& strips, float y,
-                             QColor color) {
-    QByteArray bytes;
-    bytes.resize(qsizetype(strips.size() * 6 * 6 * sizeof(float)));
-    float* v = reinterpret_cast<float*>(bytes.data());
-    for (const QRectF& r : strips) {
-        const float x0 = float(r.left()), x1 = float(r.right());
-        const float z0 = float(r.top()), z1 = float(r.bottom());
-        for (const auto& [x, z] :
-             {std::pair{x0, z0}, {x0, z1}, {x1, z1}, {x0, z0}, {x1, z1}, {x1, z0}}) {
-            *v++ = x, *v++ = y, *v++ = z;  // position
-            *v++ = 0, *v++ = 1, *v++ = 0;  // normal, up
+  protected:
+    void paint(QPainter* painter) override {
+        int x = 0;
+        for (const scene::Swatch& s : scene::palette()) {
+            const QColor c = channel_ == Channel::Diffuse
+                                 ? QColor(s.r, s.g, s.b)
+                                 : QColor(s.specular, s.specular, s.specular);
+            painter->fillRect(QRect(x++, 0, 1, 1), c);
         }
     }
+
+  private:
+    Channel channel_;
+};
+
+// As QAbstractTexture*: the material takes a texture only when the QVariant holds that type.
+QVariant paletteTexture(PaletteImage::Channel channel) {
+    auto* texture = new Qt3DRender::QTexture2D();
+    texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    texture->addTextureImage(new PaletteImage(channel));
+    return QVariant::fromValue<Qt3DRender::QAbstractTexture*>(texture);
+}
+
+// One material paints every opaque part: the colours come from the palette texture.
+Qt3DRender::QMaterial* paletteMaterial() {
+    auto* m = new Qt3DExtras::QDiffuseSpecularMaterial();
+    m->setDiffuse(paletteTexture(PaletteImage::Channel::Diffuse));
+    m->setSpecular(paletteTexture(PaletteImage::Channel::Specular));
+    m->setAmbient(QColor(34, 36, 40));
+    m->setShininess(40);
+    return m;
+}
+
+Qt3DRender::QMaterial* referenceMaterial() {
+    auto* m = new Qt3DExtras::QDiffuseSpecularMaterial();
+    m->setAlphaBlendingEnabled(true);
+    m->setDiffuse(QColor(255, 40, 210, 110));  // translucent magenta
+    m->setAmbient(QColor(110, 10, 95));
+    m->setSpecular(QColor(40, 40, 40));
+    m->setShininess(10);
+    return m;
+}
+
+Qt3DRender::QGeometryRenderer* toRenderer(const scene::Mesh& mesh) {
+    const std::vector<float>& floats = mesh.data();
+    QByteArray bytes(reinterpret_cast<const char*>(floats.data()),
+                     qsizetype(floats.size() * sizeof(float)));
     auto* geometry = new Qt3DCore::QGeometry();
     auto* buffer = new Qt3DCore::QBuffer(geometry);
     buffer->setData(bytes);
-    const auto attribute = [&](const QString& name, uint offset) {
+    const uint stride = scene::Mesh::kFloatsPerVertex * sizeof(float);
+    const auto attribute = [&](const QString& name, uint size, uint offset) {
         auto* a = new Qt3DCore::QAttribute(geometry);
         a->setName(name);
         a->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
         a->setVertexBaseType(Qt3DCore::QAttribute::Float);
-        a->setVertexSize(3);
+        a->setVertexSize(size);
         a->setBuffer(buffer);
-        a->setByteStride(6 * sizeof(float));
+        a->setByteStride(stride);
         a->setByteOffset(offset);
-        a->setCount(uint(strips.size() * 6));
+        a->setCount(uint(mesh.vertexCount()));
         geometry->addAttribute(a);
     };
-    attribute(Qt3DCore::QAttribute::defaultPositionAttributeName(), 0);
-    attribute(Qt3DCore::QAttribute::defaultNormalAttributeName(), 3 * sizeof(float));
+    attribute(Qt3DCore::QAttribute::defaultPositionAttributeName(), 3, 0);
+    attribute(Qt3DCore::QAttribute::defaultNormalAttributeName(), 3, 3 * sizeof(float));
+    attribute(Qt3DCore::QAttribute::defaultTextureCoordinateAttributeName(), 2, 6 * sizeof(float));
     auto* renderer = new Qt3DRender::QGeometryRenderer();
     renderer->setGeometry(geometry);
     renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
-    auto* e = new Qt3DCore::QEntity(parent);
-    e->addComponent(renderer);
-    e->addComponent(Style{}.material(color, 5, 250));
-    return e;
+    return renderer;
 }
 
-// Ground grid and north marker, in scene coordinates (y up, north -z).
-void buildGround(Qt3DCore::QEntity* root) {
-    const float y = -1.3f, half = 5.0f, step = 0.5f;
-    std::vector<QRectF> minor, axes;
-    for (float v = -half; v <= half + 1e-3f; v += step) {
-        const bool axis = std::abs(v) < 1e-3f;
-        const float w = axis ? 0.025f : 0.01f;
-        auto& into = axis ? axes : minor;
-        into.push_back(QRectF(-half, v - w / 2, 2 * half, w));  // along x
-        into.push_back(QRectF(v - w / 2, -half, w, 2 * half));  // along z
-    }
-    addStrips(root, minor, y, QColor(150, 160, 175));
-    addStrips(root, axes, y + 0.001f, QColor(200, 205, 215));
-    addArrow(root, {0, 0, -1}, half - 0.6f, QColor(240, 170, 30), Style{});
-    auto* text = new Qt3DCore::QEntity(root);
-    auto* mesh = new Qt3DExtras::QExtrudedTextMesh();
-    mesh->setText(QStringLiteral("N"));
-    mesh->setDepth(0.05f);
-    auto* material = new Qt3DExtras::QPhongMaterial();
-    material->setDiffuse(QColor(240, 170, 30));
-    auto* t = new Qt3DCore::QTransform();
-    t->setScale(0.9f);
-    t->setRotationX(-90);
-    t->setTranslation({-0.3f, y + 0.01f, -half - 0.4f});
-    text->addComponent(mesh);
-    text->addComponent(material);
-    text->addComponent(t);
+// One entity, one draw call: a mesh with its material (and a transform when it moves).
+Qt3DCore::QEntity* addMeshEntity(Qt3DCore::QEntity* parent, const scene::Mesh& mesh,
+                                 Qt3DRender::QMaterial* material,
+                                 Qt3DCore::QTransform* transform = nullptr) {
+    auto* e = new Qt3DCore::QEntity(parent);
+    e->addComponent(toRenderer(mesh));
+    e->addComponent(material);
+    if (transform) e->addComponent(transform);
+    return e;
 }
 
 QQuaternion sceneRotation(const quat::Quat<double>& qNed) {
@@ -279,13 +201,23 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     // What Qt3DExtras::Qt3DWindow sets up, except that the frame loop is ours (Manual run mode):
     // under Xvfb or without vsync, Qt3D's own loop runs its aspect jobs at 60 Hz even with
     // nothing to draw. The render aspect submits right after the jobs of each processFrame().
+    //
+    // Qt3D's OpenGL renderer, not its RHI one (the Qt 6 default): in Qt 6.4 the RHI renderer
+    // samples a material's diffuse texture as black, and the scene's colours are a palette
+    // texture. QT3D_RENDERER is how Qt3D picks its renderer plugin; a user's choice is kept.
+    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
     window_ = new QWindow();
-    Qt3DExtras::setupWindowSurface(window_, Qt3DRender::API::RHI);
-    // setupWindowSurface asks for 4x MSAA; on a software rasteriser that multiplies the fill cost.
+    Qt3DExtras::setupWindowSurface(window_, Qt3DRender::API::OpenGL);
+    // setupWindowSurface asks for 4x MSAA; on a software rasteriser that multiplies the fill cost
+    // (a moving board cost 12.3 ms a frame at 400x300 with it, 5.1 ms without). It is set on the
+    // window and on the default format, which Qt3D's RHI renderer takes its sample count from.
     if (isSoftwareGl(probeGlRenderer())) {
-        QSurfaceFormat format = window_->format();
-        format.setSamples(0);
-        window_->setFormat(format);
+        const auto withoutMsaa = [](QSurfaceFormat format) {
+            format.setSamples(0);
+            return format;
+        };
+        window_->setFormat(withoutMsaa(window_->format()));
+        QSurfaceFormat::setDefaultFormat(withoutMsaa(QSurfaceFormat::defaultFormat()));
     }
     engine_ = new Qt3DCore::QAspectEngine(this);
     engine_->registerAspect(new Qt3DCore::QCoreAspect());
@@ -319,16 +251,15 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     addLight({-0.4f, -1.0f, -0.5f}, 1.0f);
     addLight({0.6f, 0.3f, 0.8f}, 0.45f);
 
-    auto* board = new Qt3DCore::QEntity(root_);
+    // Three entities, three draw calls: the board, the ground, and the reference board last, so
+    // that the translucent one is drawn after the opaque parts it lets show through.
+    Qt3DRender::QMaterial* opaque = paletteMaterial();
+    addMeshEntity(root_, scene::groundMesh(), opaque);
     boardTransform_ = new Qt3DCore::QTransform();
-    board->addComponent(boardTransform_);
-    buildBoard(board);
-    buildGround(root_);
-    // Last in the tree: translucent parts are drawn after the opaque ones they let show through.
-    reference_ = new Qt3DCore::QEntity(root_);
+    addMeshEntity(root_, scene::boardMesh(), opaque, boardTransform_);
     referenceTransform_ = new Qt3DCore::QTransform();
-    reference_->addComponent(referenceTransform_);
-    buildReferenceBoard(reference_);
+    reference_ =
+        addMeshEntity(root_, scene::referenceBoardMesh(), referenceMaterial(), referenceTransform_);
     reference_->setEnabled(false);
     boardTransform_->setRotation(sceneRotation(drawn_));
     referenceTransform_->setRotation(sceneRotation(referenceDrawn_));

@@ -15,3 +15,5 @@ if(TARGET imu-sitl)
   target_compile_definitions(test_ui PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
   add_dependencies(test_ui imu-sitl)
 endif()
+# The 3D view's meshes, without a display.
+imu_add_test(test_scene_mesh SOURCES test_scene_mesh.cpp LIBS imuui)
