@@ -19,6 +19,7 @@ add_library(imuui STATIC
   gps_panel.cpp
   heading_indicator.cpp
   link_status_bar.cpp
+  live_label.cpp
   main_window.cpp
   message_inspector.cpp
   parameter_editor.cpp

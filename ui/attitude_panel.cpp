@@ -9,17 +9,18 @@
 
 #include "ui/artificial_horizon.hpp"
 #include "ui/heading_indicator.hpp"
+#include "ui/live_label.hpp"
 
 namespace imu::ui {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-// Rates, quaternion and age are read, not watched: 10 times a second is plenty (each change of a
-// word-wrapped label costs a text layout of the panel).
+// Rates, quaternion and age are read, not watched: 10 times a second is plenty.
 constexpr double kDetailIntervalS = 0.1;
+const QColor kAlarm(0xd3, 0x33, 0x33);
 
-QLabel* bigValue(QWidget* parent) {
-    auto* l = new QLabel(QStringLiteral("--"), parent);
+LiveLabel* bigValue(QWidget* parent) {
+    auto* l = new LiveLabel(QStringLiteral("-179.9°"), parent);
     QFont f = l->font();
     f.setPointSizeF(f.pointSizeF() * 1.6);
     f.setBold(true);
@@ -27,13 +28,7 @@ QLabel* bigValue(QWidget* parent) {
     f.setFamily(QStringLiteral("DejaVu Sans Mono"));
     l->setFont(f);
     l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    // A fixed size: a new number every frame then only repaints the label; a label whose size
-    // may change makes every setText() lay the whole panel out again.
-    const QFontMetrics m = l->fontMetrics();
-    l->setFixedSize(std::max(m.horizontalAdvance(QStringLiteral("-179.9°")),
-                             m.horizontalAdvance(AttitudePanel::tr("unknown"))) +
-                        8,
-                    l->sizeHint().height());
+    l->setText(QStringLiteral("--"));
     return l;
 }
 
@@ -63,18 +58,15 @@ AttitudePanel::AttitudePanel(QWidget* parent) : QWidget(parent) {
     pitch_ = bigValue(this);
     yaw_ = bigValue(this);
     trueHeading_ = bigValue(this);
-    declination_ = new QLabel(this);
-    rates_ = new QLabel(this);
-    quaternion_ = new QLabel(this);
-    age_ = new QLabel(this);
-    for (QLabel* l : {declination_, rates_, quaternion_, age_}) {
-        l->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        l->setWordWrap(true);
-    }
+    declination_ =
+        new LiveLabel(tr("Declination -12.34° (WMM at the GPS fix; MAG_DEC is 0)"), this);
+    rates_ = new LiveLabel(tr("Rates  p -999.9  q -999.9  r -999.9 °/s"), this);
+    quaternion_ = new LiveLabel(tr("q  [-0.0000  -0.0000  -0.0000  -0.0000]"), this);
+    age_ = new LiveLabel(tr("Attitude stale: 999.9 s old"), this);
 
     auto* numbers = new QGridLayout();
     int row = 0;
-    const auto addRow = [&](const QString& name, QLabel* value) {
+    const auto addRow = [&](const QString& name, LiveLabel* value) {
         auto* n = new QLabel(name, this);
         numbers->addWidget(n, row, 0);
         numbers->addWidget(value, row, 1);
@@ -142,9 +134,10 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
                              .arg(a.q[2], 0, 'f', 4)
                              .arg(a.q[3], 0, 'f', 4));
     const double age = s.attitude.age(now);
-    age_->setText(age > 1.0
-                      ? tr("<b style='color:#d33'>Attitude stale: %1 s old</b>").arg(age, 0, 'f', 1)
-                      : tr("Attitude age %1 ms").arg(age * 1000, 0, 'f', 0));
+    if (age > 1.0)
+        age_->setText(tr("Attitude stale: %1 s old").arg(age, 0, 'f', 1), kAlarm);
+    else
+        age_->setText(tr("Attitude age %1 ms").arg(age * 1000, 0, 'f', 0));
 }
 
 }  // namespace imu::ui

@@ -6,7 +6,9 @@
 
 #include "vehicle/vehicle_state.hpp"
 
-class QLabel;
+namespace imu::ui {
+class LiveLabel;
+}
 
 namespace imu::ui {
 
@@ -43,14 +45,14 @@ class AttitudePanel : public QWidget {
   private:
     ArtificialHorizon* horizon_;
     HeadingIndicator* heading_;
-    QLabel* roll_;
-    QLabel* pitch_;
-    QLabel* yaw_;
-    QLabel* trueHeading_;
-    QLabel* declination_;
-    QLabel* rates_;
-    QLabel* quaternion_;
-    QLabel* age_;
+    LiveLabel* roll_;
+    LiveLabel* pitch_;
+    LiveLabel* yaw_;
+    LiveLabel* trueHeading_;
+    LiveLabel* declination_;
+    LiveLabel* rates_;
+    LiveLabel* quaternion_;
+    LiveLabel* age_;
     DisplayedAttitude displayed_;
     double detailsAt_ = -1e9;  // when rates, quaternion and age were last written
 };

@@ -3,12 +3,12 @@
 #include <qcustomplot.h>
 #include <QDateTime>
 #include <QFormLayout>
-#include <QLabel>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "geo/date.hpp"
 #include "geo/wmm.hpp"
+#include "ui/live_label.hpp"
 
 namespace imu::ui {
 namespace {
@@ -16,6 +16,7 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 constexpr int kMaxTrackPoints = 3000;
 constexpr double kTextIntervalS = 0.2;
+const QColor kFixColour(0x1a, 0x8a, 0x2a), kNoFixColour(0xcc, 0x22, 0x22);
 
 QString fixName(int fixType) {
     switch (fixType) {
@@ -41,21 +42,22 @@ QString fixName(int fixType) {
 }  // namespace
 
 GpsPanel::GpsPanel(QWidget* parent) : QWidget(parent) {
-    fix_ = new QLabel(tr("NO GPS DATA"), this);
+    fix_ = new LiveLabel(tr("RTK float"), this);
     QFont big = fix_->font();
     big.setPointSizeF(big.pointSizeF() * 1.4);
     big.setBold(true);
     fix_->setFont(big);
-    sats_ = new QLabel(QStringLiteral("--"), this);
-    hdop_ = new QLabel(QStringLiteral("--"), this);
-    position_ = new QLabel(QStringLiteral("--"), this);
-    altitude_ = new QLabel(QStringLiteral("--"), this);
-    speed_ = new QLabel(QStringLiteral("--"), this);
-    age_ = new QLabel(QStringLiteral("--"), this);
-    wmm_ = new QLabel(tr("WMM: waiting for a fix"), this);
-    wmm_->setWordWrap(true);
-    for (QLabel* l : {sats_, hdop_, position_, altitude_, speed_, age_, wmm_})
-        l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    fix_->setText(tr("NO GPS DATA"), kNoFixColour);
+    sats_ = new LiveLabel(QStringLiteral("99"), this);
+    hdop_ = new LiveLabel(QStringLiteral("99.99"), this);
+    position_ = new LiveLabel(QStringLiteral("89.9999999°N  179.9999999°W"), this);
+    altitude_ = new LiveLabel(QStringLiteral("-9999.9 m"), this);
+    speed_ = new LiveLabel(QStringLiteral("999.99 m/s  359.9°"), this);
+    age_ = new LiveLabel(tr("fix lost 9999.9 s ago"), this);
+    wmm_ = new LiveLabel(tr("D -12.34°  I -89.99°  F 99999 nT"), this);
+    for (LiveLabel* l : {sats_, hdop_, position_, altitude_, speed_, age_})
+        l->setText(QStringLiteral("--"));
+    wmm_->setText(tr("WMM: waiting for a fix"));
 
     auto* form = new QFormLayout();
     form->addRow(tr("Fix"), fix_);
@@ -80,22 +82,23 @@ GpsPanel::GpsPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(track_, 1);
 }
 
+QColor GpsPanel::fixColour() const {
+    return fix_->color();
+}
+
 QString GpsPanel::fixText() const {
     return fix_->text();
 }
 
 void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool modelReady) {
     if (!s.gps.received()) {
-        fix_->setText(tr("NO GPS DATA"));
-        setFixColour(false);
+        fix_->setText(tr("NO GPS DATA"), kNoFixColour);
         return;
     }
     const auto& g = s.gps.value;
-    fix_->setText(fixName(g.fixType));
-    setFixColour(g.hasFix());
+    fix_->setText(fixName(g.fixType), g.hasFix() ? kFixColour : kNoFixColour);
     // Tabbed away, or less than kTextIntervalS since the last text: only what others read (the
-    // field at the fix) and the track keep going. (The age ticks every 0.1 s; each new text lays
-    // the form out again.)
+    // field at the fix) and the track keep going.
     const bool textDue = std::abs(now - textAt_) >= kTextIntervalS;
     if (!isVisible() || !textDue) {
         if (s.lastFixAt >= 0) {
@@ -125,21 +128,12 @@ void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool model
                         .arg(f.speedMps, 0, 'f', 2)
                         .arg(f.courseRad * kDeg, 0, 'f', 1));
     const double age = now - s.lastFixAt;
-    age_->setText(g.hasFix()
-                      ? tr("%1 s").arg(age, 0, 'f', 1)
-                      : tr("<b style='color:#c22'>fix lost %1 s ago</b>").arg(age, 0, 'f', 1));
+    if (g.hasFix())
+        age_->setText(tr("%1 s").arg(age, 0, 'f', 1));
+    else
+        age_->setText(tr("fix lost %1 s ago").arg(age, 0, 'f', 1), kNoFixColour);
     if (modelReady) updateField(f, now);
     updateTrack(f, s.lastFixAt);
-}
-
-void GpsPanel::setFixColour(bool hasFix) {
-    // A style sheet change re-polishes the label (and its layout): only when the state flips.
-    const int state = hasFix ? 1 : 0;
-    if (state == fixColourState_) return;
-    fixColourState_ = state;
-    ++styleChanges_;
-    fix_->setStyleSheet(hasFix ? QStringLiteral("color: #1a8a2a;")
-                               : QStringLiteral("color: #c22;"));
 }
 
 void GpsPanel::updateField(const vehicle::GpsInput& fix, double now) {

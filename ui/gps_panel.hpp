@@ -8,11 +8,13 @@
 
 #include "vehicle/vehicle_state.hpp"
 
-class QLabel;
+class QColor;
 class QCustomPlot;
 class QCPCurve;
 
 namespace imu::ui {
+
+class LiveLabel;
 
 struct FieldAtFix {
     double declinationRad = 0;
@@ -29,31 +31,28 @@ class GpsPanel : public QWidget {
     // The WMM field at the last fix, when there is one.
     const std::optional<FieldAtFix>& fieldAtFix() const { return field_; }
     QString fixText() const;
-    // How many times the fix label changed colour (a style sheet is set only on a change).
-    unsigned long styleChanges() const { return styleChanges_; }
+    // Green with a 2D/3D fix, red without.
+    QColor fixColour() const;
 
   private:
-    void setFixColour(bool hasFix);
     void updateField(const vehicle::GpsInput& fix, double now);
     void updateTrack(const vehicle::GpsInput& fix, double fixAt);
 
-    QLabel* fix_;
-    QLabel* sats_;
-    QLabel* hdop_;
-    QLabel* position_;
-    QLabel* altitude_;
-    QLabel* speed_;
-    QLabel* age_;
-    QLabel* wmm_;
+    LiveLabel* fix_;
+    LiveLabel* sats_;
+    LiveLabel* hdop_;
+    LiveLabel* position_;
+    LiveLabel* altitude_;
+    LiveLabel* speed_;
+    LiveLabel* age_;
+    LiveLabel* wmm_;
     QCustomPlot* track_;
     QCPCurve* trackCurve_;
     std::optional<FieldAtFix> field_;
     double fieldComputedAt_ = -1e9;
     std::optional<GeographicLib::LocalCartesian> origin_;
     double lastTrackFixAt_ = -1;
-    int fixColourState_ = -1;  // -1 none yet, 0 red, 1 green
-    double textAt_ = -1e9;     // when the labels other than the fix were last written
-    unsigned long styleChanges_ = 0;
+    double textAt_ = -1e9;  // when the labels other than the fix were last written
 };
 
 }  // namespace imu::ui

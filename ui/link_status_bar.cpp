@@ -1,61 +1,60 @@
 #include "ui/link_status_bar.hpp"
 
 #include <QFileInfo>
-#include <QLabel>
 #include <QLocale>
+
+#include "ui/live_label.hpp"
 
 namespace imu::ui {
 
+namespace {
+
+const QColor kBad(0xcc, 0x22, 0x22), kGood(0x1a, 0x8a, 0x2a);
+
+}  // namespace
+
 LinkStatusBar::LinkStatusBar(QWidget* parent) : QStatusBar(parent) {
-    text_ = new QLabel(this);
-    rates_ = new QLabel(this);
-    loss_ = new QLabel(this);
-    heartbeat_ = new QLabel(this);
-    recording_ = new QLabel(tr("not recording"), this);
+    text_ = new LiveLabel(QString(), this);
+    rates_ = new LiveLabel(tr("9999.9 kB/s  9999 frames/s"), this);
+    loss_ = new LiveLabel(tr("loss 100.0 %  crc err 99999"), this);
+    heartbeat_ = new LiveLabel(tr("heartbeat 999.9 s"), this);
+    recording_ = new LiveLabel(
+        tr("● REC imustation-20261214-021033-tcp_127.0.0.1_45299.tlog 999.9 kB"), this);
+    recording_->setText(tr("not recording"));
     addWidget(text_, 1);
-    for (QLabel* l : {rates_, loss_, heartbeat_, recording_}) {
-        l->setMinimumWidth(110);
-        addPermanentWidget(l);
-    }
+    for (LiveLabel* l : {rates_, loss_, heartbeat_, recording_}) addPermanentWidget(l);
 }
 
 void LinkStatusBar::refresh(const vehicle::LinkHealth& h, double heartbeatAgeS,
                             const QString& lastText) {
-    // Numbers that change every frame, some in rich text: four times a second reads as live and
-    // spares the text layout of the whole bar at display rate.
+    // Numbers that change every frame: four times a second reads as live.
     if (sinceRefresh_.isValid() && sinceRefresh_.elapsed() < kRefreshIntervalMs) return;
     sinceRefresh_.start();
     text_->setText(lastText);
     rates_->setText(
         tr("%1 kB/s  %2 frames/s").arg(h.bytesPerS / 1000, 0, 'f', 1).arg(h.framesPerS, 0, 'f', 0));
     const bool lossy = h.lossPercent > 1 || h.checksumErrors > 0;
-    loss_->setText(tr("<span style='color:%1'>loss %2 %  crc err %3</span>")
-                       .arg(lossy ? "#c22" : "#1a8a2a")
-                       .arg(h.lossPercent, 0, 'f', 1)
-                       .arg(h.checksumErrors));
+    loss_->setText(tr("loss %1 %  crc err %2").arg(h.lossPercent, 0, 'f', 1).arg(h.checksumErrors),
+                   lossy ? kBad : kGood);
     if (heartbeatAgeS < 0)
-        heartbeat_->setText(tr("<span style='color:#c22'>no heartbeat</span>"));
+        heartbeat_->setText(tr("no heartbeat"), kBad);
     else
-        heartbeat_->setText(tr("<span style='color:%1'>heartbeat %2 s</span>")
-                                .arg(heartbeatAgeS > 3 ? "#c22" : "#1a8a2a")
-                                .arg(heartbeatAgeS, 0, 'f', 1));
+        heartbeat_->setText(tr("heartbeat %1 s").arg(heartbeatAgeS, 0, 'f', 1),
+                            heartbeatAgeS > 3 ? kBad : kGood);
 }
 
 void LinkStatusBar::setRecording(bool active, const QString& path, quint64 bytes,
                                  const QString& error) {
-    const QString name = QFileInfo(path).fileName();
-    QString text;
     if (!error.isEmpty())
-        text = tr("<span style='color:#c22'>&#9888; not recording: %1</span>")
-                   .arg(error.toHtmlEscaped());
+        recording_->setText(tr("⚠ not recording: %1").arg(error), kBad);
     else if (active)
-        text = tr("<span style='color:#c22'>&#9679; REC</span> %1  %2")
-                   .arg(name.toHtmlEscaped(), QLocale::system().formattedDataSize(
-                                                  qint64(bytes), 1, QLocale::DataSizeSIFormat));
+        recording_->setText(
+            tr("● REC %1  %2")
+                .arg(QFileInfo(path).fileName(), QLocale::system().formattedDataSize(
+                                                     qint64(bytes), 1, QLocale::DataSizeSIFormat)),
+            kBad);
     else
-        text = tr("not recording");
-    if (text == recording_->text()) return;
-    recording_->setText(text);
+        recording_->setText(tr("not recording"));
     recording_->setToolTip(path);
 }
 

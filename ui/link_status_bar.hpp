@@ -6,9 +6,9 @@
 
 #include "vehicle/link_health.hpp"
 
-class QLabel;
-
 namespace imu::ui {
+
+class LiveLabel;
 
 class LinkStatusBar : public QStatusBar {
     Q_OBJECT
@@ -22,11 +22,11 @@ class LinkStatusBar : public QStatusBar {
     static constexpr int kRefreshIntervalMs = 250;
 
   private:
-    QLabel* rates_;
-    QLabel* loss_;
-    QLabel* heartbeat_;
-    QLabel* recording_;
-    QLabel* text_;
+    LiveLabel* rates_;
+    LiveLabel* loss_;
+    LiveLabel* heartbeat_;
+    LiveLabel* recording_;
+    LiveLabel* text_;
     QElapsedTimer sinceRefresh_;
 };
 

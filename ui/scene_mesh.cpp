@@ -6,8 +6,11 @@ namespace imu::ui::scene {
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
-// Facets around a cylinder or cone: round enough at the sizes the view shows them.
-constexpr int kSlices = 14;
+// Facets around an arrow's shaft and tip: round enough at the sizes the view shows them. A
+// shaft is a few pixels wide: its facets are long slivers, the most expensive triangles for a
+// software rasteriser, so it gets few.
+constexpr int kShaftSlices = 6;
+constexpr int kTipSlices = 12;
 
 Vec3 operator+(Vec3 a, Vec3 b) {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
@@ -94,23 +97,28 @@ void Mesh::addArrow(Vec3 axis, float length, float shaftRadius, float tipRadius,
     axis = normalized(axis);
     Vec3 p, q;
     perpendiculars(axis, p, q);
-    const auto radial = [&](int i) {
-        const float a = 2 * kPi * float(i) / kSlices;
+    const auto radial = [&](int i, int slices) {
+        const float a = 2 * kPi * float(i) / float(slices);
         return p * std::cos(a) + q * std::sin(a);
     };
     const Vec3 tipBase = axis * length, apex = axis * (length + tipLength);
-    // The cone's side normal leans towards the apex by the cone's half angle.
-    const auto coneNormal = [&](Vec3 r) { return normalized(r * tipLength + axis * tipRadius); };
-    for (int i = 0; i < kSlices; ++i) {
-        const Vec3 r0 = radial(i), r1 = radial(i + 1), rMid = normalized(r0 + r1);
+    for (int i = 0; i < kShaftSlices; ++i) {
+        const Vec3 r0 = radial(i, kShaftSlices), r1 = radial(i + 1, kShaftSlices);
+        const Vec3 rMid = normalized(r0 + r1);
         const Corner b0{r0 * shaftRadius, r0}, b1{r1 * shaftRadius, r1};
         const Corner t0{r0 * shaftRadius + tipBase, r0}, t1{r1 * shaftRadius + tipBase, r1};
         triangle(b0, b1, t1, rMid, part);
         triangle(b0, t1, t0, rMid, part);
+    }
+    // The cone's side normal leans towards the apex by the cone's half angle.
+    const auto coneNormal = [&](Vec3 r) { return normalized(r * tipLength + axis * tipRadius); };
+    const Vec3 down = axis * -1.0f;
+    for (int i = 0; i < kTipSlices; ++i) {
+        const Vec3 r0 = radial(i, kTipSlices), r1 = radial(i + 1, kTipSlices);
+        const Vec3 rMid = normalized(r0 + r1);
         const Corner c0{tipBase + r0 * tipRadius, coneNormal(r0)};
         const Corner c1{tipBase + r1 * tipRadius, coneNormal(r1)};
         triangle(c0, c1, {apex, coneNormal(rMid)}, coneNormal(rMid), part);
-        const Vec3 down = axis * -1.0f;
         triangle({tipBase, down}, {c0.p, down}, {c1.p, down}, down, part);
     }
 }
@@ -153,7 +161,9 @@ Mesh referenceBoardMesh() {
 
 Mesh groundMesh() {
     Mesh m;
-    const float y = kGroundY, half = 5.0f, step = 0.5f;
+    // One line a metre (a board length is 2.2): each line costs a software rasteriser about as
+    // much as the board.
+    const float y = kGroundY, half = 5.0f, step = 1.0f;
     const Vec3 up{0, 1, 0};
     for (int i = 0; i <= int(2 * half / step + 0.5f); ++i) {
         const float v = -half + float(i) * step;

@@ -156,7 +156,7 @@ TEST(AttitudeView3D, ReferenceBoardShowsAndHides) {
     EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
 }
 
-TEST(GpsPanel, FixColourIsSetOnlyWhenTheFixChanges) {
+TEST(GpsPanel, FixIsGreenAndALostFixRed) {
     qtApp();
     ui::GpsPanel panel;
     vehicle::VehicleSnapshot s;
@@ -167,10 +167,12 @@ TEST(GpsPanel, FixColourIsSetOnlyWhenTheFixChanges) {
     s.lastFixAt = 1;
     s.lastFix = s.gps.value;
     for (int i = 0; i < 50; ++i) panel.refresh(s, 1 + i * 0.03, false);
-    EXPECT_EQ(panel.styleChanges(), 1u);
+    EXPECT_EQ(panel.fixText(), QStringLiteral("3D fix"));
+    const QColor green = panel.fixColour();
+    EXPECT_GT(green.green(), green.red());
     s.gps.value.fixType = 1;  // lost
     for (int i = 0; i < 50; ++i) panel.refresh(s, 3 + i * 0.03, false);
-    EXPECT_EQ(panel.styleChanges(), 2u);
+    EXPECT_GT(panel.fixColour().red(), panel.fixColour().green());
     EXPECT_EQ(panel.fixText(), QStringLiteral("NO FIX"));
 }
 
