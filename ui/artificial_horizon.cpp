@@ -26,6 +26,8 @@ QPointF centreOf(const QPixmap& pm) {
 
 ArtificialHorizon::ArtificialHorizon(QWidget* parent) : QWidget(parent) {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    // Filled by Qt before each paint, so the widgets below it are not repainted with it.
+    setAutoFillBackground(true);
 }
 
 void ArtificialHorizon::setAttitude(double rollRad, double pitchRad) {

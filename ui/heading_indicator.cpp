@@ -24,6 +24,8 @@ QPixmap squarePixmap(double r, qreal dpr) {
 
 HeadingIndicator::HeadingIndicator(QWidget* parent) : QWidget(parent) {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    // Filled by Qt before each paint, so the widgets below it are not repainted with it.
+    setAutoFillBackground(true);
 }
 
 void HeadingIndicator::setHeading(double trueHeadingRad, double declinationRad) {

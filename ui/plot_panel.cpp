@@ -33,10 +33,16 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
     plot_->legend->setBrush(QColor(255, 255, 255, 200));
     plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     plot_->setMinimumHeight(120);
-    plot_->addLayer(QStringLiteral("curves"), plot_->layer(QStringLiteral("main")),
+    // Two paint buffers, composited on every repaint: everything that changes only with the
+    // axes, and the curves (with the legend and the cursor) on top, redrawn alone each frame.
+    // QCustomPlot's own "overlay" layer would be a third buffer.
+    plot_->layer(QStringLiteral("overlay"))->setMode(QCPLayer::lmLogical);
+    plot_->addLayer(QStringLiteral("curves"), plot_->layer(QStringLiteral("overlay")),
                     QCustomPlot::limAbove);
     curves_ = plot_->layer(QStringLiteral("curves"));
     curves_->setMode(QCPLayer::lmBuffered);
+    // It paints every pixel: the dock and panel below need no repaint when it changes.
+    plot_->setAttribute(Qt::WA_OpaquePaintEvent);
     plot_->xAxis->setRange(-windowS_, 0);
     for (const auto& s : specs_) {
         QCPGraph* g = plot_->addGraph();
@@ -50,6 +56,7 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         g->setAntialiased(false);
         g->setAdaptiveSampling(true);
     }
+    plot_->legend->setLayer(curves_);  // after the graphs: drawn over them
     cursor_ = new QCPItemStraightLine(plot_);
     cursor_->setLayer(curves_);
     cursor_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
