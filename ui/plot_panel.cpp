@@ -56,7 +56,7 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         g->setAntialiased(false);
         g->setAdaptiveSampling(true);
     }
-    plot_->legend->setLayer(curves_);  // after the graphs: drawn over them
+    legendOnCurves();
     cursor_ = new QCPItemStraightLine(plot_);
     cursor_->setLayer(curves_);
     cursor_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
@@ -86,10 +86,12 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         connect(box, &QCheckBox::toggled, this, [this, i](bool on) {
             fullReplotPending_ = true;  // the legend changes
             plot_->graph(int(i))->setVisible(on);
-            if (on)
+            if (on) {
                 plot_->graph(int(i))->addToLegend();
-            else
+                legendOnCurves();
+            } else {
                 plot_->graph(int(i))->removeFromLegend();
+            }
         });
         enabled_.push_back(box);
         controls->addWidget(box);
@@ -216,6 +218,13 @@ void PlotPanel::refresh(double now) {
         ++replots_;
         replotMsTotal_ += timer.nsecsElapsed() * 1e-6;
     }
+}
+
+void PlotPanel::legendOnCurves() {
+    // The legend box, then its items (QCustomPlot puts new items on its "legend" layer): last
+    // on the curves layer, so drawn over the curves, in the curves' paint buffer.
+    plot_->legend->setLayer(curves_);
+    for (int i = 0; i < plot_->legend->itemCount(); ++i) plot_->legend->item(i)->setLayer(curves_);
 }
 
 }  // namespace imu::ui

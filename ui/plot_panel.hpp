@@ -49,6 +49,7 @@ class PlotPanel : public QWidget {
     void resetReplotStats() { replots_ = 0, fullReplots_ = 0, replotMsTotal_ = 0; }
 
   private:
+    void legendOnCurves();
     void updateReadout(double x);
     // New y range for autoscale, or the current one when it still fits the data
     // well.
