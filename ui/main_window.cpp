@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "geo/wmm.hpp"
+#include "io/thread_name.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/calibration_wizard_transport.hpp"
@@ -54,6 +55,7 @@ MainWindow::MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget
     setWindowTitle(tr("imustation"));
     // Loading the magnetic model reads files: keep it off the GUI thread.
     modelLoader_ = std::thread([this] {
+        io::nameThisThread("imu-wmm");
         geo::WorldMagneticModel::shared();
         modelReady_ = true;
     });

@@ -28,13 +28,13 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
     plot_->axisRect()->setRangeDrag(Qt::Vertical);
     plot_->xAxis->setLabel(tr("time (s, 0 = now)"));
     plot_->yAxis->setLabel(unit_);
-    plot_->legend->setVisible(true);
-    plot_->legend->setFont(font());
-    plot_->legend->setBrush(QColor(255, 255, 255, 200));
+    // No legend in the plot: the series check boxes above it, in the curves' colours, are the
+    // legend (text drawn in every frame's curve layer cost about 0.25 ms a plot).
+    plot_->legend->setVisible(false);
     plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     plot_->setMinimumHeight(120);
     // Two paint buffers, composited on every repaint: everything that changes only with the
-    // axes, and the curves (with the legend and the cursor) on top, redrawn alone each frame.
+    // axes, and the curves (with the cursor) on top, redrawn alone each frame.
     // QCustomPlot's own "overlay" layer would be a third buffer.
     plot_->layer(QStringLiteral("overlay"))->setMode(QCPLayer::lmLogical);
     plot_->addLayer(QStringLiteral("curves"), plot_->layer(QStringLiteral("overlay")),
@@ -56,7 +56,6 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         g->setAntialiased(false);
         g->setAdaptiveSampling(true);
     }
-    legendOnCurves();
     cursor_ = new QCPItemStraightLine(plot_);
     cursor_->setLayer(curves_);
     cursor_->setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
@@ -83,15 +82,10 @@ PlotPanel::PlotPanel(const vehicle::SeriesStore& store, QString unit, double sca
         box->setChecked(true);
         box->setStyleSheet(QStringLiteral("QCheckBox { color: %1; font-weight: bold; }")
                                .arg(specs_[i].color.name()));
+        box->setToolTip(tr("Show or hide %1").arg(specs_[i].label));
         connect(box, &QCheckBox::toggled, this, [this, i](bool on) {
-            fullReplotPending_ = true;  // the legend changes
+            fullReplotPending_ = true;  // the autoscaled range may change
             plot_->graph(int(i))->setVisible(on);
-            if (on) {
-                plot_->graph(int(i))->addToLegend();
-                legendOnCurves();
-            } else {
-                plot_->graph(int(i))->removeFromLegend();
-            }
         });
         enabled_.push_back(box);
         controls->addWidget(box);
@@ -218,13 +212,6 @@ void PlotPanel::refresh(double now) {
         ++replots_;
         replotMsTotal_ += timer.nsecsElapsed() * 1e-6;
     }
-}
-
-void PlotPanel::legendOnCurves() {
-    // The legend box, then its items (QCustomPlot puts new items on its "legend" layer): last
-    // on the curves layer, so drawn over the curves, in the curves' paint buffer.
-    plot_->legend->setLayer(curves_);
-    for (int i = 0; i < plot_->legend->itemCount(); ++i) plot_->legend->item(i)->setLayer(curves_);
 }
 
 }  // namespace imu::ui

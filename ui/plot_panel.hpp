@@ -5,7 +5,7 @@
 //
 // The time axis is relative (0 = now, the window to the left), so it stands
 // still while the data scroll: a display frame redraws only the curves' own
-// layer, and the axes, grid and legend are drawn again only when a range or a
+// layer, and the axes and grid are drawn again only when a range or a
 // series changed (autoscale widens with headroom and narrows only when the data
 // use less than half of it).
 #include <QWidget>
@@ -49,7 +49,6 @@ class PlotPanel : public QWidget {
     void resetReplotStats() { replots_ = 0, fullReplots_ = 0, replotMsTotal_ = 0; }
 
   private:
-    void legendOnCurves();
     void updateReadout(double x);
     // New y range for autoscale, or the current one when it still fits the data
     // well.

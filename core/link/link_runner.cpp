@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "io/thread_name.hpp"
 #include "link/link_stats.hpp"
 
 namespace imu::link {
@@ -146,6 +147,7 @@ void LinkRunner::flushOutbound() {
 }
 
 void LinkRunner::run() {
+    io::nameThisThread("imu-link");
     changeState(LinkState::Connecting, {});
     bool everOpen = false;
     std::array<std::uint8_t, 16384> buffer{};

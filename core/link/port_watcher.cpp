@@ -1,4 +1,5 @@
 #include "link/port_watcher.hpp"
+#include "io/thread_name.hpp"
 
 #include <algorithm>
 #include <map>
@@ -85,6 +86,7 @@ void PortWatcher::stop() {
 }
 
 void PortWatcher::run() {
+    io::nameThisThread("imu-ports");
     for (;;) {
         pollOnce();
         std::unique_lock lock(mutex_);

@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "io/thread_name.hpp"
 #include "log/tlog_format.hpp"
 
 namespace imu::log {
@@ -160,6 +161,7 @@ void TlogWriter::writeOut(std::vector<std::uint8_t>& chunk, std::uint64_t record
 }
 
 void TlogWriter::run() {
+    io::nameThisThread("imu-tlog");
     std::vector<std::uint8_t> chunk;
     std::unique_lock lock(mutex_);
     for (;;) {

@@ -1,5 +1,6 @@
 #include "vehicle/mavlink_telemetry_source.hpp"
 
+#include "io/thread_name.hpp"
 #include "link/link_factory.hpp"
 #include "protocol/text.hpp"
 #include "vehicle/clock.hpp"
@@ -153,6 +154,7 @@ void MavlinkTelemetrySource::onBytes(std::span<const std::uint8_t> bytes) {
 }
 
 void MavlinkTelemetrySource::tickLoop() {
+    io::nameThisThread("imu-ticker");
     const auto interval = std::chrono::duration<double>(options_.tickIntervalS);
     std::unique_lock lock(mutex_);
     while (!stopping_) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "io/thread_name.hpp"
 #include "math/euler.hpp"
 #include "vehicle/clock.hpp"
 
@@ -115,6 +116,7 @@ AttitudeInput SyntheticSource::attitudeAt(double t) {
 }
 
 void SyntheticSource::run() {
+    io::nameThisThread("imu-synthetic");
     using namespace std::chrono;
     const auto period = duration<double>(1.0 / settings_.rateHz);
     auto next = steady_clock::now();
