@@ -10,10 +10,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "board_calibration.hpp"
 #include "math/euler.hpp"
 #include "port/host/sitl_board.hpp"
-#include "protocol/mavlink.hpp"
-#include "protocol/msg_param.hpp"
 
 using namespace imu;
 namespace msg = imu::mavlink::msg;
@@ -21,33 +20,6 @@ namespace msg = imu::mavlink::msg;
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-void setParam(fw::host::SitlBoard& board, const char* id, float v) {
-    mavlink::Encoder gcs(255, 190);
-    msg::ParamSet p;
-    p.paramValue = v;
-    p.targetSystem = 1;
-    p.targetComponent = 1;
-    p.paramId = mavlink::makeText<16>(id);
-    p.paramType = 9;
-    std::uint8_t buf[300];
-    const auto n = gcs.encode(p, buf);
-    board.firmware().receive(buf, n);
-}
-
-// The true diagonal S/B and the declination, like a finished calibration.
-void calibrate(fw::host::SitlBoard& board) {
-    const auto& d = board.simulator().sensor().distortion();
-    const auto f = board.simulator().sensor().earthFieldNedUt();
-    const char* s[3] = {"MAG_SX", "MAG_SY", "MAG_SZ"};
-    const char* b[3] = {"MAG_BX", "MAG_BY", "MAG_BZ"};
-    for (int i = 0; i < 3; ++i) {
-        const double si = 1.0 / d.magSoftIron(i, i);
-        setParam(board, s[i], static_cast<float>(si));
-        setParam(board, b[i], static_cast<float>(-si * d.magHardIronUt[i]));
-    }
-    setParam(board, "MAG_DEC", static_cast<float>(std::atan2(f[1], f[0]) * kRadToDeg));
-}
 
 struct GlitchFigures {
     double maxAttitudeErrorDeg = 0;
@@ -64,7 +36,7 @@ GlitchFigures run(sim::ProfileKind motion, bool calibrated, double convergenceS 
     o.motion = motion;
     fw::host::SitlBoard board(o);
     board.boot();
-    if (calibrated) calibrate(board);
+    if (calibrated) test::applyTrueCalibration(board);
     GlitchFigures g;
     quat::Quat<double> lastError = quat::identity<double>();
     bool hasLast = false;

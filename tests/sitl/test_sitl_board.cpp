@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/mounting.hpp"
+#include "board_calibration.hpp"
 #include "math/euler.hpp"
 #include "port/host/sitl_board.hpp"
 #include "protocol/mavlink.hpp"
@@ -63,30 +64,8 @@ TEST(SitlBoard, AttitudeFollowsTruthOnTumbleWithTrueIronRemoved) {
     o.seed = 7;
     fw::host::SitlBoard board(o);
     board.boot();
-    // Hand the firmware the true S/B (diagonal part) and the field, like a finished calibration.
-    const auto& d = board.simulator().sensor().distortion();
-    const auto f = board.simulator().sensor().earthFieldNedUt();
-    mavlink::Encoder gcs(255, 190);
-    auto set = [&](const char* id, float v) {
-        msg::ParamSet p;
-        p.paramValue = v;
-        p.targetSystem = 1;
-        p.targetComponent = 1;
-        p.paramId = mavlink::makeText<16>(id);
-        p.paramType = 9;
-        std::uint8_t buf[300];
-        const auto n = gcs.encode(p, buf);
-        board.firmware().receive(buf, n);
-    };
-    const char* s[3] = {"MAG_SX", "MAG_SY", "MAG_SZ"};
-    const char* b[3] = {"MAG_BX", "MAG_BY", "MAG_BZ"};
-    for (int i = 0; i < 3; ++i) {
-        const double si = 1.0 / d.magSoftIron(i, i);
-        set(s[i], static_cast<float>(si));
-        set(b[i], static_cast<float>(-si * d.magHardIronUt[i]));
-    }
-    const double dec = std::atan2(f[1], f[0]);
-    set("MAG_DEC", static_cast<float>(dec * 180 / M_PI));
+    // The true S/B (diagonal part) and the field, like a finished calibration.
+    test::applyTrueCalibration(board);
     board.runUntil(10000000);  // converge
     double sum = 0, worst = 0;
     int n = 0;

@@ -10,6 +10,7 @@
 
 #include "qt_app.hpp"
 #include "qt_wait.hpp"
+#include "sitl_window.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/gps_panel.hpp"
 #include "ui/main_window.hpp"
@@ -31,18 +32,14 @@ TEST(DemoWindow, ShowsTheFirmwareAndFollowsTheStream) {
 #ifndef IMU_SITL_PATH
     GTEST_SKIP() << "imu-sitl is not part of this build";
 #else
-    qtApp();
-    vehicle::Vehicle v;
-    ui::MainWindow w(v, ui::linkSourceFactory());
-    w.show();
-    ui::SitlLauncher sitl;
+    test::SitlWindow demo;
     QString error;
-    ASSERT_TRUE(sitl.start(QStringLiteral(IMU_SITL_PATH),
-                           {QStringLiteral("--motion"), QStringLiteral("tumble")}, &error))
+    ASSERT_TRUE(demo.start(QStringLiteral(IMU_SITL_PATH), QStringLiteral("tumble"), &error))
         << error.toStdString();
-    ASSERT_TRUE(sitl.waitReady(10000)) << sitl.output().toStdString();
+    vehicle::Vehicle& v = demo.vehicle;
+    ui::MainWindow& w = demo.window;
+    ui::SitlLauncher& sitl = demo.sitl;
     ASSERT_TRUE(sitl.spec().startsWith(QLatin1String("tcp:")));
-    ASSERT_TRUE(w.connectTo(sitl.spec(), &error)) << error.toStdString();
 
     const ui::AttitudePanel* panel = w.attitudePanel();
     ASSERT_TRUE(waitUntil([&] { return panel->displayed().timeBootS > 1.0; }, 15000))

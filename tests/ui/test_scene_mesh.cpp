@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "ui/scene_mesh.hpp"
 
@@ -79,12 +80,12 @@ TEST(SceneMesh, ABoxIsTwelveOutwardTrianglesAndClosed) {
     ASSERT_EQ(m.vertexCount(), 36);
     expectWellFormed(m);
     const Box3 b = bounds(m);
-    EXPECT_FLOAT_EQ(b.min.x, 0);
-    EXPECT_FLOAT_EQ(b.max.x, 2);
-    EXPECT_FLOAT_EQ(b.min.y, 1.5f);
-    EXPECT_FLOAT_EQ(b.max.y, 2.5f);
-    EXPECT_FLOAT_EQ(b.min.z, 2.75f);
-    EXPECT_FLOAT_EQ(b.max.z, 3.25f);
+    for (const auto& [got, want] :
+         {std::pair{b.min, Vec3{0, 1.5f, 2.75f}}, {b.max, {2, 2.5f, 3.25f}}}) {
+        EXPECT_FLOAT_EQ(got.x, want.x);
+        EXPECT_FLOAT_EQ(got.y, want.y);
+        EXPECT_FLOAT_EQ(got.z, want.z);
+    }
     // Closed: the area-weighted face normals cancel, and every normal points away from the centre.
     Vec3 sum;
     for (int i = 0; i < 36; i += 3) {
@@ -93,9 +94,7 @@ TEST(SceneMesh, ABoxIsTwelveOutwardTrianglesAndClosed) {
         sum = {sum.x + face.x, sum.y + face.y, sum.z + face.z};
         EXPECT_GT(dot(a.n, sub(a.p, {1, 2, 3})), 0);
     }
-    EXPECT_NEAR(sum.x, 0, 1e-5);
-    EXPECT_NEAR(sum.y, 0, 1e-5);
-    EXPECT_NEAR(sum.z, 0, 1e-5);
+    EXPECT_NEAR(dot(sum, sum), 0, 1e-10);
 }
 
 TEST(SceneMesh, AnArrowRunsAlongItsAxisToItsTip) {

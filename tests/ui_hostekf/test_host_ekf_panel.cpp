@@ -14,6 +14,7 @@
 
 #include "qt_app.hpp"
 #include "qt_wait.hpp"
+#include "sitl_window.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/host_ekf_panel.hpp"
 #include "ui/main_window.hpp"
@@ -48,17 +49,13 @@ TEST(HostEkfPanel, FollowsTheFirmwareOnTheRateTableAndTakesNoiseChanges) {
 #ifndef IMU_SITL_PATH
     GTEST_SKIP() << "imu-sitl is not part of this build";
 #else
-    qtApp();
-    vehicle::Vehicle v;
-    ui::MainWindow w(v, ui::linkSourceFactory());
-    w.show();
-    ui::SitlLauncher sitl;
+    test::SitlWindow demo;
     QString error;
-    ASSERT_TRUE(sitl.start(QStringLiteral(IMU_SITL_PATH),
-                           {QStringLiteral("--motion"), QStringLiteral("ratetable")}, &error))
+    ASSERT_TRUE(demo.start(QStringLiteral(IMU_SITL_PATH), QStringLiteral("ratetable"), &error))
         << error.toStdString();
-    ASSERT_TRUE(sitl.waitReady(10000)) << sitl.output().toStdString();
-    ASSERT_TRUE(w.connectTo(sitl.spec(), &error)) << error.toStdString();
+    vehicle::Vehicle& v = demo.vehicle;
+    ui::MainWindow& w = demo.window;
+    ui::SitlLauncher& sitl = demo.sitl;
     ASSERT_TRUE(waitUntil([&] { return v.state().attitude().received(); }, 15000))
         << "no attitude; imu-sitl said: " << sitl.output().toStdString();
 
