@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "../support/sim_magcal_input.hpp"
 #include "calibration/mag_calibration.hpp"
 #include "sim/simulator.hpp"
 
@@ -18,16 +19,9 @@ TEST(SimEndToEnd, TumbleCalibratesAgainstTheSimulatorsTruth) {
     sim::SimConfig config;
     config.durationS = 60;
     sim::Simulator simulator(sim::ProfileKind::Tumble, config, 42);
-    MagCalInput in;
-    sim::SimStep step;
-    while (simulator.next(step)) {
-        in.mag.push_back(step.imu.mag);
-        in.magValid.push_back(step.imu.magValid);
-        in.accel.push_back(step.imu.accel);
-    }
-    const Eigen::Vector3d earth = config.earthFieldNedUt;
-    in.expected = ExpectedField{earth.norm(), std::atan2(earth[2], earth.head<2>().norm())};
+    const MagCalInput in = testing_support::simulatedMagCalInput(simulator, config);
     const MagCalReport r = calibrateMagnetometer(in);
+    const Eigen::Vector3d earth = config.earthFieldNedUt;
 
     const auto& truth = simulator.sensor().distortion();
     EllipsoidModel truthModel;
@@ -59,12 +53,9 @@ TEST(SimEndToEnd, OneAxisProfileIsNotGood) {
     sim::SimConfig config;
     config.durationS = 30;
     sim::Simulator simulator(sim::ProfileKind::OneAxis, config, 7);
-    MagCalInput in;
-    sim::SimStep step;
-    while (simulator.next(step)) {
-        in.mag.push_back(step.imu.mag);
-        in.magValid.push_back(step.imu.magValid);
-    }
+    MagCalInput in = testing_support::simulatedMagCalInput(simulator, config);
+    in.accel.clear();  // magnetometer only
+    in.expected.reset();
     const MagCalReport r = calibrateMagnetometer(in);
     std::printf("simulator oneaxis: verdict '%s', coverage %.0f %%, thickness %.3f\n",
                 toString(r.verdict), 100 * r.coverage.coveredFraction, r.sampleThickness);

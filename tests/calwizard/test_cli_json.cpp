@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "../support/run_cli.hpp"
+#include "../support/sim_magcal_input.hpp"
 #include "calibration/cal_json.hpp"
 #include "sim/simulator.hpp"
 
@@ -24,15 +25,7 @@ TEST(MagcalCliJson, AcceptsTheWizardsExport) {
     sim::SimConfig config;
     config.durationS = 30;
     sim::Simulator simulator(sim::ProfileKind::Tumble, config, 42);
-    MagCalInput in;
-    sim::SimStep step;
-    while (simulator.next(step)) {
-        in.mag.push_back(step.imu.mag);
-        in.magValid.push_back(step.imu.magValid);
-        in.accel.push_back(step.imu.accel);
-    }
-    const Eigen::Vector3d e = config.earthFieldNedUt;
-    in.expected = ExpectedField{e.norm(), std::atan2(e[2], e.head<2>().norm())};
+    const MagCalInput in = testing_support::simulatedMagCalInput(simulator, config);
     const MagCalReport report = calibrateMagnetometer(in);
     const auto dir = std::filesystem::temp_directory_path();
     const std::string path = (dir / ("calwizard_cli_" + std::to_string(::getpid()) + ".json"));

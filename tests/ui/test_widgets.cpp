@@ -74,14 +74,23 @@ TEST(PlotPanel, ScrollingRedrawsTheCurvesOnly) {
     EXPECT_LE(panel.fullReplots(), 5u);
 }
 
-TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
-    qtApp();
-    ui::AttitudeView3D view;
+namespace {
+
+// Shows the view and waits for its first frames to be drawn.
+void showUntilDrawn(ui::AttitudeView3D& view) {
     view.resize(480, 360);
     view.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
     ASSERT_TRUE(waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000))
         << "the view never drew its first frames";
+}
+
+}  // namespace
+
+TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
+    qtApp();
+    ui::AttitudeView3D view;
+    ASSERT_NO_FATAL_FAILURE(showUntilDrawn(view));
 
     // Nothing changes: no frames at all (Qt3D's own loop would draw about 60 a second).
     const unsigned long idle0 = view.framesRendered();
@@ -108,11 +117,7 @@ TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
 TEST(AttitudeView3D, CameraInputKeepsFramesComingForAMoment) {
     qtApp();
     ui::AttitudeView3D view;
-    view.resize(480, 360);
-    view.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-    ASSERT_TRUE(
-        waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000));
+    ASSERT_NO_FATAL_FAILURE(showUntilDrawn(view));
     QWindow* scene = nullptr;  // the Qt3D window inside the view's container
     for (QWindow* w : QGuiApplication::allWindows())
         if (w->surfaceType() == QSurface::OpenGLSurface && w->isExposed() && w->parent()) scene = w;
@@ -134,11 +139,7 @@ TEST(AttitudeView3D, CameraInputKeepsFramesComingForAMoment) {
 TEST(AttitudeView3D, ReferenceBoardShowsAndHides) {
     qtApp();
     ui::AttitudeView3D view;
-    view.resize(480, 360);
-    view.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-    ASSERT_TRUE(
-        waitUntil([&] { return view.framesRendered() > 0 && !view.framePending(); }, 10000));
+    ASSERT_NO_FATAL_FAILURE(showUntilDrawn(view));
     EXPECT_FALSE(view.referenceVisible());
 
     // Hidden, the reference follows without a scene update or a frame.
