@@ -1,6 +1,7 @@
 #include "ui/recording_controller.hpp"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QTimer>
@@ -116,6 +117,9 @@ void RecordingController::end() {
                    .arg(QString::fromStdString(session_->writer.path()),
                         QString::fromStdString(stats.lastError)));
     failedPath_ = QString::fromStdString(session_->writer.path());
+    // A link that never came up recorded nothing: no empty file is left behind.
+    if (stats.records == 0 && stats.writeErrors == 0 && QFile::remove(failedPath_))
+        failedPath_.clear();
     session_.reset();
 }
 

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QTest>
 
 #include "../ui/qt_app.hpp"
 #include "../ui/qt_wait.hpp"
@@ -42,6 +43,27 @@ TEST(LogSettings, NamesFilesFromThePattern) {
                               QStringLiteral("serial:/dev/ttyUSB0:auto")),
               QStringLiteral("serial_dev_ttyUSB0_auto_20240501.tlog"));
     EXPECT_TRUE(ui::LogSettings::defaultFolder().endsWith(QLatin1String("/imustation/logs")));
+}
+
+TEST(Recording, ALinkThatNeverCameUpLeavesNoEmptyLog) {
+    qtApp();
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    vehicle::Vehicle v;
+    ui::MainWindow w(v, ui::linkSourceFactory());
+    w.show();
+    useFolder(w, dir.path());
+    QString error;
+    // Port 1 on the loopback: nothing listens, the link keeps trying.
+    ASSERT_TRUE(w.connectTo(QStringLiteral("tcp:127.0.0.1:1"), &error)) << error.toStdString();
+    ASSERT_TRUE(waitUntil([&] { return w.recording()->status().active; }, 2000));
+    const QString path = w.recording()->status().path;
+    EXPECT_TRUE(QFileInfo::exists(path)) << "recording starts with the connection";
+    QTest::qWait(1500);
+    w.disconnectSource();
+    EXPECT_FALSE(QFileInfo::exists(path)) << path.toStdString();
+    EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.tlog")}, QDir::Files).isEmpty());
+    EXPECT_TRUE(w.recording()->status().error.isEmpty());
 }
 
 TEST(Recording, RecordsTheFirmwareIntoTheConfiguredFolder) {
