@@ -13,6 +13,15 @@ function(imu_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL ${_serial})
 endfunction()
 
+# Tests that run the firmware as a child get imu-sitl's path as IMU_SITL_PATH (and build it
+# first) when it is part of the build; without it they skip themselves.
+function(imu_test_uses_sitl name)
+  if(TARGET imu-sitl)
+    target_compile_definitions(${name} PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
+    add_dependencies(${name} imu-sitl)
+  endif()
+endfunction()
+
 file(GLOB _test_rooms LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${_test_rooms})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

@@ -16,6 +16,5 @@ if(TARGET imu-sitl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../sitl/sitl_client.cp
     SOURCES test_writeback_sitl.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../sitl/sitl_client.cpp
     LIBS imucore)
   target_include_directories(test_calwizard_sitl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sitl)
-  target_compile_definitions(test_calwizard_sitl PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
-  add_dependencies(test_calwizard_sitl imu-sitl)
+  imu_test_uses_sitl(test_calwizard_sitl)
 endif()

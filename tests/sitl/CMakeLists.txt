@@ -4,6 +4,5 @@ if(TARGET imu-sitl)
     SOURCES sitl_client.cpp test_sitl_end_to_end.cpp test_sitl_board.cpp
             test_sitl_attitude_glitch.cpp test_sitl_host_ekf.cpp
     LIBS imu_sitl_host)
-  target_compile_definitions(test_sitl PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
-  add_dependencies(test_sitl imu-sitl)
+  imu_test_uses_sitl(test_sitl)
 endif()

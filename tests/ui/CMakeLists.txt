@@ -11,9 +11,6 @@ target_compile_definitions(test_ui PRIVATE
   IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/main-window.png"
   IMU_TEST_SCREENSHOT_SYNTHETIC="${CMAKE_BINARY_DIR}/screenshots/main-window-synthetic.png")
 # The demo test runs the real firmware (skipped when imu-sitl is not in the build).
-if(TARGET imu-sitl)
-  target_compile_definitions(test_ui PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
-  add_dependencies(test_ui imu-sitl)
-endif()
+imu_test_uses_sitl(test_ui)
 # The 3D view's meshes, without a display.
 imu_add_test(test_scene_mesh SOURCES test_scene_mesh.cpp LIBS imuui)

@@ -8,7 +8,4 @@ imu_add_test(test_ui_hostekf SOURCES test_host_ekf_panel.cpp LIBS imuui Qt6::Tes
 target_include_directories(test_ui_hostekf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ui)
 target_compile_definitions(test_ui_hostekf PRIVATE
   IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/host-ekf.png")
-if(TARGET imu-sitl)
-  target_compile_definitions(test_ui_hostekf PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
-  add_dependencies(test_ui_hostekf imu-sitl)
-endif()
+imu_test_uses_sitl(test_ui_hostekf)

@@ -7,7 +7,4 @@ find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 imu_add_test(test_ui_logs SOURCES test_recording.cpp test_replay.cpp LIBS imuui Qt6::Test)
 target_compile_definitions(test_ui_logs PRIVATE
   IMU_TEST_REPLAY_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/replay.png")
-if(TARGET imu-sitl)
-  target_compile_definitions(test_ui_logs PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
-  add_dependencies(test_ui_logs imu-sitl)
-endif()
+imu_test_uses_sitl(test_ui_logs)

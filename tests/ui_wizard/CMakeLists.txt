@@ -10,7 +10,4 @@ imu_add_test(test_ui_wizard
 target_include_directories(test_ui_wizard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ui)
 target_compile_definitions(test_ui_wizard PRIVATE
   IMU_TEST_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
-if(TARGET imu-sitl)
-  target_compile_definitions(test_ui_wizard PRIVATE IMU_SITL_PATH="$<TARGET_FILE:imu-sitl>")
-  add_dependencies(test_ui_wizard imu-sitl)
-endif()
+imu_test_uses_sitl(test_ui_wizard)
