@@ -47,17 +47,23 @@ struct Accumulator {
 
 }  // namespace
 
-AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
-                                const std::vector<AttitudeRecord>& estimate, double settleS) {
-    AccuracyReport report;
-    if (truth.empty() || estimate.empty()) return report;
+namespace {
+
+// Truth interpolated at each scored estimate's time, paired with the estimate.
+struct ScoredPair {
+    quat::Quat<double> truth;
+    quat::Quat<double> estimate;
+};
+
+std::vector<ScoredPair> pairUp(const std::vector<AttitudeRecord>& truth,
+                               const std::vector<AttitudeRecord>& estimate, double settleS) {
+    std::vector<ScoredPair> pairs;
+    if (truth.empty() || estimate.empty()) return pairs;
+    pairs.reserve(estimate.size());
     const double start = estimate.front().t + settleS;
-    const double gimbalLimit = 80.0 / kRadToDeg;
-    Accumulator roll, pitch, yaw, total;
     std::size_t j = 0;
     for (const auto& e : estimate) {
         if (!(e.t >= start) || e.t < truth.front().t || e.t > truth.back().t) continue;
-        while (j + 1 < truth.size() && truth[j + 1].t < e.t) ++j;
         if (j > 0 && truth[j].t > e.t) j = 0;  // estimate times out of order: search again
         while (j + 1 < truth.size() && truth[j + 1].t < e.t) ++j;
         quat::Quat<double> qt = truth[j].q;
@@ -66,9 +72,59 @@ AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
             const double f = span > 0 ? std::clamp((e.t - truth[j].t) / span, 0.0, 1.0) : 0.0;
             qt = slerp(truth[j].q, truth[j + 1].q, f);
         }
+        pairs.push_back({qt, e.q});
+    }
+    return pairs;
+}
+
+// e = q_est * inv(q_true), scalar part made non-negative.
+quat::Quat<double> errorQuaternion(const ScoredPair& p) {
+    quat::Quat<double> e = quat::multiply(p.estimate, quat::conjugate(p.truth));
+    if (e[0] < 0) e = -e;
+    return e;
+}
+
+double signedHeading(const quat::Quat<double>& e) {
+    return 2.0 * std::atan2(e[3], e[0]);
+}
+
+double inclination(const quat::Quat<double>& e) {
+    return 2.0 * std::acos(std::min(1.0, std::sqrt(e[0] * e[0] + e[3] * e[3])));
+}
+
+// Circular mean of the heading error over the run.
+double meanHeadingOffset(const std::vector<ScoredPair>& pairs) {
+    double s = 0, c = 0;
+    for (const auto& p : pairs) {
+        const double h = signedHeading(errorQuaternion(p));
+        s += std::sin(h);
+        c += std::cos(h);
+    }
+    return (s == 0 && c == 0) ? 0.0 : std::atan2(s, c);
+}
+
+}  // namespace
+
+AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
+                                const std::vector<AttitudeRecord>& estimate, double settleS,
+                                HeadingReference heading) {
+    AccuracyReport report;
+    std::vector<ScoredPair> pairs = pairUp(truth, estimate, settleS);
+    if (heading == HeadingReference::Free) {
+        report.headingOffset = meanHeadingOffset(pairs);
+        const double h = report.headingOffset / 2;
+        const quat::Quat<double> turn(std::cos(h), 0, 0, std::sin(h));
+        for (auto& p : pairs) p.truth = quat::normalized<double>(quat::multiply(turn, p.truth));
+    }
+    const double gimbalLimit = 80.0 / kRadToDeg;
+    Accumulator roll, pitch, yaw, total, headingErr, inclinationErr;
+    for (const auto& p : pairs) {
         ++report.compared;
-        total.add(quat::angleBetween(qt, e.q));
-        const Euler<double> et = quat::toEuler(qt), ee = quat::toEuler(e.q);
+        const quat::Quat<double> e = errorQuaternion(p);
+        total.add(2.0 * std::acos(std::min(1.0, e[0])));
+        headingErr.add(wrapPi(signedHeading(e)));
+        inclinationErr.add(inclination(e));
+        const Euler<double> et = quat::toEuler(p.truth), ee = quat::toEuler(p.estimate);
         pitch.add(ee.pitch - et.pitch);
         if (std::abs(et.pitch) > gimbalLimit) {
             ++report.nearGimbalLock;
@@ -81,26 +137,31 @@ AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
     report.pitch = pitch.stats();
     report.yaw = yaw.stats();
     report.total = total.stats();
+    report.heading = headingErr.stats();
+    report.inclination = inclinationErr.stats();
     return report;
 }
 
 std::string formatAccuracyTable(const std::vector<AccuracyRow>& rows) {
     std::string out;
-    char line[256];
-    std::snprintf(line, sizeof line, "%-22s %27s %27s %27s %9s\n", "", "roll (deg)", "pitch (deg)",
-                  "yaw (deg)", "total");
+    char line[320];
+    std::snprintf(line, sizeof line, "%-22s %24s %24s %24s %16s %8s %16s\n", "", "roll (deg)",
+                  "pitch (deg)", "yaw (deg)", "total", "heading", "inclination");
     out += line;
-    std::snprintf(line, sizeof line, "%-22s %9s%9s%9s %9s%9s%9s %9s%9s%9s %9s\n", "filter", "rms",
-                  "mean", "max", "rms", "mean", "max", "rms", "mean", "max", "rms");
+    std::snprintf(line, sizeof line, "%-22s %8s%8s%8s %8s%8s%8s %8s%8s%8s %8s%8s %8s %8s%8s\n",
+                  "filter", "rms", "mean", "max", "rms", "mean", "max", "rms", "mean", "max", "rms",
+                  "max", "rms", "rms", "max");
     out += line;
     for (const auto& r : rows) {
         const auto& a = r.report;
+        const auto d = [](double rad) { return rad * kRadToDeg; };
         std::snprintf(line, sizeof line,
-                      "%-22s %9.4f%9.4f%9.4f %9.4f%9.4f%9.4f %9.4f%9.4f%9.4f %9.4f\n",
-                      r.label.c_str(), a.roll.rms * kRadToDeg, a.roll.mean * kRadToDeg,
-                      a.roll.max * kRadToDeg, a.pitch.rms * kRadToDeg, a.pitch.mean * kRadToDeg,
-                      a.pitch.max * kRadToDeg, a.yaw.rms * kRadToDeg, a.yaw.mean * kRadToDeg,
-                      a.yaw.max * kRadToDeg, a.total.rms * kRadToDeg);
+                      "%-22s %8.3f%8.3f%8.3f %8.3f%8.3f%8.3f %8.3f%8.3f%8.3f %8.3f%8.3f %8.3f "
+                      "%8.3f%8.3f\n",
+                      r.label.c_str(), d(a.roll.rms), d(a.roll.mean), d(a.roll.max), d(a.pitch.rms),
+                      d(a.pitch.mean), d(a.pitch.max), d(a.yaw.rms), d(a.yaw.mean), d(a.yaw.max),
+                      d(a.total.rms), d(a.total.max), d(a.heading.rms), d(a.inclination.rms),
+                      d(a.inclination.max));
         out += line;
     }
     return out;

@@ -1,0 +1,159 @@
+// Accuracy on real recordings: every NAME.csv with a NAME.truth.csv in a folder (body FRD input,
+// truth body FLU in a z-up world of arbitrary heading, e.g. the RepoIMU T-stick set), run through
+// the EKF, Madgwick and Mahony exactly as `imustation-cli ekf --frame enu` would, scored with the
+// benchmarks' error split (heading-free: the mean heading offset removed, whole run, no settling).
+//   bench_real_data --data DIR [--filter ekf|madgwick|mahony] [--trial NAME]
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "estimation/accuracy.hpp"
+#include "estimation/filter_runner.hpp"
+#include "io/imu_csv.hpp"
+#include "math/frames.hpp"
+
+namespace {
+
+using namespace imu;
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+struct Trial {
+    std::string name;
+    std::vector<ImuSample<double>> samples;
+    std::vector<estimation::AttitudeRecord> truth;  // as read: body FLU, z-up world
+};
+
+bool loadTrial(const fs::path& csv, Trial& out) {
+    fs::path truthPath = csv;
+    truthPath.replace_extension(".truth.csv");
+    if (!fs::exists(truthPath)) return false;
+    const io::ImuCsvData data = io::readImuCsvFile(csv.string());
+    if (!data.ok() || data.samples.empty()) {
+        std::fprintf(stderr, "%s: %s\n", csv.c_str(),
+                     data.ok() ? "no samples" : data.error().c_str());
+        return false;
+    }
+    const io::AttitudeCsvData truth = io::readAttitudeCsvFile(truthPath.string());
+    if (!truth.openError.empty() || !truth.diagnostics.ok() || truth.rows.empty()) {
+        std::fprintf(stderr, "%s: unreadable truth\n", truthPath.c_str());
+        return false;
+    }
+    out.name = csv.stem().string();
+    out.samples = data.samples;
+    for (const auto& r : truth.rows) out.truth.push_back({r.t, r.q});
+    return true;
+}
+
+struct Score {
+    double total = 0, heading = 0, inclination = 0, inclinationMax = 0;
+};
+
+Score score(const Trial& trial, estimation::FilterKind kind, EkfCounters* counters) {
+    estimation::RunOptions options;
+    options.kind = kind;
+    estimation::RunResult run = estimation::runFilter(trial.samples, options);
+    for (auto& r : run.records) r.q = frames::toFrame(r.q, EarthFrame::Enu);
+    if (counters) *counters = run.ekfCounters;
+    const estimation::AccuracyReport rep = estimation::compareAttitudes(
+        trial.truth, run.records, 0.0, estimation::HeadingReference::Free);
+    return {rep.total.rms * kDeg, rep.heading.rms * kDeg, rep.inclination.rms * kDeg,
+            rep.inclination.max * kDeg};
+}
+
+int usage() {
+    std::fprintf(
+        stderr,
+        "usage: bench_real_data --data DIR [--filter ekf|madgwick|mahony] [--trial NAME]\n"
+        "  DIR holds NAME.csv (t,gx,gy,gz,ax,ay,az,mx,my,mz; body FRD) and NAME.truth.csv\n"
+        "  (t,qw,qx,qy,qz; body FLU to a z-up world of arbitrary heading)\n");
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string dir, onlyTrial;
+    std::vector<estimation::FilterKind> kinds = {estimation::FilterKind::Ekf,
+                                                 estimation::FilterKind::Madgwick,
+                                                 estimation::FilterKind::Mahony};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--data" && i + 1 < argc) {
+            dir = argv[++i];
+        } else if (a == "--trial" && i + 1 < argc) {
+            onlyTrial = argv[++i];
+        } else if (a == "--filter" && i + 1 < argc) {
+            const auto k = estimation::parseFilterKind(argv[++i]);
+            if (!k) return usage();
+            kinds = {*k};
+        } else {
+            return usage();
+        }
+    }
+    if (dir.empty()) {
+        std::printf("bench_real_data: no --data DIR given, nothing measured\n");
+        return 0;
+    }
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string n = entry.path().filename().string();
+        if (n.size() > 4 && n.ends_with(".csv") && !n.ends_with(".truth.csv"))
+            files.push_back(entry.path());
+    }
+    if (ec) {
+        std::fprintf(stderr, "bench_real_data: %s: %s\n", dir.c_str(), ec.message().c_str());
+        return 1;
+    }
+    std::sort(files.begin(), files.end());
+    std::vector<Trial> trials;
+    for (const auto& f : files) {
+        if (!onlyTrial.empty() && f.stem().string() != onlyTrial) continue;
+        Trial t;
+        if (loadTrial(f, t)) trials.push_back(std::move(t));
+    }
+    if (trials.empty()) {
+        std::fprintf(stderr, "bench_real_data: no NAME.csv with NAME.truth.csv in %s\n",
+                     dir.c_str());
+        return 1;
+    }
+    std::printf(
+        "Real recordings in %s: %zu trials, heading-free (mean heading offset removed), whole "
+        "run.\n"
+        "RMS error in deg: total / heading / inclination (inclination max)\n\n",
+        dir.c_str(), trials.size());
+    std::printf("%-18s", "trial");
+    for (auto k : kinds) std::printf(" | %-34s", estimation::filterName(k));
+    std::printf(" | ekf recoveries\n");
+    std::vector<Score> sums(kinds.size());
+    std::vector<double> worstIncl(kinds.size(), 0.0);
+    for (const auto& t : trials) {
+        std::printf("%-18s", t.name.c_str());
+        EkfCounters counters;
+        for (std::size_t i = 0; i < kinds.size(); ++i) {
+            const Score s =
+                score(t, kinds[i], kinds[i] == estimation::FilterKind::Ekf ? &counters : nullptr);
+            std::printf(" | %7.2f %7.2f %7.2f (%7.2f)", s.total, s.heading, s.inclination,
+                        s.inclinationMax);
+            sums[i].total += s.total;
+            sums[i].heading += s.heading;
+            sums[i].inclination += s.inclination;
+            worstIncl[i] = std::max(worstIncl[i], s.inclination);
+        }
+        std::printf(" | %u\n", counters.recoveries);
+    }
+    const double n = double(trials.size());
+    std::printf("%-18s", "mean");
+    for (std::size_t i = 0; i < kinds.size(); ++i)
+        std::printf(" | %7.2f %7.2f %7.2f          ", sums[i].total / n, sums[i].heading / n,
+                    sums[i].inclination / n);
+    std::printf("\n%-18s", "worst inclination");
+    for (std::size_t i = 0; i < kinds.size(); ++i)
+        std::printf(" | %23s%7.2f%4s", "", worstIncl[i], "");
+    std::printf("\n");
+    return 0;
+}
