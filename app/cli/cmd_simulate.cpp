@@ -49,7 +49,8 @@ const char* kUsage =
     "  --hard-iron UT    hard iron per axis within +-this (default 15)\n"
     "  --soft-iron F     soft iron diagonal 1+-F (default 0.05), off-diagonal +-F*0.6\n"
     "  --mag-noise UT    rms per axis (default 0.2)  --mag-every N  new mag reading every N\n"
-    "  --disturbance T0,T1,N,E,D  extra field (uT, NED) during [T0, T1) s\n"
+    "  --disturbance T0,T1,N,E,D[,RAMP]  extra field (uT, NED) during [T0, T1) s, faded in\n"
+    "                    and out over RAMP s (default 0: a step)\n"
     "  --ideal           no noise, bias or distortion (quantisation only)\n"
     "  --worst-case      the datasheet limits: bias 40 deg/s, scale 6%, cross-axis 2%, offsets\n";
 
@@ -181,9 +182,12 @@ int runSimulate(const std::vector<std::string>& argv) {
                                     "': expected START-END[,START-END...] in s, or none");
     if (args.has("disturbance")) {
         std::vector<double> d;
-        if (!parseList(*args.value("disturbance"), d) || d.size() != 5 || d[1] < d[0])
-            return fail(kExitUsage, "--disturbance: expected T0,T1,N,E,D (s, s, uT, uT, uT)");
-        s.magDisturbances.push_back({d[0], d[1], quat::Vec3<double>(d[2], d[3], d[4])});
+        if (!parseList(*args.value("disturbance"), d) || d.size() < 5 || d.size() > 6 ||
+            d[1] < d[0] || (d.size() == 6 && d[5] < 0))
+            return fail(kExitUsage,
+                        "--disturbance: expected T0,T1,N,E,D[,RAMP] (s, s, uT, uT, uT, s)");
+        s.magDisturbances.push_back(
+            {d[0], d[1], quat::Vec3<double>(d[2], d[3], d[4]), d.size() == 6 ? d[5] : 0.0});
     }
 
     // Earth field: explicit options, else the WMM at the site, else the documented default.

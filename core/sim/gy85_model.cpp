@@ -126,7 +126,7 @@ RawCounts Gy85Model::sample(const TruthState& truth, double dt) {
     if (c.magNew) {
         Vec3 field = earthField_;
         for (const auto& d : config_.magDisturbances)
-            if (truth.t >= d.startS && truth.t < d.endS) field += d.fieldNedUt;
+            field += magDisturbanceWeight(d, truth.t) * d.fieldNedUt;
         lastMagTrue_ = distortion_.magSoftIron * (rT * field) + distortion_.magHardIronUt;
         for (int i = 0; i < 3; ++i) {
             const double lsb =

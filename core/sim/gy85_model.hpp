@@ -8,6 +8,7 @@
 
 #include "estimation/imu_sample.hpp"
 #include "sim/gy85_datasheet.hpp"
+#include "sim/mag_disturbance.hpp"
 #include "sim/rng.hpp"
 #include "sim/truth_state.hpp"
 
@@ -25,13 +26,6 @@ struct RawCounts {
     bool magOverflow() const {
         return mag[0] == kHmcOverflow || mag[1] == kHmcOverflow || mag[2] == kHmcOverflow;
     }
-};
-
-// An extra field (e.g. a nearby piece of iron or a motor) during [startS, endS), earth frame.
-struct MagDisturbance {
-    double startS = 0;
-    double endS = 0;
-    quat::Vec3<double> fieldNedUt = quat::Vec3<double>::Zero();
 };
 
 // What to draw at turn-on. Each random error is uniform in [-max, +max] per element.
@@ -53,11 +47,11 @@ struct Gy85Config {
 
     // HMC5883L (gain GN1): measured = A (R^T m_earth) + b + noise
     double magHardIronMaxUt = 15.0;
-    double magSoftIronDiagMax = 0.05;     // A(i,i) in 1 +- this
-    double magSoftIronOffDiagMax = 0.03;  // A(i,j) = A(j,i) in +- this
-    double magNoiseUt = kHmcNoiseUt;      // rms per axis
-    int magEvery = 1;                     // a new reading every N samples
-    std::vector<MagDisturbance> magDisturbances;
+    double magSoftIronDiagMax = 0.05;             // A(i,i) in 1 +- this
+    double magSoftIronOffDiagMax = 0.03;          // A(i,j) = A(j,i) in +- this
+    double magNoiseUt = kHmcNoiseUt;              // rms per axis
+    int magEvery = 1;                             // a new reading every N samples
+    std::vector<MagDisturbance> magDisturbances;  // earth frame, see mag_disturbance.hpp
 
     // All errors and noise off: counts are the quantised truth (for tests).
     static Gy85Config ideal();

@@ -56,7 +56,8 @@ std::string truthJson(const Simulator& sim) {
     for (size_t i = 0; i < c.sensor.magDisturbances.size(); ++i) {
         const auto& m = c.sensor.magDisturbances[i];
         j += std::string(i ? ", " : "") + "{\"start_s\": " + num(m.startS) +
-             ", \"end_s\": " + num(m.endS) + ", \"field_ned_ut\": " + vec(m.fieldNedUt) + "}";
+             ", \"end_s\": " + num(m.endS) + ", \"field_ned_ut\": " + vec(m.fieldNedUt) +
+             ", \"ramp_s\": " + num(m.rampS) + "}";
     }
     j += "],\n";
     j += "  \"gps_enabled\": " +

@@ -198,6 +198,19 @@ TEST(Gy85Distortion, DisturbanceEpisodeAddsAFieldOnlyInItsWindow) {
     EXPECT_NEAR((during.mag[1] - before.mag[1]) / kHmcLsbPerUt, 30, 0.1);
 }
 
+TEST(Gy85Distortion, DisturbanceRampFadesInAndOut) {
+    const MagDisturbance d{10, 20, Vec3(1, 2, 3), 2.0};
+    EXPECT_EQ(magDisturbanceWeight(d, 9.99), 0.0);
+    EXPECT_EQ(magDisturbanceWeight(d, 10.0), 0.0);
+    EXPECT_NEAR(magDisturbanceWeight(d, 11.0), 0.5, 1e-12);
+    EXPECT_EQ(magDisturbanceWeight(d, 15.0), 1.0);
+    EXPECT_NEAR(magDisturbanceWeight(d, 19.0), 0.5, 1e-12);
+    EXPECT_EQ(magDisturbanceWeight(d, 20.0), 0.0);
+    const MagDisturbance step{10, 20, Vec3(1, 2, 3)};  // no ramp: the old step episode
+    EXPECT_EQ(magDisturbanceWeight(step, 10.0), 1.0);
+    EXPECT_EQ(magDisturbanceWeight(step, 19.999), 1.0);
+}
+
 TEST(Gy85Bias, RandomWalkDriftsAtTheConfiguredRate) {
     Gy85Config cfg;
     cfg.gyroBiasRandomWalk = 0.01 * kDeg;
