@@ -1,11 +1,13 @@
 #include "sim/trajectory.hpp"
 
 #include <GeographicLib/LocalCartesian.hpp>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "math/euler.hpp"
+#include "sim/motion_jet.hpp"
 
 namespace imu::sim {
 namespace {
@@ -146,23 +148,31 @@ class DriveTrajectory final : public Trajectory {
             table_[i + 1] = table_[i] + integrateSide(a, b);
         }
         sideDisplacement_ = table_[n];
-        // Start ramp from rest along the initial course: distance vc/2 (T - T/pi sin(pi)) = vc T/2.
-        rampDistance_ = o.driveCruiseSpeedMps * o.driveStartRampS / 2;
+        // Start from rest along the initial course: a flat-top acceleration over driveStartRampS
+        // whose plateau reaches cruise speed.
+        startJerkS_ = std::min(std::max(o.driveStartJerkS, 1e-3), 0.5 * o.driveStartRampS);
+        startAccel_ = o.driveCruiseSpeedMps / (o.driveStartRampS - startJerkS_);
+        rampDistance_ =
+            startAccel_ *
+            flatTopDoubleIntegral(o.driveStartRampS, 0, o.driveStartRampS, startJerkS_).v;
     }
 
-    TruthState at(double t) const override {
-        TruthState s = atSite(t, o_.site);
+    TruthState at(double time) const override {
+        TruthState s = atSite(time, o_.site);
+        const double t = time - o_.driveStartDelayS;  // standing still before that
         double speed = 0, accel = 0, headingRel = 0, yawRate = 0, yawAccel = 0;
+        Jet pitch;
         Vec3 posNed = Vec3::Zero();
         const double psi0 = o_.driveInitialCourseRad;
         const double ramp = o_.driveStartRampS;
         if (t < ramp) {
-            const double w = kPi / ramp;
+            // Pulling away: acceleration startAccel_ times a flat top; pitch follows it.
             const double tt = std::max(t, 0.0);
-            speed = o_.driveCruiseSpeedMps * 0.5 * (1 - std::cos(w * tt));
-            accel = o_.driveCruiseSpeedMps * 0.5 * w * std::sin(w * tt);
-            const double dist = o_.driveCruiseSpeedMps * 0.5 * (tt - std::sin(w * tt) / w);
-            posNed = Vec3(dist * std::cos(psi0), dist * std::sin(psi0), 0);
+            const Jet x = startAccel_ * flatTopDoubleIntegral(tt, 0, ramp, startJerkS_);
+            speed = x.d;
+            accel = x.dd;
+            pitch = (o_.driveStartPitchPerAccel * startAccel_) * flatTop(tt, 0, ramp, startJerkS_);
+            posNed = Vec3(x.v * std::cos(psi0), x.v * std::sin(psi0), 0);
         } else {
             const double u = t - ramp;
             const long sideIndex = static_cast<long>(std::floor(u / side_));
@@ -177,9 +187,11 @@ class DriveTrajectory final : public Trajectory {
         }
         const double psi = psi0 + headingRel;
         const double c = std::cos(psi), sn = std::sin(psi);
-        s.attitude = quat::normalized(quat::fromEuler(0.0, 0.0, psi));
-        s.bodyRate = Vec3(0, 0, yawRate);
-        s.bodyAngularAccel = Vec3(0, 0, yawAccel);
+        // Yaw and pitch never change together (pitch only while pulling away, straight ahead).
+        const EulerKinematics k = eulerKinematics(Jet{}, pitch, Jet{psi, yawRate, yawAccel});
+        s.attitude = k.attitude;
+        s.bodyRate = k.bodyRate;
+        s.bodyAngularAccel = k.bodyAngularAccel;
         s.velocityNed = Vec3(speed * c, speed * sn, 0);
         s.linearAccelNed =
             Vec3(accel * c - speed * yawRate * sn, accel * sn + speed * yawRate * c, 0);
@@ -246,6 +258,7 @@ class DriveTrajectory final : public Trajectory {
     std::vector<Vec3> table_;
     Vec3 sideDisplacement_ = Vec3::Zero();
     double rampDistance_ = 0;
+    double startJerkS_ = 0.4, startAccel_ = 3.0;
 };
 
 }  // namespace

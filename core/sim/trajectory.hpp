@@ -46,13 +46,20 @@ struct ProfileOptions {
     double oneAxisRateRadS = 30.0 * 3.14159265358979323846 / 180.0;
 
     // drive: a square loop with rounded corners, level, heading = course. Each side: a straight at
-    // cruise speed, then a 90 deg turn (yaw rate a raised cosine) at turn speed. Starts from rest.
+    // cruise speed, then a 90 deg turn (yaw rate a raised cosine) at turn speed. Stands still for
+    // driveStartDelayS, then pulls away like a car: the acceleration rises over driveStartJerkS
+    // (a smooth step), holds, and falls again, reaching cruise speed driveStartRampS after the
+    // start (6 m/s in 2.4 s: 3 m/s^2 for 2 s), while the body pitches nose-up on its suspension
+    // by driveStartPitchPerAccel times the acceleration (0.5 deg per m/s^2: 1.5 deg).
     double driveCruiseSpeedMps = 6.0;
     double driveTurnSpeedMps = 4.0;
     double driveStraightS = 15.0;
     double driveTurnS = 6.0;
-    double driveStartRampS = 5.0;      // 0 -> cruise speed
-    double driveInitialCourseRad = 0;  // 0 = north
+    double driveStartDelayS = 3.0;  // at rest (engine running) before pulling away
+    double driveStartRampS = 2.4;   // 0 -> cruise speed; > 2 driveStartJerkS
+    double driveStartJerkS = 0.4;
+    double driveStartPitchPerAccel = 0.5 * 3.14159265358979323846 / 180.0;  // rad per m/s^2
+    double driveInitialCourseRad = 0;                                       // 0 = north
     bool driveTurnRight = true;
 };
 

@@ -181,10 +181,15 @@ TEST(DriveProfile, KinematicsAreConsistentAndTheLoopCloses) {
         const double ha = 1e-5;  // the jerk steps where a turn begins
         const Vec3 a = (traj->at(t + ha).velocityNed - traj->at(t - ha).velocityNed) / (2 * ha);
         EXPECT_LT((a - s.linearAccelNed).norm(), 1e-5) << "t = " << t;
-        // Level, heading along the velocity.
+        // Level (but for the suspension's pitch while pulling away), heading along the velocity.
         const Euler<double> e = quat::toEuler(s.attitude);
         EXPECT_NEAR(e.roll, 0, 1e-12);
-        EXPECT_NEAR(e.pitch, 0, 1e-12);
+        const double along = s.linearAccelNed.dot(s.velocityNed.normalized());
+        const double moving = t - o.driveStartDelayS;
+        EXPECT_NEAR(
+            e.pitch,
+            moving >= 0 && moving < o.driveStartRampS ? o.driveStartPitchPerAccel * along : 0.0,
+            1e-12);
         if (s.velocityNed.norm() > 0.5) {
             EXPECT_NEAR(wrapPi(e.yaw - std::atan2(s.velocityNed[1], s.velocityNed[0])), 0, 1e-9);
         }
@@ -194,7 +199,7 @@ TEST(DriveProfile, KinematicsAreConsistentAndTheLoopCloses) {
     }
     const double lap = 4 * (o.driveStraightS + o.driveTurnS);
     // The velocity integrated over one lap (trapezoid, 1 ms) brings the car back where it started.
-    const double t0 = o.driveStartRampS + 3;
+    const double t0 = o.driveStartDelayS + o.driveStartRampS + 3;
     Vec3 travelled = Vec3::Zero();
     for (double t = t0; t < t0 + lap - 1e-9; t += 1e-3)
         travelled += 0.5e-3 * (traj->at(t).velocityNed + traj->at(t + 1e-3).velocityNed);
@@ -220,6 +225,35 @@ TEST(DriveProfile, KinematicsAreConsistentAndTheLoopCloses) {
     EXPECT_NEAR(traj->at(0).latDeg, 21.0285, 1e-9);
     // Stays near Hanoi.
     EXPECT_LT((ned(traj->at(250))).norm(), 500);
+}
+
+// Stands still, then pulls away like a car: about 3 m/s^2 for 2 s, pitching 1.5 deg nose-up.
+TEST(DriveProfile, PullsAwayLikeACar) {
+    ProfileOptions o;
+    const auto traj = makeTrajectory(ProfileKind::Drive, o);
+    const double dt = 0.001;
+    double above29 = 0, maxAccel = 0, maxPitch = 0;
+    for (double t = 0; t < o.driveStartDelayS + o.driveStartRampS + 1; t += dt) {
+        const TruthState s = traj->at(t);
+        if (t < o.driveStartDelayS) {
+            EXPECT_EQ(s.velocityNed.norm() + s.linearAccelNed.norm() + s.bodyRate.norm(), 0.0);
+        }
+        const double a = s.linearAccelNed.norm();
+        maxAccel = std::max(maxAccel, a);
+        if (a >= 2.9) above29 += dt;
+        maxPitch = std::max(maxPitch, quat::toEuler(s.attitude).pitch);
+    }
+    const TruthState atCruise = traj->at(o.driveStartDelayS + o.driveStartRampS);
+    std::printf(
+        "drive start: max %.2f m/s^2, %.2f s at >= 2.9 m/s^2, pitch up to %.2f deg, "
+        "%.3f m/s at %.1f s\n",
+        maxAccel, above29, maxPitch / kDeg, atCruise.velocityNed.norm(),
+        o.driveStartDelayS + o.driveStartRampS);
+    EXPECT_NEAR(maxAccel, 3.0, 1e-9);
+    EXPECT_GE(above29, 1.5);
+    EXPECT_NEAR(maxPitch, 1.5 * kDeg, 1e-9);
+    EXPECT_NEAR(atCruise.velocityNed.norm(), o.driveCruiseSpeedMps, 1e-9);
+    EXPECT_LT(atCruise.bodyRate.norm(), 1e-9);
 }
 
 }  // namespace
