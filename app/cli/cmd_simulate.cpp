@@ -18,7 +18,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: imustation-cli simulate --profile static|ratetable|tumble|drive|oneaxis\n"
+    "usage: imustation-cli simulate --profile static|ratetable|tumble|drive|oneaxis|\n"
+    "         translation|fastrotation|magdisturbance|vibration\n"
     "         [--duration S] [--rate HZ] [--seed N] [--out FILE] [--truth FILE]\n"
     "         [--frame ned|enu] [--mag calibrated|raw] [--truth-json FILE] [--counts FILE]\n"
     "         [--gps FILE] [options below]\n"
@@ -26,7 +27,13 @@ const char* kUsage =
     "the same options and seed give the same bytes.\n"
     "  --profile P       static (any --roll/--pitch/--yaw), ratetable (yaw 0..60 deg, peak\n"
     "                    10 deg/s, level), tumble (calibration dance over all orientations),\n"
-    "                    drive (a loop near Hanoi with GPS fixes), oneaxis (turns about one axis)\n"
+    "                    drive (a loop near Hanoi with GPS fixes, pulling away at 3 m/s^2),\n"
+    "                    oneaxis (turns about one axis). Made to hurt the filter, like real\n"
+    "                    hand-held recordings: translation (shaken and pushed at 0.5-3.4 g,\n"
+    "                    attitude nearly constant), fastrotation (stick swings and twists up\n"
+    "                    to 7 rad/s, 200-275 rad/s^2 stops), magdisturbance (iron brought\n"
+    "                    close five times: field strength and direction change), vibration\n"
+    "                    (20-45 Hz vibration at 0.5-2 g, then taps of 3-8 g)\n"
     "  --duration S      seconds (default 60)        --rate HZ   samples/s (default 100)\n"
     "  --seed N          random seed (default 1)\n"
     "  --out FILE        t,gx,gy,gz,ax,ay,az,mx,my,mz (s, rad/s, m/s^2, uT, body FRD); '-' or\n"
@@ -124,7 +131,8 @@ int runSimulate(const std::vector<std::string>& argv) {
     const auto profile = sim::parseProfileKind(*args.value("profile"));
     if (!profile)
         return fail(kExitUsage, "--profile '" + *args.value("profile") +
-                                    "' is not one of static, ratetable, tumble, drive, oneaxis");
+                                    "' is not one of static, ratetable, tumble, drive, oneaxis, "
+                                    "translation, fastrotation, magdisturbance, vibration");
 
     sim::SimConfig cfg;
     if (args.has("ideal")) cfg.sensor = sim::Gy85Config::ideal();

@@ -5,7 +5,14 @@
 namespace imu::sim {
 namespace {
 enum Stream : std::uint64_t { kSensor = 10, kGps = 11 };
+
+// The caller's configuration plus what the profile brings (magnetic disturbances).
+SimConfig withProfileExtras(SimConfig config, const Trajectory& trajectory) {
+    for (const auto& d : trajectory.magDisturbances(config.earthFieldNedUt, config.durationS))
+        config.sensor.magDisturbances.push_back(d);
+    return config;
 }
+}  // namespace
 
 Simulator::Simulator(ProfileKind profile, const SimConfig& config, std::uint64_t seed)
     : Simulator(makeTrajectory(profile, config.profile), config, seed) {}
@@ -13,9 +20,9 @@ Simulator::Simulator(ProfileKind profile, const SimConfig& config, std::uint64_t
 Simulator::Simulator(std::unique_ptr<Trajectory> trajectory, const SimConfig& config,
                      std::uint64_t seed)
     : trajectory_(std::move(trajectory)),
-      config_(config),
+      config_(withProfileExtras(config, *trajectory_)),
       seed_(seed),
-      sensor_(config.sensor, config.earthFieldNedUt, deriveSeed(seed, kSensor)) {
+      sensor_(config_.sensor, config_.earthFieldNedUt, deriveSeed(seed, kSensor)) {
     if (trajectory_->kind() == ProfileKind::Drive) config_.gpsEnabled = true;
     if (!(config_.rateHz > 0)) config_.rateHz = 100.0;
     if (config_.gpsEnabled && config_.gps.rateHz > 0)

@@ -39,7 +39,8 @@ struct SimStep {
 
 class Simulator {
   public:
-    // gpsEnabled is forced on for ProfileKind::Drive.
+    // gpsEnabled is forced on for ProfileKind::Drive. The trajectory's own magnetic disturbances
+    // (magdisturbance) are appended to config.sensor.magDisturbances (see config()).
     Simulator(ProfileKind profile, const SimConfig& config, std::uint64_t seed);
     Simulator(std::unique_ptr<Trajectory> trajectory, const SimConfig& config, std::uint64_t seed);
 

@@ -8,6 +8,7 @@
 
 #include "math/euler.hpp"
 #include "sim/motion_jet.hpp"
+#include "sim/trajectory_profiles.hpp"
 
 namespace imu::sim {
 namespace {
@@ -269,6 +270,10 @@ std::optional<ProfileKind> parseProfileKind(std::string_view name) {
     if (name == "tumble") return ProfileKind::Tumble;
     if (name == "drive") return ProfileKind::Drive;
     if (name == "oneaxis") return ProfileKind::OneAxis;
+    if (name == "translation") return ProfileKind::Translation;
+    if (name == "fastrotation") return ProfileKind::FastRotation;
+    if (name == "magdisturbance") return ProfileKind::MagDisturbance;
+    if (name == "vibration") return ProfileKind::Vibration;
     return std::nullopt;
 }
 
@@ -284,8 +289,24 @@ const char* profileName(ProfileKind kind) {
             return "drive";
         case ProfileKind::OneAxis:
             return "oneaxis";
+        case ProfileKind::Translation:
+            return "translation";
+        case ProfileKind::FastRotation:
+            return "fastrotation";
+        case ProfileKind::MagDisturbance:
+            return "magdisturbance";
+        case ProfileKind::Vibration:
+            return "vibration";
     }
     return "unknown";
+}
+
+const std::vector<ProfileKind>& allProfileKinds() {
+    static const std::vector<ProfileKind> kinds = {
+        ProfileKind::Static,       ProfileKind::RateTable,      ProfileKind::Tumble,
+        ProfileKind::Drive,        ProfileKind::OneAxis,        ProfileKind::Translation,
+        ProfileKind::FastRotation, ProfileKind::MagDisturbance, ProfileKind::Vibration};
+    return kinds;
 }
 
 std::unique_ptr<Trajectory> makeTrajectory(ProfileKind kind, const ProfileOptions& options) {
@@ -300,6 +321,14 @@ std::unique_ptr<Trajectory> makeTrajectory(ProfileKind kind, const ProfileOption
             return std::make_unique<DriveTrajectory>(options);
         case ProfileKind::OneAxis:
             return std::make_unique<OneAxisTrajectory>(options);
+        case ProfileKind::Translation:
+            return makeTranslationTrajectory(options);
+        case ProfileKind::FastRotation:
+            return makeFastRotationTrajectory(options);
+        case ProfileKind::MagDisturbance:
+            return makeMagDisturbanceTrajectory(options);
+        case ProfileKind::Vibration:
+            return makeVibrationTrajectory(options);
     }
     return std::make_unique<StaticTrajectory>(options);
 }

@@ -6,16 +6,33 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "sim/mag_disturbance.hpp"
 #include "sim/truth_state.hpp"
 
 namespace imu::sim {
 
-enum class ProfileKind { Static, RateTable, Tumble, Drive, OneAxis };
+// The first five are the clean profiles the filter was tuned on; the last four are made to hurt
+// it the way real hand-held recordings do (see trajectory_profiles.hpp for figures).
+enum class ProfileKind {
+    Static,
+    RateTable,
+    Tumble,
+    Drive,
+    OneAxis,
+    Translation,
+    FastRotation,
+    MagDisturbance,
+    Vibration
+};
 
-// "static", "ratetable", "tumble", "drive", "oneaxis".
+// "static", "ratetable", "tumble", "drive", "oneaxis", "translation", "fastrotation",
+// "magdisturbance", "vibration".
 std::optional<ProfileKind> parseProfileKind(std::string_view name);
 const char* profileName(ProfileKind kind);
+// All of them, in the order above (for loops in tests, benchmarks and usage texts).
+const std::vector<ProfileKind>& allProfileKinds();
 
 // Where the board is for the profiles that do not move (all but drive, which starts here).
 // Default: Hanoi, 21.0285 N 105.8542 E, 10 m.
@@ -61,6 +78,10 @@ struct ProfileOptions {
     double driveStartPitchPerAccel = 0.5 * 3.14159265358979323846 / 180.0;  // rad per m/s^2
     double driveInitialCourseRad = 0;                                       // 0 = north
     bool driveTurnRight = true;
+
+    // fastrotation: the sensor sits this far along body +x from the pivot (the hand), so swings
+    // give it the centripetal and tangential acceleration a stick-mounted IMU feels. 0 = pivot.
+    double fastRotationLeverArmM = 0.1;
 };
 
 class Trajectory {
@@ -68,6 +89,13 @@ class Trajectory {
     virtual ~Trajectory() = default;
     virtual TruthState at(double t) const = 0;
     virtual ProfileKind kind() const = 0;
+    // Magnetic disturbances that belong to the profile (magdisturbance), for a run of durationS
+    // at a site whose undisturbed field is earthFieldNedUt. The Simulator adds them to the
+    // sensor's Gy85Config::magDisturbances.
+    virtual std::vector<MagDisturbance> magDisturbances(
+        const quat::Vec3<double>& /*earthFieldNedUt*/, double /*durationS*/) const {
+        return {};
+    }
 };
 
 std::unique_ptr<Trajectory> makeTrajectory(ProfileKind kind, const ProfileOptions& options = {});

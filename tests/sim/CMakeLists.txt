@@ -1,4 +1,5 @@
-imu_add_test(test_sim SOURCES test_trajectory.cpp test_gy85_model.cpp test_simulator.cpp LIBS imucore)
+imu_add_test(test_sim SOURCES test_trajectory.cpp test_hurt_profiles.cpp test_gy85_model.cpp test_simulator.cpp
+  LIBS imucore)
 
 if(TARGET imustation-cli)
   imu_add_test(test_sim_cli SOURCES test_cli_simulate.cpp LIBS imucore)

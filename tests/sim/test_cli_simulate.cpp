@@ -89,6 +89,25 @@ TEST_F(SimulateCli, StdoutAndDriveGps) {
     EXPECT_EQ(std::count(gps.begin(), gps.end(), '\n'), 16);  // header + 15 fixes
 }
 
+TEST_F(SimulateCli, HardProfilesAndARampedDisturbance) {
+    for (const char* name : {"translation", "fastrotation", "magdisturbance", "vibration"}) {
+        CliRun r = cli(std::string("--profile ") + name + " --duration 1 --out " + path("h.csv"));
+        ASSERT_EQ(r.exitCode, 0) << name << ": " << r.out;
+        EXPECT_NE(r.out.find(std::string("simulate: ") + name), std::string::npos) << r.out;
+        EXPECT_EQ(io::readImuCsvFile(path("h.csv")).samples.size(), 100u) << name;
+    }
+    // magdisturbance brings its own episodes; --disturbance adds one with a ramp.
+    ASSERT_EQ(cli("--profile magdisturbance --duration 10 --disturbance 1,3,0,20,0,0.5 --out " +
+                  path("m.csv") + " --truth-json " + path("m.json"))
+                  .exitCode,
+              0);
+    const std::string json = slurp(path("m.json"));
+    EXPECT_NE(json.find("\"ramp_s\": 0.5"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"ramp_s\": 1"), std::string::npos) << json;
+    EXPECT_EQ(cli("--profile static --disturbance 1,3,0,20,0,-1 --out " + path("x.csv")).exitCode,
+              2);
+}
+
 TEST_F(SimulateCli, BadOptionsExitWithUsageError) {
     for (const char* bad : {"--profile bogus", "", "--profile static --rate x",
                             "--profile static --frame xyz", "--profile static --mag half",
