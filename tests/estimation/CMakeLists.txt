@@ -1,6 +1,9 @@
 imu_add_test(test_estimation
   SOURCES test_ekf_jacobians.cpp test_ekf.cpp test_baselines.cpp
   LIBS imucore)
+# The simulator's hard profiles through the EKF (bounds on the max error; some fail until the
+# estimator handles them). Own executable so they do not hide the unit tests' verdict.
+imu_add_test(test_estimation_profiles SOURCES test_sim_profiles.cpp LIBS imucore)
 # Own executable: it replaces the global operator new/delete.
 imu_add_test(test_estimation_noalloc SOURCES test_no_alloc.cpp LIBS imucore_headers)
 # Runs the built imustation-cli (bad input, exit codes).

@@ -1,0 +1,120 @@
+// Estimator regression on the simulator's hard profiles (issue 12): the EKF with default EkfParams
+// over the simulated GY-85 (calibrated magnetometer, the site's undisturbed earth field as its
+// magnetic reference, as bench_estimation_accuracy runs it), scored against the truth after a
+// 2 s settle. The MAX total attitude error is bounded, not only the RMS: a filter that diverges
+// by tens of degrees for a few seconds and recovers has a fine RMS and is still useless.
+//
+// These bounds are what a sound estimator must meet on these motions; they were NOT chosen to
+// pass with the EKF of the day (which fails some of them: see the printed figures). Do not widen
+// them to make a filter pass.
+//
+// Common to every bound: the 100 Hz gyro samples are point samples of the true rate, and a filter
+// that integrates one sample over the whole step is off by up to |w| dt / 2 while the rate changes
+// (2 deg at 7 rad/s) even with a perfect gyro; the rest of each bound is what the motion's
+// accelerometer or magnetometer trouble may cost.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "estimation/accuracy.hpp"
+#include "estimation/filter_runner.hpp"
+#include "sim/simulator.hpp"
+
+using namespace imu;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kSettleS = 2.0;
+constexpr std::uint64_t kSeeds[] = {1, 2, 3};
+
+struct Figures {
+    double maxDeg = 0, rmsDeg = 0;
+};
+
+Figures runEkf(sim::ProfileKind kind, double durationS, std::uint64_t seed) {
+    sim::SimConfig config;  // default site, WMM-like default field, default GY-85 errors
+    config.durationS = durationS;
+    sim::Simulator simulator(kind, config, seed);
+    std::vector<ImuSample<double>> samples;
+    std::vector<estimation::AttitudeRecord> truth;
+    sim::SimStep step;
+    while (simulator.next(step)) {
+        samples.push_back(step.imuMagCalibrated);
+        truth.push_back({step.truth.t, step.truth.attitude});
+    }
+    estimation::RunOptions options;  // EKF, default EkfParams
+    options.kind = estimation::FilterKind::Ekf;
+    // The undisturbed field (what the WMM gives); magdisturbance's iron is not in it.
+    options.magneticReference = config.earthFieldNedUt;
+    const auto run = estimation::runFilter(samples, options);
+    const auto report = estimation::compareAttitudes(truth, run.records, kSettleS);
+    EXPECT_GT(report.compared, static_cast<std::size_t>((durationS - kSettleS - 1) * 100))
+        << sim::profileName(kind);
+    return {report.total.max / kDeg, report.total.rms / kDeg};
+}
+
+// Runs every seed, prints and records the figures, checks the bounds on each seed.
+void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, double rmsBoundDeg) {
+    Figures worst;
+    for (std::uint64_t seed : kSeeds) {
+        const Figures f = runEkf(kind, durationS, seed);
+        std::printf(
+            "%s seed %llu: EKF total error max %.2f deg, RMS %.3f deg (bounds %.1f / %.2f)\n",
+            sim::profileName(kind), static_cast<unsigned long long>(seed), f.maxDeg, f.rmsDeg,
+            maxBoundDeg, rmsBoundDeg);
+        EXPECT_LT(f.maxDeg, maxBoundDeg) << sim::profileName(kind) << " seed " << seed;
+        EXPECT_LT(f.rmsDeg, rmsBoundDeg) << sim::profileName(kind) << " seed " << seed;
+        worst.maxDeg = std::max(worst.maxDeg, f.maxDeg);
+        worst.rmsDeg = std::max(worst.rmsDeg, f.rmsDeg);
+    }
+    ::testing::Test::RecordProperty("max_total_error_deg", std::to_string(worst.maxDeg));
+    ::testing::Test::RecordProperty("rms_total_error_deg", std::to_string(worst.rmsDeg));
+}
+
+// Shaken at up to 3.4 g and pushed at 0.5-0.7 g for a second at a time, attitude within a few
+// deg. The accelerometer is wrong by up to 70 deg of apparent tilt for seconds; a filter that
+// stops trusting it (norm or innovation) coasts on the gyro (0.2 deg/s noise, bias known after
+// the rest) and drifts well under 1 deg per burst. 5 deg max leaves room for the partial trust
+// that is needed to recover; 1.5 deg RMS: most of the run is spent in or near bursts.
+TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
+    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5);
+}
+
+// Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). 2 deg of
+// the 5 deg max is the step integration at 7 rad/s (see above), the rest for the lever-arm
+// acceleration during strokes of a third of a second; 1.5 deg RMS because half of the run is
+// fast motion. Two cycles (60 s) so the second starts with whatever the first left.
+TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
+    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5);
+}
+
+// Gentle rotations (below 15 deg/s) while the field is distorted by 20-60 % and 10-40 deg for
+// 6-8 s at a time, and once by 17 deg at the same strength. Rejecting the magnetometer for 8 s
+// costs heading drift of bias error x 8 s (well under 1 deg); following the distorted field costs
+// up to the distortion (10-40 deg). 5 deg max allows the ramps' first second to leak in a little;
+// 1 deg RMS because most of the time the field is clean or clearly wrong.
+TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
+    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0);
+}
+
+// A level-ish, nearly still board on a support vibrating at 20-45 Hz and 0.5-2 g (zero mean),
+// then taps of 3-8 g for 10-30 ms. The vibration averages out over a filter's time constant and a
+// tap lasts one or two samples, so a sound filter barely moves: 5 deg max is generous (it
+// catches a filter thrown off by a spike or by the de-weighting giving up the tilt); 1 deg RMS.
+TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
+    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0);
+}
+
+// The drive loop now starts like a car pulling away (3 m/s^2 for 2 s: 17 deg of apparent tilt)
+// and turns with up to 0.2 g of centripetal acceleration for 6 s at every corner. A filter that
+// treats that as tilt is off by up to 17 deg; one that knows it is accelerating stays within a few
+// deg. 5 deg max, 1.5 deg RMS (the turns take a quarter of the loop). 120 s: the start and 4
+// corners.
+TEST(SimProfileAccuracy, DriveStaysWithinFiveDegrees) {
+    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5);
+}
+
+}  // namespace
