@@ -8,7 +8,7 @@ enum Stream : std::uint64_t { kSensor = 10, kGps = 11 };
 
 // The caller's configuration plus what the profile brings (magnetic disturbances).
 SimConfig withProfileExtras(SimConfig config, const Trajectory& trajectory) {
-    for (const auto& d : trajectory.magDisturbances(config.earthFieldNedUt, config.durationS))
+    for (const auto& d : trajectory.magDisturbances(config.earthFieldNedUt))
         config.sensor.magDisturbances.push_back(d);
     return config;
 }

@@ -89,11 +89,11 @@ class Trajectory {
     virtual ~Trajectory() = default;
     virtual TruthState at(double t) const = 0;
     virtual ProfileKind kind() const = 0;
-    // Magnetic disturbances that belong to the profile (magdisturbance), for a run of durationS
-    // at a site whose undisturbed field is earthFieldNedUt. The Simulator adds them to the
-    // sensor's Gy85Config::magDisturbances.
+    // Magnetic disturbances that belong to the profile (magdisturbance; periodic with the
+    // profile's cycle) at a site whose undisturbed field is earthFieldNedUt. The Simulator adds
+    // them to the sensor's Gy85Config::magDisturbances.
     virtual std::vector<MagDisturbance> magDisturbances(
-        const quat::Vec3<double>& /*earthFieldNedUt*/, double /*durationS*/) const {
+        const quat::Vec3<double>& /*earthFieldNedUt*/) const {
         return {};
     }
 };

@@ -63,20 +63,17 @@ class MagDisturbanceTrajectory final : public Trajectory {
     }
     ProfileKind kind() const override { return ProfileKind::MagDisturbance; }
 
-    std::vector<MagDisturbance> magDisturbances(const Vec3& earth,
-                                                double durationS) const override {
+    std::vector<MagDisturbance> magDisturbances(const Vec3& earth) const override {
         std::vector<MagDisturbance> out;
         const double F = earth.norm();
         if (!(F > 0)) return out;
         const double dip = std::asin(earth[2] / F);
         const double azimuth = std::atan2(earth[1], earth[0]);
-        for (double c = 0; c < durationS; c += kCycleS)
-            for (const Episode& e : kEpisodes) {
-                if (c + e.startS >= durationS) continue;
-                const Vec3 disturbed = fieldFromAngles(F * e.strengthFactor, dip + e.dipChangeRad,
-                                                       azimuth + e.azimuthChangeRad);
-                out.push_back({c + e.startS, c + e.endS, disturbed - earth, kRampS});
-            }
+        for (const Episode& e : kEpisodes) {
+            const Vec3 disturbed = fieldFromAngles(F * e.strengthFactor, dip + e.dipChangeRad,
+                                                   azimuth + e.azimuthChangeRad);
+            out.push_back({e.startS, e.endS, disturbed - earth, kRampS, kCycleS});
+        }
         return out;
     }
 

@@ -57,7 +57,7 @@ std::string truthJson(const Simulator& sim) {
         const auto& m = c.sensor.magDisturbances[i];
         j += std::string(i ? ", " : "") + "{\"start_s\": " + num(m.startS) +
              ", \"end_s\": " + num(m.endS) + ", \"field_ned_ut\": " + vec(m.fieldNedUt) +
-             ", \"ramp_s\": " + num(m.rampS) + "}";
+             ", \"ramp_s\": " + num(m.rampS) + ", \"period_s\": " + num(m.periodS) + "}";
     }
     j += "],\n";
     j += "  \"gps_enabled\": " +

@@ -209,6 +209,11 @@ TEST(Gy85Distortion, DisturbanceRampFadesInAndOut) {
     const MagDisturbance step{10, 20, Vec3(1, 2, 3)};  // no ramp: the old step episode
     EXPECT_EQ(magDisturbanceWeight(step, 10.0), 1.0);
     EXPECT_EQ(magDisturbanceWeight(step, 19.999), 1.0);
+    const MagDisturbance periodic{10, 20, Vec3(1, 2, 3), 2.0, 60.0};  // again every minute
+    EXPECT_EQ(magDisturbanceWeight(periodic, 9.0), 0.0);
+    EXPECT_NEAR(magDisturbanceWeight(periodic, 71.0), 0.5, 1e-9);
+    EXPECT_EQ(magDisturbanceWeight(periodic, 6015.0), 1.0);
+    EXPECT_EQ(magDisturbanceWeight(periodic, 6025.0), 0.0);
 }
 
 TEST(Gy85Bias, RandomWalkDriftsAtTheConfiguredRate) {

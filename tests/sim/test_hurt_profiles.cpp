@@ -214,9 +214,8 @@ TEST(FastRotationProfile, FastSwingsAboutChangingAxesWithRestsBetween) {
 TEST(MagDisturbanceProfile, IronVisitsChangeStrengthAndDirection) {
     const Vec3 earth(38.77, -1.18, 24.15);
     const auto traj = makeTrajectory(ProfileKind::MagDisturbance);
-    const auto list = traj->magDisturbances(earth, 60);
+    const auto list = traj->magDisturbances(earth);
     ASSERT_EQ(list.size(), 5u);
-    EXPECT_EQ(traj->magDisturbances(earth, 120).size(), 10u);
     auto dip = [](const Vec3& m) { return std::asin(m[2] / m.norm()); };
     int strongChanges = 0, hardCases = 0;
     for (const auto& d : list) {
@@ -236,6 +235,9 @@ TEST(MagDisturbanceProfile, IronVisitsChangeStrengthAndDirection) {
             maxDip / kDeg);
         EXPECT_GE(d.endS - d.startS, 5.0);
         EXPECT_NEAR(d.rampS, 1.0, 1e-12);
+        EXPECT_EQ(d.periodS, 60.0);  // again in every cycle
+        EXPECT_EQ(magDisturbanceWeight(d, d.startS + 3 + 600),
+                  magDisturbanceWeight(d, d.startS + 3));
         EXPECT_GE(maxAngle, 9.5 * kDeg);
         EXPECT_LE(maxAngle, 40 * kDeg);
         const double change = std::max(maxRatio - 1, 1 - minRatio);
@@ -252,22 +254,24 @@ TEST(MagDisturbanceProfile, IronVisitsChangeStrengthAndDirection) {
 
     // The Simulator applies them: the magnetometer's strength follows (ideal sensor).
     SimConfig cfg;
-    cfg.durationS = 60;
+    cfg.durationS = 90;
     cfg.earthFieldNedUt = earth;
     cfg.sensor = Gy85Config::ideal();
     Simulator sim(ProfileKind::MagDisturbance, cfg, 1);
     EXPECT_EQ(sim.config().sensor.magDisturbances.size(), 5u);
     SimStep step;
-    double at8 = 0, at2 = 0, at28 = 0;
+    double at8 = 0, at2 = 0, at28 = 0, at88 = 0;
     while (sim.next(step)) {
         const double ratio = step.imuMagCalibrated.mag.norm() / earth.norm();
         if (std::abs(step.truth.t - 2) < 1e-9) at2 = ratio;
         if (std::abs(step.truth.t - 8) < 1e-9) at8 = ratio;
         if (std::abs(step.truth.t - 28) < 1e-9) at28 = ratio;
+        if (std::abs(step.truth.t - 88) < 1e-9) at88 = ratio;
     }
     EXPECT_NEAR(at2, 1.0, 0.01);
     EXPECT_NEAR(at8, 1.4, 0.01);
     EXPECT_NEAR(at28, 1.6, 0.01);
+    EXPECT_NEAR(at88, 1.6, 0.01);  // the second cycle
 }
 
 // Dominant frequency of a signal from its zero crossings.
