@@ -7,6 +7,7 @@
 #include <string>
 
 #include "args.hpp"
+#include "body_axes.hpp"
 #include "command.hpp"
 #include "estimation/filter_runner.hpp"
 #include "io/imu_csv.hpp"
@@ -14,13 +15,16 @@
 namespace {
 
 const char* kUsage =
-    "usage: imustation-cli ekf --in FILE --out FILE [--frame ned|enu]\n"
+    "usage: imustation-cli ekf --in FILE --out FILE [--frame ned|enu] [--body frd|flu]\n"
     "         [--filter ekf|madgwick|mahony] [--mag-ref N,E,D]\n"
     "Attitude from gyro, accelerometer and calibrated magnetometer samples.\n"
-    "  --in FILE      t,gx,gy,gz,ax,ay,az,mx,my,mz (s, rad/s, m/s^2, uT, body FRD), header\n"
+    "  --in FILE      t,gx,gy,gz,ax,ay,az,mx,my,mz (s, rad/s, m/s^2, uT; axes: --body), header\n"
     "                 optional, any rate, irregular dt; '-' = stdin\n"
+    "  --body B       sensor axes of --in: frd (default) or flu (ROS REP-103: x forward, y left,\n"
+    "                 z up; level at rest reads az = +g), turned to FRD on reading (y, z negated)\n"
     "  --out FILE     t,qw,qx,qy,qz,roll,pitch,yaw (rad, body-to-earth); '-' = stdout\n"
-    "  --frame F      earth frame of the output: ned (default) or enu (ENU earth, FLU body)\n"
+    "  --frame F      frame of the output: ned (default) or enu (ENU earth, FLU body); it does\n"
+    "                 not depend on --body\n"
     "  --filter F     ekf (default, the paper's 10-state EKF), madgwick, mahony\n"
     "  --mag-ref N,E,D  earth magnetic field (uT, NED), e.g. from 'imustation-cli wmm'; without\n"
     "                 it north is magnetic north, dip and strength come from the first samples\n"
@@ -34,7 +38,7 @@ int fail(int code, const std::string& message) {
 int runEkf(const std::vector<std::string>& argv) {
     using namespace imu;
     using namespace imu::cli;
-    Args args(argv, {"in", "out", "frame", "filter", "mag-ref"}, {});
+    Args args(argv, {"in", "out", "frame", "body", "filter", "mag-ref"}, {});
     if (!args.ok()) return fail(kExitUsage, args.error());
     if (!args.positional().empty())
         return fail(kExitUsage, "unexpected argument '" + args.positional().front() + "'");
@@ -44,6 +48,9 @@ int runEkf(const std::vector<std::string>& argv) {
     if (frameName != "ned" && frameName != "enu")
         return fail(kExitUsage, "--frame '" + frameName + "' is not ned or enu");
     const EarthFrame frame = frameName == "enu" ? EarthFrame::Enu : EarthFrame::Ned;
+    const std::string bodyName = args.valueOr("body", "frd");
+    const auto body = parseBodyAxes(bodyName);
+    if (!body) return fail(kExitUsage, "--body '" + bodyName + "' is not frd or flu");
     estimation::RunOptions options;
     const std::string filterText = args.valueOr("filter", "ekf");
     const auto kind = estimation::parseFilterKind(filterText);
@@ -59,7 +66,7 @@ int runEkf(const std::vector<std::string>& argv) {
     }
 
     const std::string inPath = *args.value("in");
-    const io::ImuCsvData data = io::readImuCsvFile(inPath);
+    io::ImuCsvData data = io::readImuCsvFile(inPath);
     const std::string where = inPath == "-" ? "stdin" : inPath;
     if (!data.openError.empty()) return fail(kExitInput, where + ": " + data.openError);
     if (!data.diagnostics.ok()) {
@@ -73,6 +80,7 @@ int runEkf(const std::vector<std::string>& argv) {
                                     ": magnetometer-only file; the filter needs "
                                     "t,gx,gy,gz,ax,ay,az,mx,my,mz");
     if (data.samples.empty()) return fail(kExitInput, where + ": no samples");
+    toFrd(data.samples, *body);
 
     const estimation::RunResult result = estimation::runFilter(data.samples, options);
     if (result.records.empty())
