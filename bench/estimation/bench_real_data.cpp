@@ -5,6 +5,7 @@
 //   bench_real_data --data DIR [--filter ekf|madgwick|mahony] [--trial NAME]
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -20,6 +21,8 @@ namespace {
 using namespace imu;
 namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+double gTruthShiftS = 0;  // --truth-shift S: the reference's time stamps moved by S
 
 struct Trial {
     std::string name;
@@ -44,7 +47,7 @@ bool loadTrial(const fs::path& csv, Trial& out) {
     }
     out.name = csv.stem().string();
     out.samples = data.samples;
-    for (const auto& r : truth.rows) out.truth.push_back({r.t, r.q});
+    for (const auto& r : truth.rows) out.truth.push_back({r.t + gTruthShiftS, r.q});
     return true;
 }
 
@@ -52,9 +55,53 @@ struct Score {
     double total = 0, heading = 0, inclination = 0, inclinationMax = 0;
 };
 
+EkfParams<double> gEkf;
+
+// --set NAME=VALUE: one EkfParams field, for trying a tuning on the whole set.
+bool setParam(const std::string& spec) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos) return false;
+    const std::string name = spec.substr(0, eq);
+    const double v = std::strtod(spec.c_str() + eq + 1, nullptr);
+    struct Field {
+        const char* name;
+        double EkfParams<double>::*member;
+    };
+    static const Field fields[] = {
+        {"gyroNoise", &EkfParams<double>::gyroNoise},
+        {"accelNoise", &EkfParams<double>::accelNoise},
+        {"magNoise", &EkfParams<double>::magNoise},
+        {"rateRandomWalk", &EkfParams<double>::rateRandomWalk},
+        {"biasRandomWalk", &EkfParams<double>::biasRandomWalk},
+        {"attitudeRandomWalk", &EkfParams<double>::attitudeRandomWalk},
+        {"initialBiasSigma", &EkfParams<double>::initialBiasSigma},
+        {"accelTimeConstant", &EkfParams<double>::accelTimeConstant},
+        {"accelDeweightScale", &EkfParams<double>::accelDeweightScale},
+        {"accelActivityScale", &EkfParams<double>::accelActivityScale},
+        {"restTimeS", &EkfParams<double>::restTimeS},
+        {"restGyroDeviation", &EkfParams<double>::restGyroDeviation},
+        {"restMagDeviation", &EkfParams<double>::restMagDeviation},
+        {"accelFilterDriftLimit", &EkfParams<double>::accelFilterDriftLimit},
+        {"accelRejectThreshold", &EkfParams<double>::accelRejectThreshold},
+        {"magNormTolerance", &EkfParams<double>::magNormTolerance},
+        {"magDipTolerance", &EkfParams<double>::magDipTolerance},
+        {"accelInnovationThreshold", &EkfParams<double>::accelInnovationThreshold},
+        {"magInnovationThreshold", &EkfParams<double>::magInnovationThreshold},
+        {"accelRecoveryS", &EkfParams<double>::accelRecoveryS},
+        {"magRecoveryS", &EkfParams<double>::magRecoveryS},
+    };
+    for (const auto& f : fields)
+        if (name == f.name) {
+            gEkf.*f.member = v;
+            return true;
+        }
+    return false;
+}
+
 Score score(const Trial& trial, estimation::FilterKind kind, EkfCounters* counters) {
     estimation::RunOptions options;
     options.kind = kind;
+    options.ekf = gEkf;
     estimation::RunResult run = estimation::runFilter(trial.samples, options);
     for (auto& r : run.records) r.q = frames::toFrame(r.q, EarthFrame::Enu);
     if (counters) *counters = run.ekfCounters;
@@ -68,6 +115,7 @@ int usage() {
     std::fprintf(
         stderr,
         "usage: bench_real_data --data DIR [--filter ekf|madgwick|mahony] [--trial NAME]\n"
+        "         [--set EKFPARAM=VALUE]... [--truth-shift S]\n"
         "  DIR holds NAME.csv (t,gx,gy,gz,ax,ay,az,mx,my,mz; body FRD) and NAME.truth.csv\n"
         "  (t,qw,qx,qy,qz; body FLU to a z-up world of arbitrary heading)\n");
     return 2;
@@ -86,6 +134,10 @@ int main(int argc, char** argv) {
             dir = argv[++i];
         } else if (a == "--trial" && i + 1 < argc) {
             onlyTrial = argv[++i];
+        } else if (a == "--truth-shift" && i + 1 < argc) {
+            gTruthShiftS = std::strtod(argv[++i], nullptr);
+        } else if (a == "--set" && i + 1 < argc) {
+            if (!setParam(argv[++i])) return usage();
         } else if (a == "--filter" && i + 1 < argc) {
             const auto k = estimation::parseFilterKind(argv[++i]);
             if (!k) return usage();
@@ -128,7 +180,7 @@ int main(int argc, char** argv) {
         dir.c_str(), trials.size());
     std::printf("%-18s", "trial");
     for (auto k : kinds) std::printf(" | %-34s", estimation::filterName(k));
-    std::printf(" | ekf recoveries\n");
+    std::printf(" | ekf recoveries, rest s\n");
     std::vector<Score> sums(kinds.size());
     std::vector<double> worstIncl(kinds.size(), 0.0);
     for (const auto& t : trials) {
@@ -144,7 +196,7 @@ int main(int argc, char** argv) {
             sums[i].inclination += s.inclination;
             worstIncl[i] = std::max(worstIncl[i], s.inclination);
         }
-        std::printf(" | %u\n", counters.recoveries);
+        std::printf(" | %u, %.1f\n", counters.recoveries, counters.restUpdates / 100.0);
     }
     const double n = double(trials.size());
     std::printf("%-18s", "mean");

@@ -103,6 +103,7 @@ class CycleEstimator {
         if (s.gyroOk) ekf_.updateGyro(s.gyro);
         if (s.accelOk) ekf_.updateAccel(s.accel);
         if (s.magOk) ekf_.updateMag(s.mag);
+        ekf_.updateRest();
         if (!ekf_.state().x.allFinite()) {
             ++counters_.divergences;
             restart();

@@ -8,6 +8,7 @@
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
 // along the (meaningless) norm direction.
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "estimation/attitude_init.hpp"
@@ -103,6 +104,9 @@ class Ekf {
         const T sw = params_.initialRateSigma, sb = params_.initialBiasSigma;
         state_.P.template block<3, 3>(ekf::kW, ekf::kW).diagonal().setConstant(sw * sw);
         state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().setConstant(sb * sb);
+        state_.strapdown = qn;
+        state_.accelFilterStarted = false;
+        state_.strapdownDt = T(0);
         state_.initialised = true;
     }
 
@@ -152,6 +156,7 @@ class Ekf {
             P(ekf::kB + i, ekf::kB + i) += qb;
         }
         symmetrise();
+        state_.strapdownDt += dt;
         return true;
     }
 
@@ -162,6 +167,8 @@ class Ekf {
             ++status_.counters.nonFinite;
             return verdict(status_.gyro, SensorVerdict::NotFinite);
         }
+        state_.gyroSteady =
+            steady(state_.gyroRestFiltered, state_.gyroRestStarted, z, params_.restGyroDeviation);
         const StateVector x0 = state_.x;
         const Vec3 y = z - ekf::gyroModel<T>(x0);
         status_.gyroInnovation = y;
@@ -178,33 +185,43 @@ class Ekf {
             josephUpdate(pht, k);
         }
         finishUpdate();
+        advanceStrapdown(z - state_.x.template segment<3>(ekf::kB));
         return verdict(status_.gyro, SensorVerdict::Used);
     }
 
-    // Accelerometer, m/s^2 specific force, body FRD: z = T(q) [0 0 -g]. De-weighted smoothly
-    // as | |a| - g | grows, skipped above accelRejectThreshold.
-    bool updateAccel(const Vec3& z) {
+    // Accelerometer, m/s^2 specific force, body FRD: z = T(q) [0 0 -g]. The reading is first
+    // low-pass filtered in the strapdown frame (EkfParams::accelTimeConstant); the filtered
+    // vector is de-weighted smoothly as | |a| - g | grows and skipped above accelRejectThreshold.
+    bool updateAccel(const Vec3& zRaw) {
         if (!state_.initialised) return verdict(status_.accel, SensorVerdict::NotInitialised);
-        if (!z.allFinite()) {
+        if (!zRaw.allFinite()) {
             ++status_.counters.nonFinite;
             return verdict(status_.accel, SensorVerdict::NotFinite);
         }
-        const T e = std::abs(z.norm() - params_.gravity);
+        state_.accelSteady = steady(state_.accelRestFiltered, state_.accelRestStarted, zRaw,
+                                    params_.restAccelDeviation);
+        advanceStrapdown(state_.x.template segment<3>(ekf::kW));
+        const Vec3 z = filteredAccel(zRaw);
+        const bool gravityOnly =
+            std::abs(zRaw.norm() - params_.gravity) < params_.accelRecoveryGravityTolerance;
+        const T e =
+            std::max(std::abs(z.norm() - params_.gravity), std::abs(zRaw.norm() - params_.gravity));
         const T ratio = e / params_.accelDeweightScale;
         status_.accelWeight = T(1) / (T(1) + ratio * ratio);
+        if (params_.accelActivityScale > T(0) && params_.accelTimeConstant > T(0))
+            status_.accelWeight /= T(1) + state_.accelActivity / (params_.accelActivityScale *
+                                                                  params_.accelActivityScale);
         if (e > params_.accelRejectThreshold) {
             status_.accelWeight = T(0);
             ++status_.counters.accelRejected;
-            trackOutlier(state_.accelOutlierTime, true, params_.accelRecoveryS);
             return verdict(status_.accel, SensorVerdict::LinearAccel);
         }
         const T r = params_.accelNoise * params_.accelNoise / status_.accelWeight;
         const Vec3 ref(T(0), T(0), -params_.gravity);
         const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold,
                                        status_.accelInnovation, status_.accelInnovationWeight);
-        trackOutlier(state_.accelOutlierTime,
-                     !used || status_.accelWeight * status_.accelInnovationWeight < T(0.5),
-                     params_.accelRecoveryS);
+        trackAccelDisagreement(!used || status_.accelInnovationWeight < T(0.5),
+                               gravityOnly && state_.restTime > T(0));
         if (!used) {
             ++status_.counters.accelRejected;
             return verdict(status_.accel, SensorVerdict::InnovationGate);
@@ -220,6 +237,8 @@ class Ekf {
             ++status_.counters.nonFinite;
             return verdict(status_.mag, SensorVerdict::NotFinite);
         }
+        state_.magSteady =
+            steady(state_.magRestFiltered, state_.magRestStarted, z, params_.restMagDeviation);
         if (!state_.hasMagReference) {
             // Learning from the data: this sample starts the average.
             if (!state_.magReferenceExternal && zNormPositive(z)) accumulateMagReference(z);
@@ -240,20 +259,46 @@ class Ekf {
         }
         if (std::abs(status_.magDipError) > params_.magDipTolerance) {
             ++status_.counters.magRejected;
-            trackOutlier(state_.magOutlierTime, true, params_.magRecoveryS);
             return verdict(status_.mag, SensorVerdict::DipMismatch);
         }
         if (!state_.magReferenceFixed) accumulateMagReference(z);
-        const T r = params_.magNoise * params_.magNoise;
-        const bool used = vectorUpdate(z, state_.magReference, r, params_.magInnovationThreshold,
-                                       status_.magInnovation, status_.magInnovationWeight);
-        trackOutlier(state_.magOutlierTime, !used || status_.magInnovationWeight < T(0.5),
-                     params_.magRecoveryS);
+        const bool used = headingUpdate(z);
+        trackHeadingDisagreement(used && status_.magInnovationWeight < T(0.5));
         if (!used) {
             ++status_.counters.magRejected;
             return verdict(status_.mag, SensorVerdict::InnovationGate);
         }
         return verdict(status_.mag, SensorVerdict::Used);
+    }
+
+    // Zero-rate update when the gyro, accelerometer and magnetometer have all been steady for
+    // restTimeS (EkfParams). Call once per cycle, after the sensor updates.
+    bool updateRest() {
+        status_.atRest = false;
+        const bool steadyNow =
+            state_.gyroSteady && state_.accelSteady && (state_.magSteady || !state_.magRestStarted);
+        state_.gyroSteady = state_.accelSteady = false;
+        if (!state_.initialised || !(params_.restTimeS > T(0))) return false;
+        const Vec3 rate = state_.gyroRestFiltered - state_.x.template segment<3>(ekf::kB);
+        if (!steadyNow || !(rate.norm() < params_.restRateLimit)) {
+            state_.restTime = T(0);
+            return false;
+        }
+        state_.restTime += state_.lastDt;
+        if (state_.restTime < params_.restTimeS) return false;
+        const T r = params_.restRateNoise * params_.restRateNoise;
+        StateMatrix& P = state_.P;
+        for (int i = 0; i < 3; ++i) {
+            const int w = ekf::kW + i;
+            const StateVector pht = P.col(w);
+            const StateVector k = pht / (pht[w] + r);
+            state_.x -= k * state_.x[w];
+            josephUpdate(pht, k);
+        }
+        finishUpdate();
+        ++status_.counters.restUpdates;
+        status_.atRest = true;
+        return true;
     }
 
     // One sample: initialises on the first usable one, then predicts by the time stamp
@@ -302,6 +347,7 @@ class Ekf {
         } else {
             status_.mag = SensorVerdict::NotPresent;
         }
+        updateRest();
         deferSymmetrise_ = false;
         symmetrise();
         if (!state_.x.allFinite() || !state_.P.allFinite()) {
@@ -329,16 +375,29 @@ class Ekf {
         return v == SensorVerdict::Used;
     }
 
-    // Counts how long a sensor has been an outlier; past `limit` seconds the attitude and bias
-    // uncertainty go back to their initial values (a soft re-initialisation).
-    void trackOutlier(T& outlierTime, bool outlier, T limit) {
-        if (!outlier) {
-            outlierTime = T(0);
+    // A reading that stayed within `deviation` of its low-pass (rest detection).
+    bool steady(Vec3& filtered, bool& started, const Vec3& z, T deviation) {
+        if (!started) {
+            filtered = z;
+            started = true;
+            return false;
+        }
+        const T dt = state_.lastDt, tau = params_.restFilterTimeS;
+        filtered += (tau > T(0) ? dt / (tau + dt) : T(1)) * (z - filtered);
+        return (z - filtered).norm() < deviation;
+    }
+
+    // See EkfParams::accelRecoveryS: the clock runs only on readings of gravity alone.
+    void trackAccelDisagreement(bool disagrees, bool gravityOnly) {
+        if (!disagrees) {
+            state_.accelOutlierTime = T(0);
             return;
         }
-        outlierTime += state_.lastDt;
-        if (!(limit > T(0)) || outlierTime < limit) return;
-        outlierTime = T(0);
+        if (!gravityOnly) return;
+        state_.accelOutlierTime += state_.lastDt;
+        if (!(params_.accelRecoveryS > T(0)) || state_.accelOutlierTime < params_.accelRecoveryS)
+            return;
+        state_.accelOutlierTime = T(0);
         ++status_.counters.recoveries;
         StateMatrix& P = state_.P;
         const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
@@ -346,6 +405,86 @@ class Ekf {
         P.template block<4, 4>(ekf::kQ, ekf::kQ) +=
             sq * sq * (Eigen::Matrix<T, 4, 4>::Identity() - u * u.transpose());
         for (int i = 0; i < 3; ++i) P(ekf::kB + i, ekf::kB + i) += sb * sb;
+    }
+
+    // See EkfParams::magRecoveryS: raises only the variance of the rotation about the vertical.
+    void trackHeadingDisagreement(bool disagrees) {
+        if (!disagrees) {
+            state_.magOutlierTime = T(0);
+            return;
+        }
+        state_.magOutlierTime += state_.lastDt;
+        if (!(params_.magRecoveryS > T(0)) || state_.magOutlierTime < params_.magRecoveryS) return;
+        state_.magOutlierTime = T(0);
+        ++status_.counters.recoveries;
+        const Quat q = state_.x.template segment<4>(ekf::kQ).normalized();
+        const Vec4 g(-q[3], -q[2], q[1], q[0]);  // e_z * q: unit, along a turn about the vertical
+        const T sq = params_.initialAttitudeSigma;
+        state_.P.template block<4, 4>(ekf::kQ, ekf::kQ) += sq * sq * (g * g.transpose());
+    }
+
+    // Integrates the strapdown frame over the time predicted since the last call.
+    void advanceStrapdown(const Vec3& rate) {
+        if (!(state_.strapdownDt > T(0))) return;
+        const Quat d = quat::fromRotationVector<T>(Vec3(rate * state_.strapdownDt));
+        state_.strapdown = quat::normalized<T>(quat::multiply(state_.strapdown, d));
+        state_.strapdownDt = T(0);
+    }
+
+    // The accelerometer low-pass filtered in the strapdown frame, back in body axes.
+    Vec3 filteredAccel(const Vec3& z) {
+        T tau = params_.accelTimeConstant;
+        if (!(tau > T(0))) return z;
+        const T biasVariance =
+            state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().maxCoeff();
+        if (params_.accelFilterDriftLimit > T(0) && biasVariance > T(0))
+            tau = std::min(tau, params_.accelFilterDriftLimit / (T(3) * std::sqrt(biasVariance)));
+        const Vec3 inFrame = quat::rotateBodyToEarth<T>(state_.strapdown, z);
+        const T deviation = z.norm() - params_.gravity;
+        if (!state_.accelFilterStarted) {
+            state_.accelFiltered = inFrame;
+            state_.accelActivity = deviation * deviation;
+            state_.accelFilterStarted = true;
+        } else {
+            const T dt = state_.lastDt;
+            const T alpha = dt / (tau + dt);
+            state_.accelFiltered += alpha * (inFrame - state_.accelFiltered);
+            state_.accelActivity += alpha * (deviation * deviation - state_.accelActivity);
+        }
+        return quat::rotateEarthToBody<T>(state_.strapdown, state_.accelFiltered);
+    }
+
+    // Magnetometer as a heading measurement only: the field turned into the earth frame with
+    // the current attitude, its horizontal direction against the reference's. The Jacobian is
+    // the rotation about the earth vertical, so a disturbed field can turn the heading but
+    // never tilts the attitude directly.
+    bool headingUpdate(const Vec3& z) {
+        const Quat q = state_.x.template segment<4>(ekf::kQ);
+        const Vec3 m = quat::rotateBodyToEarth<T>(q, z);
+        const Vec3& ref = state_.magReference;
+        const T horizontal = std::sqrt(m[0] * m[0] + m[1] * m[1]);
+        const T refHorizontal = std::sqrt(ref[0] * ref[0] + ref[1] * ref[1]);
+        status_.magInnovationWeight = T(1);
+        if (!(horizontal > T(0.1) * refHorizontal) || !(refHorizontal > T(0))) return false;
+        T y = std::atan2(ref[1], ref[0]) - std::atan2(m[1], m[0]);
+        y = std::atan2(std::sin(y), std::cos(y));
+        status_.magInnovation = Vec3(T(0), T(0), y);
+        T r = params_.magNoise * params_.magNoise / (horizontal * horizontal);
+        const Vec4 h(T(-2) * q[3], T(-2) * q[2], T(2) * q[1], T(2) * q[0]);  // 2 (e_z * q)
+        StateMatrix& P = state_.P;
+        const StateVector pht = P.template leftCols<4>() * h;
+        T s = h.dot(pht.template head<4>()) + r;
+        const T softThreshold = params_.magInnovationThreshold / T(3);  // one degree of freedom
+        if (softThreshold > T(0) && y * y / s > softThreshold) {
+            status_.magInnovationWeight = softThreshold * s / (y * y);
+            r /= status_.magInnovationWeight;
+            s = h.dot(pht.template head<4>()) + r;
+        }
+        const StateVector k = pht / s;
+        state_.x += k * y;
+        josephUpdate(pht, k);
+        finishUpdate();
+        return true;
     }
 
     static T clampUnit(T v) { return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v); }

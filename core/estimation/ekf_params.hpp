@@ -35,6 +35,23 @@ struct EkfParams {
     // raise this when the gyro is not zeroed at start).
     T initialBiasSigma{T(0.1)};
 
+    // --- Accelerometer: gravity through a low-pass filter in a strapdown frame ---
+    // Time constant of the low-pass filter applied to the accelerometer in the gyro's strapdown
+    // frame, s. Linear acceleration integrates to a bounded velocity change, so its average over
+    // this window is small (dv / tau); gyro drift over the window is the price. 0 feeds the raw
+    // accelerometer.
+    T accelTimeConstant{T(3)};
+    // The window is shortened while the gyro bias is uncertain, so the strapdown frame's drift
+    // over it (3 sigma of the bias times the window) stays below this angle, rad. Without it a
+    // turn-on bias of a few deg/s tilts the filtered vector with the attitude and hides itself.
+    T accelFilterDriftLimit{T(0.01)};
+
+    // RMS of | |a| - g | over the same window (raw readings) at which the filtered accelerometer's
+    // weight halves, m/s^2: sustained or violent linear acceleration (a push, a run, a car
+    // pulling away, shaking) leaves a residue in any average; the gyro carries the attitude
+    // then. 0 disables.
+    T accelActivityScale{T(1)};
+
     // --- Accelerometer de-weighting under linear acceleration ---
     // The accel variance is multiplied by 1 + (e / accelDeweightScale)^2, e = | |a| - g |, m/s^2.
     T accelDeweightScale{T(0.15)};
@@ -62,12 +79,34 @@ struct EkfParams {
     T magInnovationThreshold{T(16)};
     // Hard: chi-square threshold above which the sensor is skipped; 0 disables.
     T innovationGate{T(0)};
-    // Recovery (after xioTechnologies/Fusion): when the accelerometer (or magnetometer) has been
-    // rejected or de-weighted below half weight for this long, s, the attitude and bias
-    // uncertainty are raised back to their initial sigmas so a filter that went wrong (e.g. a
-    // wrong bias learned during an accelerating start) listens to the sensors again. 0 disables.
+    // Recovery: when the filtered accelerometer has disagreed with the attitude (innovation
+    // weight below 1/2) for accelRecoveryS, s, while every raw reading in that time had the
+    // magnitude of gravity alone (within accelRecoveryGravityTolerance, m/s^2), the attitude and
+    // bias uncertainty go back to their initial sigmas: the filter went wrong (e.g. a wrong
+    // bias learned during an accelerating start) and listens to the sensors again. Readings
+    // off g (vibration, translation, turns) pause the clock, so it cannot lock onto an
+    // acceleration. 0 disables.
     T accelRecoveryS{T(5)};
-    T magRecoveryS{T(10)};
+    T accelRecoveryGravityTolerance{T(0.3)};
+    // When the heading update has been de-weighted (innovation test) for this long, s, the
+    // heading uncertainty (only the rotation about the vertical) is raised to
+    // initialAttitudeSigma, so a long-wrong heading turns to the field again. Disturbances
+    // shorter than this cannot turn it. 0 disables.
+    T magRecoveryS{T(60)};
+
+    // --- Rest detection (zero-rate update for the gyro bias) ---
+    // At rest when, for restTimeS, s, every gyro, accelerometer and magnetometer reading stays
+    // within these deviations of its own low-pass (time constant restFilterTimeS, s), and the
+    // bias-corrected rate is below restRateLimit, rad/s. A constant-rate turn keeps the gyro
+    // steady but not the magnetometer. At rest the body rate is measured as zero with
+    // restRateNoise, rad/s, which makes the bias the gyro's average. restTimeS 0 disables.
+    T restTimeS{T(1.5)};
+    T restFilterTimeS{T(0.5)};
+    T restGyroDeviation{T(0.0175)};  // 1 deg/s
+    T restAccelDeviation{T(0.5)};    // m/s^2
+    T restMagDeviation{T(1)};        // uT
+    T restRateLimit{T(0.1)};         // 5.7 deg/s
+    T restRateNoise{T(0.002)};
 
     // --- Time step handling ---
     // Largest dt integrated in one prediction, s. Longer gaps are counted and clamped.

@@ -22,10 +22,25 @@ struct EkfState {
     bool hasMagReference{false};
     bool initialised{false};
     bool hasTime{false};
-    T lastTime{0};          // s
-    T lastDt{0};            // s, of the last prediction
-    T accelOutlierTime{0};  // s the accelerometer has been rejected / below half weight
-    T magOutlierTime{0};    // s the magnetometer has been rejected / below half weight
+    T lastTime{0};  // s
+    T lastDt{0};    // s, of the last prediction
+    // Gravity seen through the gyro alone: the accelerometer rotated into a strapdown frame
+    // (integrated from the bias-corrected gyro, never corrected) and low-pass filtered there,
+    // so linear acceleration, which integrates to a bounded velocity, averages out.
+    quat::Quat<T> strapdown{quat::identity<T>()};        // strapdown frame <- body
+    quat::Vec3<T> accelFiltered{quat::Vec3<T>::Zero()};  // m/s^2, strapdown frame
+    T accelActivity{0};  // (m/s^2)^2, low-pass of (|a| - g)^2 over the same window
+    bool accelFilterStarted{false};
+    T strapdownDt{0};       // s predicted but not yet integrated into the strapdown frame
+    T accelOutlierTime{0};  // s the accelerometer has disagreed (see accelRecoveryS)
+    T magOutlierTime{0};    // s the heading update has been de-weighted
+    // Rest detection: each sensor's low-pass and whether this step's reading stayed near it.
+    quat::Vec3<T> gyroRestFiltered{quat::Vec3<T>::Zero()};
+    quat::Vec3<T> accelRestFiltered{quat::Vec3<T>::Zero()};
+    quat::Vec3<T> magRestFiltered{quat::Vec3<T>::Zero()};
+    bool gyroSteady{false}, accelSteady{false}, magSteady{false};
+    bool gyroRestStarted{false}, accelRestStarted{false}, magRestStarted{false};
+    T restTime{0};  // s at rest so far
 
     bool operator==(const EkfState& o) const {
         return x == o.x && P == o.P && magReference == o.magReference &&
@@ -34,7 +49,16 @@ struct EkfState {
                magReferenceExternal == o.magReferenceExternal &&
                magReferenceKeepsEast == o.magReferenceKeepsEast &&
                hasMagReference == o.hasMagReference && initialised == o.initialised &&
-               hasTime == o.hasTime && lastTime == o.lastTime;
+               hasTime == o.hasTime && lastTime == o.lastTime && lastDt == o.lastDt &&
+               strapdown == o.strapdown && accelFiltered == o.accelFiltered &&
+               accelActivity == o.accelActivity && accelFilterStarted == o.accelFilterStarted &&
+               strapdownDt == o.strapdownDt && accelOutlierTime == o.accelOutlierTime &&
+               magOutlierTime == o.magOutlierTime && gyroRestFiltered == o.gyroRestFiltered &&
+               accelRestFiltered == o.accelRestFiltered && magRestFiltered == o.magRestFiltered &&
+               gyroSteady == o.gyroSteady && accelSteady == o.accelSteady &&
+               magSteady == o.magSteady && gyroRestStarted == o.gyroRestStarted &&
+               accelRestStarted == o.accelRestStarted && magRestStarted == o.magRestStarted &&
+               restTime == o.restTime;
     }
 };
 
@@ -87,6 +111,7 @@ struct EkfCounters {
     std::uint32_t magRejected{0};
     std::uint32_t divergenceResets{0};  // state became non-finite and was restored
     std::uint32_t recoveries{0};        // uncertainty raised after a long rejection (see EkfParams)
+    std::uint32_t restUpdates{0};       // zero-rate updates (steps detected at rest)
     std::uint32_t referenceRelearns{0};  // relearnMagneticReference() calls
 };
 
@@ -104,6 +129,7 @@ struct EkfStatus {
     quat::Vec3<T> magInnovation{quat::Vec3<T>::Zero()};    // uT
     T magNormRatio{0};                                     // |m| / |m_ref|
     T magDipError{0};                                      // rad, measured dip minus reference dip
+    bool atRest{false};                                    // zero-rate update applied this step
     EkfCounters counters;
 };
 
