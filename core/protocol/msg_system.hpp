@@ -1,5 +1,5 @@
 #pragma once
-// System messages: HEARTBEAT, SYS_STATUS, STATUSTEXT, TIMESYNC (common.xml).
+// System messages: HEARTBEAT, SYS_STATUS, STATUSTEXT, TIMESYNC, NAMED_VALUE_INT (common.xml).
 // Field lists are in wire order; CRC_EXTRA and the payload lengths are derived from them.
 #include <array>
 #include <cstddef>
@@ -104,6 +104,36 @@ struct SysStatus {
 inline constexpr std::uint8_t SysStatus::crcExtra = deriveCrcExtra<SysStatus>();
 inline constexpr std::uint8_t SysStatus::minLength = derivePayloadLength<SysStatus>(false);
 inline constexpr std::uint8_t SysStatus::maxLength = derivePayloadLength<SysStatus>(true);
+
+// A named integer for debugging and measurements (the firmware's EKF_INSN, CYC_INSN); `name` is
+// not NUL-terminated when all 10 chars are used.
+struct NamedValueInt {
+    static constexpr std::uint32_t id = 252;
+    static constexpr std::string_view name = "NAMED_VALUE_INT";
+    static const std::uint8_t crcExtra;
+    static const std::uint8_t minLength;  // payload bytes without extensions
+    static const std::uint8_t maxLength;  // payload bytes with extensions
+
+    std::uint32_t timeBootMs = 0;  // ms
+    std::int32_t value = 0;
+    std::array<char, 10> valueName{};
+
+    static constexpr auto fields() {
+        return std::tuple{field("time_boot_ms", &NamedValueInt::timeBootMs, "ms"),
+                          field("value", &NamedValueInt::value),
+                          field("name", &NamedValueInt::valueName)};
+    }
+    constexpr std::size_t encode(std::span<std::uint8_t> out) const {
+        return encodeFields(*this, out);
+    }
+    static constexpr NamedValueInt decode(std::span<const std::uint8_t> in) {
+        return decodeFields<NamedValueInt>(in);
+    }
+};
+inline constexpr std::uint8_t NamedValueInt::crcExtra = deriveCrcExtra<NamedValueInt>();
+inline constexpr std::uint8_t NamedValueInt::minLength = derivePayloadLength<NamedValueInt>(false);
+inline constexpr std::uint8_t NamedValueInt::maxLength = derivePayloadLength<NamedValueInt>(true);
+static_assert(NamedValueInt::crcExtra == 44 && NamedValueInt::maxLength == 18);
 
 // Human-readable event text; `text` is not NUL-terminated when all 50 chars are used.
 struct Statustext {

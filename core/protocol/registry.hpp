@@ -23,7 +23,7 @@ using AllMessages =
                msg::ParamValue, msg::ParamSet, msg::GpsRawInt, msg::ScaledImu, msg::RawImu,
                msg::Attitude, msg::AttitudeQuaternion, msg::CommandLong, msg::CommandAck,
                msg::HighresImu, msg::Timesync, msg::MagCalProgress, msg::MagCalReport,
-               msg::Statustext>;
+               msg::NamedValueInt, msg::Statustext>;
 
 struct MessageInfo {
     std::uint32_t id;
