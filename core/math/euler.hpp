@@ -3,6 +3,7 @@
 // R(q) = Rz(yaw) * Ry(pitch) * Rx(roll), body-to-earth. All angles in radians.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "math/quaternion.hpp"
 
@@ -40,7 +41,7 @@ Euler<T> toEuler(const Quat<T>& qIn) {
     const T sinPitch = T(2) * (w * y - x * z);
     Euler<T> e;
     if (std::abs(sinPitch) >= T(1) - T(1e-7)) {
-        e.pitch = std::copysign(T(M_PI) / T(2), sinPitch);
+        e.pitch = std::copysign(std::numbers::pi_v<T> / T(2), sinPitch);
         e.roll = T(0);
         // R(0,1) and R(1,1) carry yaw -/+ roll at the singularity.
         const Mat3<T> r = toRotationMatrix(q);
@@ -68,10 +69,10 @@ quat::Vec3<T> eulerRates(const Euler<T>& e, const quat::Vec3<T>& bodyRate) {
 // Wraps an angle into (-pi, pi].
 template <typename T>
 T wrapPi(T a) {
-    const T twoPi = T(2) * T(M_PI);
-    a = std::fmod(a + T(M_PI), twoPi);
+    const T twoPi = T(2) * std::numbers::pi_v<T>;
+    a = std::fmod(a + std::numbers::pi_v<T>, twoPi);
     if (a <= T(0)) a += twoPi;
-    return a - T(M_PI);
+    return a - std::numbers::pi_v<T>;
 }
 
 }  // namespace imu

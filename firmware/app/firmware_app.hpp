@@ -17,6 +17,7 @@
 #include "app/text_format.hpp"
 #include "gps/nmea.hpp"
 #include "hal/clock.hpp"
+#include "hal/cycle_counter.hpp"
 #include "hal/nvm.hpp"
 #include "hal/uart.hpp"
 #include "math/euler.hpp"
@@ -37,6 +38,18 @@ struct FirmwareHal {
     hal::Uart& com2;  // MAVLink, 921600 baud
     const hal::Clock& clock;
     hal::Nvm& nvm;
+    // Optional: with it the cycle's cost is measured in target cycles, SYS_STATUS.load is the
+    // share of targetHz(), and NAMED_VALUE_INT EKF_INSN / CYC_INSN (last EKF step, last whole
+    // cycle) and EKF_MAX / CYC_MAX (largest in the last second) go out once a second.
+    const hal::CycleCounter* cycleCounter = nullptr;
+};
+
+// The cost of the last cycles in counts of hal::CycleCounter.
+struct CycleCost {
+    uint32_t ekfLast{0};
+    uint32_t cycleLast{0};
+    uint32_t ekfMax{0};    // since the last report
+    uint32_t cycleMax{0};  // since the last report
 };
 
 struct AppCounters {
@@ -60,6 +73,7 @@ class FirmwareApp {
     static constexpr uint8_t kCompId = 1;
     static constexpr uint16_t kParamPayloadVersion = 1;
     static constexpr uint64_t kFaultRepeatUs = 5000000;
+    static constexpr uint64_t kCostReportUs = 1000000;
 
     explicit FirmwareApp(const FirmwareHal& hal)
         : hal_(hal),
@@ -96,11 +110,27 @@ class FirmwareApp {
 
     // One 100 Hz cycle at `cycleUs` (its scheduled start).
     void runCycle(uint64_t cycleUs) {
-        const uint64_t start = hal_.clock.micros();
-        readSensors();
-        estimate(cycleUs);
-        sendTelemetry(cycleUs);
-        busyUs_ += hal_.clock.micros() - start;
+        const hal::CycleCounter* counter = hal_.cycleCounter;
+        if (counter != nullptr) {
+            const uint32_t c0 = counter->cycles();
+            readSensors();
+            const uint32_t e0 = counter->cycles();
+            estimate(cycleUs);
+            const uint32_t e1 = counter->cycles();
+            sendTelemetry(cycleUs);
+            const uint32_t c1 = counter->cycles();
+            cost_.ekfLast = e1 - e0;
+            cost_.cycleLast = c1 - c0;
+            if (cost_.ekfLast > cost_.ekfMax) cost_.ekfMax = cost_.ekfLast;
+            if (cost_.cycleLast > cost_.cycleMax) cost_.cycleMax = cost_.cycleLast;
+            busyCycles_ += cost_.cycleLast;
+        } else {
+            const uint64_t start = hal_.clock.micros();
+            readSensors();
+            estimate(cycleUs);
+            sendTelemetry(cycleUs);
+            busyUs_ += hal_.clock.micros() - start;
+        }
         ++counters_.cycles;
     }
 
@@ -116,6 +146,10 @@ class FirmwareApp {
         if (schedule_.due(Stream::Attitude, nowUs)) tx_.send(attitude(nowUs), Priority::Stream);
         if (schedule_.due(Stream::RawImu, nowUs)) tx_.send(rawImu(nowUs), Priority::Stream);
         if (schedule_.due(Stream::ScaledImu, nowUs)) tx_.send(scaledImu(nowUs), Priority::Stream);
+        if (hal_.cycleCounter != nullptr && nowUs >= nextCostReportUs_) {
+            nextCostReportUs_ = nowUs + kCostReportUs;
+            sendCost(nowUs);
+        }
         if (gpsEpochDone_) {
             gpsEpochDone_ = false;
             if (params_.get(Param::SrGps) > 0.0f) {
@@ -152,8 +186,16 @@ class FirmwareApp {
         m.onboardControlSensorsEnabled = fitted;
         m.onboardControlSensorsHealth = health;
         const uint64_t window = nowUs - loadWindowStartUs_;
-        m.load = window > 0 ? static_cast<uint16_t>(busyUs_ * 1000 / window) : 0;
+        if (hal_.cycleCounter != nullptr) {
+            // Per mille of the target's cycles in the window: busy / (window_s * targetHz).
+            const uint64_t available = window * hal_.cycleCounter->targetHz() / 1000000u;
+            const uint64_t perMille = available > 0 ? busyCycles_ * 1000 / available : 0;
+            m.load = perMille > 0xFFFF ? uint16_t(0xFFFF) : static_cast<uint16_t>(perMille);
+        } else {
+            m.load = window > 0 ? static_cast<uint16_t>(busyUs_ * 1000 / window) : 0;
+        }
         busyUs_ = 0;
+        busyCycles_ = 0;
         loadWindowStartUs_ = nowUs;
         const auto& c = tx_.counters();
         const uint32_t attempted = c.framesSent + c.streamDropped + c.replyDropped;
@@ -259,6 +301,21 @@ class FirmwareApp {
         return m;
     }
 
+    // EKF_INSN, CYC_INSN (the last EKF step and whole cycle), EKF_MAX, CYC_MAX (the largest since
+    // the last report), in counts of the port's cycle counter.
+    void sendCost(uint64_t nowUs) {
+        const uint32_t ms = static_cast<uint32_t>(nowUs / 1000);
+        sendNamedInt(ms, "EKF_INSN", cost_.ekfLast);
+        sendNamedInt(ms, "CYC_INSN", cost_.cycleLast);
+        sendNamedInt(ms, "EKF_MAX", cost_.ekfMax);
+        sendNamedInt(ms, "CYC_MAX", cost_.cycleMax);
+        cost_.ekfMax = 0;
+        cost_.cycleMax = 0;
+    }
+
+    // A STATUSTEXT from the port (e.g. the cause of the last reset), queued as a reply.
+    void report(uint8_t severity, const char* text) { statusText(severity, text); }
+
     // --- State for tools, tests and the benchmark ---
     const Parameters& params() const { return params_; }
     const AttitudeFilter& filter() const { return filter_; }
@@ -268,6 +325,7 @@ class FirmwareApp {
     const MavlinkTx& tx() const { return tx_; }
     const StreamSchedule& schedule() const { return schedule_; }
     const AppCounters& counters() const { return counters_; }
+    const CycleCost& cost() const { return cost_; }
     const mavlink::ParserStats& rxStats() const { return parser_.stats(); }
     bool booted() const { return booted_; }
 
@@ -284,6 +342,14 @@ class FirmwareApp {
         if (v > 32767.0f) return 32767;
         if (v < -32768.0f) return -32768;
         return static_cast<int16_t>(v < 0 ? v - 0.5f : v + 0.5f);
+    }
+
+    void sendNamedInt(uint32_t timeBootMs, const char* name, uint32_t value) {
+        mavlink::msg::NamedValueInt m;
+        m.timeBootMs = timeBootMs;
+        m.value = value > 0x7FFFFFFFu ? 0x7FFFFFFF : static_cast<int32_t>(value);
+        for (size_t k = 0; k < m.valueName.size() && name[k] != '\0'; ++k) m.valueName[k] = name[k];
+        tx_.send(m, Priority::Stream);
     }
 
     // --- Inputs ---
@@ -611,6 +677,9 @@ class FirmwareApp {
     AppCounters counters_{};
     uint64_t nextCycleUs_{0};
     uint64_t busyUs_{0};
+    uint64_t busyCycles_{0};
+    CycleCost cost_{};
+    uint64_t nextCostReportUs_{0};
     uint64_t loadWindowStartUs_{0};
     size_t listCursor_{kParamCount};
     char sentenceType_[5]{};
