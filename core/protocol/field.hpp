@@ -47,9 +47,14 @@ constexpr Field<M, T> extensionField(std::string_view name, T M::*member,
 
 namespace detail {
 
+// The field list as one constant: encode and decode then use compile-time member pointers
+// instead of building the tuple at run time (which costs about 5 KB of code at -Os on the MCU).
+template <typename M>
+inline constexpr auto kFieldsOf = M::fields();
+
 template <typename M, typename Fn>
 constexpr void forEachField(Fn&& fn) {
-    std::apply([&](const auto&... f) { (fn(f), ...); }, M::fields());
+    std::apply([&](const auto&... f) { (fn(f), ...); }, kFieldsOf<M>);
 }
 
 }  // namespace detail

@@ -313,6 +313,15 @@ class FirmwareApp {
         cost_.cycleMax = 0;
     }
 
+    // A NAMED_VALUE_INT as telemetry (dropped when COM2 is full), e.g. a port measurement.
+    void sendNamedInt(uint32_t timeBootMs, const char* name, uint32_t value) {
+        mavlink::msg::NamedValueInt m;
+        m.timeBootMs = timeBootMs;
+        m.value = value > 0x7FFFFFFFu ? 0x7FFFFFFF : static_cast<int32_t>(value);
+        for (size_t k = 0; k < m.valueName.size() && name[k] != '\0'; ++k) m.valueName[k] = name[k];
+        tx_.send(m, Priority::Stream);
+    }
+
     // A STATUSTEXT from the port (e.g. the cause of the last reset), queued as a reply.
     void report(uint8_t severity, const char* text) { statusText(severity, text); }
 
@@ -342,14 +351,6 @@ class FirmwareApp {
         if (v > 32767.0f) return 32767;
         if (v < -32768.0f) return -32768;
         return static_cast<int16_t>(v < 0 ? v - 0.5f : v + 0.5f);
-    }
-
-    void sendNamedInt(uint32_t timeBootMs, const char* name, uint32_t value) {
-        mavlink::msg::NamedValueInt m;
-        m.timeBootMs = timeBootMs;
-        m.value = value > 0x7FFFFFFFu ? 0x7FFFFFFF : static_cast<int32_t>(value);
-        for (size_t k = 0; k < m.valueName.size() && name[k] != '\0'; ++k) m.valueName[k] = name[k];
-        tx_.send(m, Priority::Stream);
     }
 
     // --- Inputs ---

@@ -109,7 +109,18 @@ class Hmc5883l {
     }
 
     static void scale(MagSample<T>& sample, uint8_t gain) {
-        const T perCount = T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[gain & 0x07]);
+        // uT per count for each gain, computed in double at compile time: the same values as
+        // dividing at run time, without double arithmetic on a part that has no FPU.
+        static constexpr T kPerCount[8] = {
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[0]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[1]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[2]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[3]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[4]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[5]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[6]),
+            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[7])};
+        const T perCount = kPerCount[gain & 0x07];
         for (int axis = 0; axis < 3; ++axis) sample.field[axis] = T(sample.raw[axis]) * perCount;
     }
 

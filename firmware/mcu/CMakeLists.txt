@@ -13,7 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 get_filename_component(IMU_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(EIGEN3_INCLUDE_DIR /usr/include/eigen3 CACHE PATH "Eigen headers (header-only, used as-is)")
-set(IMU_MCU_OPT -O2 CACHE STRING "Optimisation for the MCU images")
+set(IMU_MCU_OPT -Os CACHE STRING "Optimisation for the MCU images (-Os: -O2 does not fit the STM32F103C8)")
 option(IMU_WERROR "Treat warnings as errors" OFF)
 
 # Every file of the images is compiled with the firmware's rules: no exceptions, no RTTI,
@@ -60,5 +60,5 @@ if(EXISTS ${IMU_ROOT}/firmware/port/stm32f1/main.cpp)
   imu_mcu_image(imu-firmware
     SOURCES ${IMU_ROOT}/firmware/port/stm32f1/main.cpp
     LINKER_SCRIPT ${IMU_ROOT}/firmware/port/stm32f1/stm32f103c8.ld
-    FLASH 65536 RAM 20480 PART "STM32F103C8")
+    FLASH 63488 RAM 20480 PART "STM32F103C8, 64 KB flash less 2 KB parameters")
 endif()

@@ -7,6 +7,12 @@
 #include "drivers/fixed_text.hpp"
 #include "port/cortexm/cortexm.hpp"
 
+extern "C" {
+// Bytes of stack used so far (high-water mark of the painted stack), and its size.
+uint32_t imu_stack_used();
+uint32_t imu_stack_size();
+}
+
 namespace imu::fw::cortexm {
 
 enum class ResetCause : uint32_t {

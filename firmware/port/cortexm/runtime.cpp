@@ -14,12 +14,30 @@ extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 int main();
 
+// The stack is painted at reset so its high-water mark can be measured (imu_stack_used).
+inline constexpr uint32_t kStackPaint = 0xA5A5A5A5u;
+extern uint32_t _sstack, _estack;
+
 [[noreturn]] void Reset_Handler() {
+    uint32_t* sp;
+    __asm volatile("mov %0, sp" : "=r"(sp));
+    for (uint32_t* p = &_sstack; p < sp - 16; ++p) *p = kStackPaint;
     for (uint32_t *src = &_sidata, *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
     for (uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
     for (void (**f)() = __init_array_start; f < __init_array_end; ++f) (*f)();
     main();
     imu::fw::cortexm::systemReset();
+}
+
+uint32_t imu_stack_used() {
+    const uint32_t* p = &_sstack;
+    while (p < &_estack && *p == kStackPaint) ++p;
+    return static_cast<uint32_t>(reinterpret_cast<const uint8_t*>(&_estack) -
+                                 reinterpret_cast<const uint8_t*>(p));
+}
+uint32_t imu_stack_size() {
+    return static_cast<uint32_t>(reinterpret_cast<const uint8_t*>(&_estack) -
+                                 reinterpret_cast<const uint8_t*>(&_sstack));
 }
 
 // No heap: every allocation attempt fails (and the link check proves nothing calls malloc).

@@ -194,8 +194,15 @@ int main() {
                         t.c_str());
     }
 
+    uint64_t nextStackReportUs = 0;
     for (;;) {
-        board.advance(qemu::gClock.micros());
+        const uint64_t nowUs = qemu::gClock.micros();
+        if (nowUs >= nextStackReportUs) {  // the painted stack's high-water mark, once a second
+            nextStackReportUs = nowUs + 1000000;
+            firmware.sendNamedInt(static_cast<uint32_t>(nowUs / 1000), "STACK_MAX",
+                                  imu_stack_used());
+        }
+        board.advance(nowUs);
         firmware.poll();
         qemu::watchdogFeed();
         cortexm::waitForInterrupt();
