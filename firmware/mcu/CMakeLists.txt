@@ -36,7 +36,8 @@ target_link_options(imu_mcu_flags INTERFACE
 function(imu_mcu_image target)
   cmake_parse_arguments(ARG "" "LINKER_SCRIPT;FLASH;RAM;PART" "SOURCES" ${ARGN})
   add_executable(${target} ${ARG_SOURCES} ${IMU_ROOT}/firmware/port/cortexm/runtime.cpp)
-  set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS ${ARG_LINKER_SCRIPT})
+  set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS
+    "${ARG_LINKER_SCRIPT};${IMU_ROOT}/firmware/port/cortexm/sections.ld")
   target_link_libraries(${target} PRIVATE imu_mcu_flags)
   target_link_options(${target} PRIVATE -T${ARG_LINKER_SCRIPT}
                       -Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map)

@@ -1,6 +1,6 @@
 /* Sections for the Cortex-M ports; the board's script defines MEMORY (FLASH, RAM) and
-   STACK_SIZE and includes this. The stack is reserved at the end of RAM, so a build whose
-   data + bss + stack do not fit fails at link time. */
+   STACK_SIZE and includes this. A build whose stack + data + bss do not fit fails at link
+   time. */
 ENTRY(Reset_Handler)
 
 SECTIONS
@@ -24,6 +24,16 @@ SECTIONS
     __init_array_end = .;
   } > FLASH
 
+  /* The stack first, at the bottom of RAM: an overflow runs off the start of SRAM into
+     reserved space and faults (reported on the next boot) instead of overwriting data. */
+  .stack (NOLOAD) : {
+    . = ALIGN(8);
+    _sstack = .;
+    . = . + STACK_SIZE;
+    . = ALIGN(8);
+    _estack = .;
+  } > RAM
+
   _sidata = LOADADDR(.data);
   .data : {
     . = ALIGN(4);
@@ -43,11 +53,4 @@ SECTIONS
 
   .noinit (NOLOAD) : { . = ALIGN(4); *(.noinit .noinit.*) } > RAM
 
-  .stack (NOLOAD) : {
-    . = ALIGN(8);
-    _sstack = .;
-    . = . + STACK_SIZE;
-    . = ALIGN(8);
-    _estack = .;
-  } > RAM
 }
