@@ -163,5 +163,37 @@ TEST(McuQemu, StoredParameterSurvivesRestartWithTheFlashFile) {
     std::remove(storage.c_str());
 }
 
+// A fault makes the firmware record its cause and reset; the next boot says what happened.
+void expectResetReported(const char* hook, const std::string& expected, std::chrono::seconds wait) {
+    SitlProcess qemu(qemuArgs({hook, "1"}));
+    ASSERT_TRUE(qemu.started());
+    MavClient c = MavClient::tcp(qemu.tcpPort());
+    ASSERT_TRUE(c.ok());
+    int banners = 0;
+    std::string report;
+    c.readUntil(wait, [&](const Frame& f) {
+        if (auto s = f.as<msg::Statustext>()) {
+            if (text(*s).rfind("imu-fw", 0) == 0) ++banners;
+            if (text(*s).rfind("reset by ", 0) == 0) report = text(*s);
+        }
+        return !report.empty();
+    });
+    EXPECT_EQ(banners, 2) << "booted twice";
+    EXPECT_EQ(report.substr(0, expected.size()), expected) << report;
+    EXPECT_EQ(c.stats().badChecksums, 0u);
+}
+
+TEST(McuQemu, HardFaultReportedOnTheNextBoot) {
+    IMU_NEED_QEMU();
+    // A load from unmapped memory: a precise bus fault (CFSR PRECISERR | BFARVALID), escalated.
+    expectResetReported("--fault-at", "reset by HardFault pc=0x", 6s);
+}
+
+TEST(McuQemu, WatchdogResetReportedOnTheNextBoot) {
+    IMU_NEED_QEMU();
+    // The loop stops feeding the watchdog; 0.5 s of busy virtual time takes a few wall seconds.
+    expectResetReported("--hang-at", "reset by watchdog", 20s);
+}
+
 }  // namespace
 }  // namespace imu::test

@@ -7,6 +7,8 @@
 //
 //   qemu-system-arm -M mps2-an385 -icount shift=0 -kernel imu-firmware-qemu.elf
 //       -semihosting-config enable=on,target=native -append "--motion tumble --storage p.bin"
+// Test hooks (-append): --fault-at S (a bus fault S seconds after boot), --hang-at S (a hang the
+// watchdog ends); once per QEMU run, the next boot reports the cause.
 #include <cstdint>
 
 #include "app/firmware_app.hpp"
@@ -74,12 +76,40 @@ uint32_t measureKnownLoop(const hal::CycleCounter& counter) {
 struct Options {
     Motion motion = Motion::Static;
     uint32_t seed = 1;
+    uint32_t faultAtMs = 0;  // test hooks: a bus fault (HardFault) ...
+    uint32_t hangAtMs = 0;   // ... or a hang (the watchdog) this long after boot, once per run
     char storage[160] = {};
 };
 
 bool same(const char* a, const char* b) {
     while (*a != '\0' && *a == *b) ++a, ++b;
     return *a == *b;
+}
+
+uint32_t number(const char* s) {
+    uint32_t v = 0;
+    for (; *s >= '0' && *s <= '9'; ++s) v = v * 10 + uint32_t(*s - '0');
+    return v;
+}
+
+// Set once a test hook has fired, kept across the reset it causes (QEMU zeroes RAM only at start).
+__attribute__((section(".noinit"))) uint32_t gHookFired;
+constexpr uint32_t kHookFiredMagic = 0x4F4B4F4B;
+
+// The test hooks: a load from unmapped memory (a precise bus fault, escalated to HardFault), or
+// spinning with the watchdog unfed.
+void testHooks(const Options& o, uint64_t nowUs) {
+    if (gHookFired == kHookFiredMagic) return;
+    const uint64_t ms = nowUs / 1000;
+    if (o.faultAtMs > 0 && ms >= o.faultAtMs) {
+        gHookFired = kHookFiredMagic;
+        (void)*reinterpret_cast<volatile uint32_t*>(0xF0000000u);
+    }
+    if (o.hangAtMs > 0 && ms >= o.hangAtMs) {
+        gHookFired = kHookFiredMagic;
+        for (;;) {
+        }
+    }
 }
 
 // "--motion static|ratetable|tumble --seed N --storage PATH" from -append.
@@ -102,10 +132,11 @@ Options parseOptions() {
                        : same(value, "ratetable") ? Motion::RateTable
                                                   : Motion::Static;
         } else if (same(words[i], "--seed")) {
-            uint32_t v = 0;
-            for (const char* p = value; *p >= '0' && *p <= '9'; ++p)
-                v = v * 10 + uint32_t(*p - '0');
-            o.seed = v;
+            o.seed = number(value);
+        } else if (same(words[i], "--fault-at")) {
+            o.faultAtMs = number(value) * 1000;
+        } else if (same(words[i], "--hang-at")) {
+            o.hangAtMs = number(value) * 1000;
         } else if (same(words[i], "--storage")) {
             size_t k = 0;
             for (; value[k] != '\0' && k + 1 < sizeof o.storage; ++k) o.storage[k] = value[k];
@@ -203,6 +234,7 @@ int main() {
                                   imu_stack_used());
         }
         board.advance(nowUs);
+        qemu::testHooks(options, nowUs);
         firmware.poll();
         qemu::watchdogFeed();
         cortexm::waitForInterrupt();
