@@ -94,7 +94,8 @@ __attribute__((section(".noinit"))) FaultRecord gFaultRecord;
 }
 
 // No heap, so nothing is ever deleted; the simulated chips' virtual destructors still name
-// operator delete (their deleting destructors), which would pull libstdc++'s free() in.
+// operator delete (their deleting destructors), which would pull libstdc++'s deallocation (and
+// newlib's heap) in.
 void operator delete(void*) noexcept {
     __builtin_trap();
 }
