@@ -108,13 +108,17 @@ class NmeaParser {
 
     // The fix type a consumer should report at `nowUs`: NoGps when nothing good was heard for
     // `timeoutUs` (receiver unplugged or silent).
+    // `nowUs` may be a little before the last sentence's time (the firmware asks with the
+    // cycle's scheduled start, after reading the UART at the current time): that is age 0.
     FixType fixTypeAt(uint64_t nowUs, uint64_t timeoutUs = 2000000) const {
-        if (counters_.good == 0 || nowUs - fix_.sentenceTimeUs > timeoutUs) return FixType::NoGps;
+        const uint64_t age = nowUs > fix_.sentenceTimeUs ? nowUs - fix_.sentenceTimeUs : 0;
+        if (counters_.good == 0 || age > timeoutUs) return FixType::NoGps;
         return fix_.fixType;
     }
     // Seconds since the latest valid position (a large number when there never was one).
     float positionAgeSeconds(uint64_t nowUs) const {
         if (fix_.positionUpdates == 0) return 1e9f;
+        if (nowUs <= fix_.positionTimeUs) return 0.0f;
         return static_cast<float>(nowUs - fix_.positionTimeUs) * 1e-6f;
     }
 

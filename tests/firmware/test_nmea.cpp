@@ -70,6 +70,10 @@ TEST(NmeaParser, UbloxEpochFillsTheFix) {
     EXPECT_FLOAT_EQ(fix.geoidSeparationM, -20.3f);
     EXPECT_EQ(fix.fixType, FixType::Fix3D);
     EXPECT_EQ(parser.fixTypeAt(1500000), FixType::Fix3D);
+    // Asked with a time just before the sentences arrived (the cycle's scheduled start on a
+    // real board): still the fix, not "no GPS" from an unsigned wrap.
+    EXPECT_EQ(parser.fixTypeAt(995000), FixType::Fix3D);
+    EXPECT_EQ(parser.positionAgeSeconds(995000), 0.0f);
     EXPECT_EQ(fix.satellitesUsed, 8);
     EXPECT_EQ(fix.satellitesVisible, 11);
     EXPECT_FLOAT_EQ(fix.hdop, 1.01f);
