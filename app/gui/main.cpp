@@ -1,4 +1,4 @@
-// imustation [--demo [--demo-motion NAME]] [--connect SPEC] [--bench]
+// imustation [--demo [--demo-motion NAME] [--demo-target sitl|qemu]] [--connect SPEC] [--bench]
 //            [--screenshot FILE --quit-after S]
 #include <QApplication>
 #include <QCommandLineParser>
@@ -21,6 +21,11 @@ void addOptions(QCommandLineParser& parser) {
                       QStringLiteral("Motion of the demo board: static, ratetable, tumble, drive, "
                                      "oneaxis."),
                       QStringLiteral("name"), QStringLiteral("tumble")});
+    parser.addOption(
+        {QStringLiteral("demo-target"),
+         QStringLiteral("What --demo runs: sitl (imu-sitl on the PC) or qemu (the "
+                        "Cortex-M3 image on QEMU; motions static, ratetable, tumble)."),
+         QStringLiteral("target"), QStringLiteral("sitl")});
     parser.addOption({QStringLiteral("connect"),
                       QStringLiteral("Connect at start: serial:DEV:BAUD|auto, tcp:HOST:PORT, "
                                      "udp:PORT, or replay:FILE.tlog to play a log back."),
@@ -76,21 +81,30 @@ int main(int argc, char** argv) {
     QString spec = parser.value(QStringLiteral("connect"));
     if (parser.isSet(QStringLiteral("demo")) && spec.isEmpty()) {
         QString error;
-        const QString program = imu::ui::SitlLauncher::locate(&error);
-        if (program.isEmpty() ||
-            !sitl.start(program,
-                        {QStringLiteral("--motion"), parser.value(QStringLiteral("demo-motion"))},
-                        &error)) {
+        const bool qemu = parser.value(QStringLiteral("demo-target")) == QStringLiteral("qemu");
+        QStringList args{QStringLiteral("--motion"), parser.value(QStringLiteral("demo-motion"))};
+        QString program;
+#ifdef IMU_FIRMWARE_QEMU_SCRIPT
+        if (qemu) {
+            program = QStringLiteral(IMU_FIRMWARE_QEMU_SCRIPT);
+            args += {QStringLiteral("--wait"), QStringLiteral("--elf"),
+                     QStringLiteral(IMU_FIRMWARE_QEMU_ELF)};
+        }
+#else
+        if (qemu) error = QStringLiteral("built without the MCU images (arm-none-eabi toolchain)");
+#endif
+        if (!qemu) program = imu::ui::SitlLauncher::locate(&error);
+        if (program.isEmpty() || !sitl.start(program, args, &error)) {
             std::fprintf(stderr, "imustation --demo: %s\n", qPrintable(error));
             return 1;
         }
         if (!sitl.waitReady(10000)) {
-            std::fprintf(stderr, "imustation --demo: imu-sitl did not report its TCP port: %s\n",
-                         qPrintable(sitl.output()));
+            std::fprintf(stderr, "imustation --demo: %s did not report its TCP port: %s\n",
+                         qemu ? "firmware-qemu" : "imu-sitl", qPrintable(sitl.output()));
             return 1;
         }
         spec = sitl.spec();
-        std::printf("imustation --demo: imu-sitl (pid %lld) on %s\n",
+        std::printf("imustation --demo: %s (pid %lld) on %s\n", qemu ? "firmware-qemu" : "imu-sitl",
                     static_cast<long long>(sitl.processId()), qPrintable(spec));
         std::fflush(stdout);
     }
