@@ -52,7 +52,8 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
     std::uint32_t firstAttMs = 0, lastAttMs = 0;
     int attitudes = 0, gaps = 0;
     std::uint16_t load = 0;
-    c.readUntil(4s, [&](const Frame& f) {
+    // 3 s of virtual time; the wall time it takes depends on the load of the machine.
+    c.readUntil(30s, [&](const Frame& f) {
         ++counts[f.msgid];
         if (auto a = f.as<msg::Attitude>()) {
             if (attitudes > 0 && a->timeBootMs - lastAttMs != 10) ++gaps;
@@ -66,17 +67,17 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
         } else if (auto st = f.as<msg::SysStatus>()) {
             load = st->load;
         }
-        return false;
+        return attitudes >= 300;
     });
     EXPECT_EQ(c.stats().badChecksums, 0u);
     EXPECT_EQ(c.stats().unknownMessages, 0u);
     EXPECT_EQ(c.stats().bytesDiscarded, 0u);
-    ASSERT_GE(attitudes, 200) << "ATTITUDE frames in 4 s";
+    ASSERT_GE(attitudes, 300) << "ATTITUDE frames in 30 s";
     // 100 Hz of virtual time: one frame every 10 ms of time_boot_ms, none lost.
     EXPECT_EQ(lastAttMs - firstAttMs, 10u * static_cast<std::uint32_t>(attitudes - 1));
     EXPECT_EQ(gaps, 0);
     EXPECT_GE(counts[msg::Heartbeat::id], 2);
-    EXPECT_EQ(counts[msg::RawImu::id], attitudes);
+    EXPECT_NEAR(counts[msg::RawImu::id], attitudes, 1);  // stopped mid-cycle
     // Boot messages (the client was there from the start) and the icount self-check.
     bool banner = false, icountOk = false, sensorsOk = false;
     for (const auto& t : texts) {
@@ -186,13 +187,13 @@ void expectResetReported(const char* hook, const std::string& expected, std::chr
 TEST(McuQemu, HardFaultReportedOnTheNextBoot) {
     IMU_NEED_QEMU();
     // A load from unmapped memory: a precise bus fault (CFSR PRECISERR | BFARVALID), escalated.
-    expectResetReported("--fault-at", "reset by HardFault pc=0x", 6s);
+    expectResetReported("--fault-at", "reset by HardFault pc=0x", 30s);
 }
 
 TEST(McuQemu, WatchdogResetReportedOnTheNextBoot) {
     IMU_NEED_QEMU();
     // The loop stops feeding the watchdog; 0.5 s of busy virtual time takes a few wall seconds.
-    expectResetReported("--hang-at", "reset by watchdog", 20s);
+    expectResetReported("--hang-at", "reset by watchdog", 60s);
 }
 
 }  // namespace
