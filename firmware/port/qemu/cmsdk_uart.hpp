@@ -34,13 +34,22 @@ class CmsdkUart final : public hal::Uart {
         if (!txBusy_) kick();
         return n;
     }
-    size_t read(uint8_t* out, size_t capacity) override { return rx_.pop(out, capacity); }
+    size_t read(uint8_t* out, size_t capacity) override {
+        {
+            cortexm::CriticalSection cs;  // and a byte waiting without an interrupt is not lost
+            if (r(kState) & kStateRxFull) onRx();
+        }
+        return rx_.pop(out, capacity);
+    }
 
+    // Clear first, then drain: a byte that lands after the last read raises the interrupt
+    // again (clearing after the drain could swallow its interrupt and stall the receiver, which
+    // holds one byte and takes no more until it is read).
     void onRx() {
+        r(kIntStatus) = kIntRx;
         while (r(kState) & kStateRxFull) {
             if (!rx_.push(static_cast<uint8_t>(r(kData)))) ++rxOverruns_;
         }
-        r(kIntStatus) = kIntRx;
     }
     void onTx() {
         r(kIntStatus) = kIntTx;
