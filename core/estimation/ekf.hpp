@@ -4,7 +4,9 @@
 //
 // Table II's gain (k9) is printed without its inverse; this implements
 // K = P H^T (H P H^T + R)^-1 as sequential scalar updates (the three axes of a sensor are
-// independent), each with a Joseph-form covariance update. After each sensor the quaternion is
+// independent), each with a Joseph-form covariance update. The magnetometer is used for heading
+// only (one scalar update about the earth vertical); the accelerometer is low-passed in a
+// strapdown frame first (see EkfParams). After each sensor the quaternion is
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
 // along the (meaningless) norm direction.
 #include <Eigen/LU>
@@ -382,8 +384,7 @@ class Ekf {
             started = true;
             return false;
         }
-        const T dt = state_.lastDt, tau = params_.restFilterTimeS;
-        filtered += (tau > T(0) ? dt / (tau + dt) : T(1)) * (z - filtered);
+        filtered += lowPassGain(params_.restFilterTimeS) * (z - filtered);
         return (z - filtered).norm() < deviation;
     }
 
@@ -417,11 +418,20 @@ class Ekf {
         if (!(params_.magRecoveryS > T(0)) || state_.magOutlierTime < params_.magRecoveryS) return;
         state_.magOutlierTime = T(0);
         ++status_.counters.recoveries;
-        const Quat q = state_.x.template segment<4>(ekf::kQ).normalized();
-        const Vec4 g(-q[3], -q[2], q[1], q[0]);  // e_z * q: unit, along a turn about the vertical
+        const Vec4 g = verticalTurn(state_.x.template segment<4>(ekf::kQ).normalized());
         const T sq = params_.initialAttitudeSigma;
         state_.P.template block<4, 4>(ekf::kQ, ekf::kQ) += sq * sq * (g * g.transpose());
     }
+
+    // First-order low-pass gain for the last step's dt and time constant tau, s (0: no filter).
+    T lowPassGain(T tau) const {
+        const T dt = state_.lastDt;
+        return tau > T(0) ? dt / (tau + dt) : T(1);
+    }
+
+    // e_z * q: the unit quaternion direction along which q turns about the earth vertical
+    // (dq = e_z * q dpsi / 2).
+    static Vec4 verticalTurn(const Quat& q) { return Vec4(-q[3], -q[2], q[1], q[0]); }
 
     // Integrates the strapdown frame over the time predicted since the last call.
     void advanceStrapdown(const Vec3& rate) {
@@ -446,8 +456,7 @@ class Ekf {
             state_.accelActivity = deviation * deviation;
             state_.accelFilterStarted = true;
         } else {
-            const T dt = state_.lastDt;
-            const T alpha = dt / (tau + dt);
+            const T alpha = lowPassGain(tau);
             state_.accelFiltered += alpha * (inFrame - state_.accelFiltered);
             state_.accelActivity += alpha * (deviation * deviation - state_.accelActivity);
         }
@@ -470,7 +479,7 @@ class Ekf {
         y = std::atan2(std::sin(y), std::cos(y));
         status_.magInnovation = Vec3(T(0), T(0), y);
         T r = params_.magNoise * params_.magNoise / (horizontal * horizontal);
-        const Vec4 h(T(-2) * q[3], T(-2) * q[2], T(2) * q[1], T(2) * q[0]);  // 2 (e_z * q)
+        const Vec4 h = T(2) * verticalTurn(q);  // d(heading)/dq: 1 per radian turned
         StateMatrix& P = state_.P;
         const StateVector pht = P.template leftCols<4>() * h;
         T s = h.dot(pht.template head<4>()) + r;
