@@ -42,6 +42,7 @@ foreach(room core firmware app ui bench resources)
     add_subdirectory(${room})
   endif()
 endforeach()
+include(cmake/packaging.cmake)
 
 if(IMU_BUILD_TESTS)
   enable_testing()

@@ -3,7 +3,6 @@ file(GLOB IMU_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 add_executable(imustation-cli ${IMU_CLI_SOURCES})
 target_link_libraries(imustation-cli PRIVATE imucore)
 target_include_directories(imustation-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-install(TARGETS imustation-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt AND IMU_BUILD_GUI)
   add_subdirectory(gui)

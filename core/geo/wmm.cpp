@@ -47,7 +47,7 @@ std::vector<std::string> WorldMagneticModel::searchPath() {
     std::vector<std::string> dirs;
     if (const char* env = std::getenv(kMagneticPathEnv); env && *env) dirs.emplace_back(env);
     if (const fs::path exe = executableDir(); !exe.empty()) {
-        dirs.push_back((exe / ".." / "share" / "imustation" / "magnetic").lexically_normal());
+        dirs.push_back((exe / IMU_RESOURCE_RELATIVE_DIR / "magnetic").lexically_normal());
         dirs.push_back((exe / "magnetic").lexically_normal());
         dirs.push_back((exe / ".." / "resources" / "magnetic").lexically_normal());
     }

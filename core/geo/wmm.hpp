@@ -43,7 +43,8 @@ struct MagneticField {
 class WorldMagneticModel {
   public:
     // Folders searched, in order, when no explicit folder is given: $IMUSTATION_MAGNETIC_PATH,
-    // <exe dir>/../share/imustation/magnetic, <exe dir>/magnetic, <exe dir>/../resources/magnetic,
+    // <exe dir>/../share/imustation/magnetic (the installed layout, IMU_RESOURCE_RELATIVE_DIR),
+    // <exe dir>/magnetic, <exe dir>/../resources/magnetic (build/bin/ next to build/resources/),
     // the build tree's resources/magnetic, the source tree's resources/magnetic, the install
     // prefix's share/imustation/magnetic. A folder counts when it holds NAME.wmm and NAME.wmm.cof.
     static std::vector<std::string> searchPath();
