@@ -64,14 +64,15 @@ foreach(size 48 128 256)
 endforeach()
 
 # Documentation: README, the Debian copyright and changelog, the udev rule examples (whatever
-# resources/udev/ holds; the glob is checked again at every build).
-set(_changelog ${IMU_PACKAGING_BINARY}/changelog.Debian.gz)
+# resources/udev/ holds; the glob is checked again at every build). The package is native (its
+# version has no Debian revision), so lintian wants the Debian changelog as changelog.gz.
+set(_changelog ${IMU_PACKAGING_BINARY}/changelog.gz)
 add_custom_command(
   OUTPUT ${_changelog}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${IMU_PACKAGING_BINARY}
   COMMAND ${CMAKE_COMMAND} -E copy ${IMU_PACKAGING_SOURCE}/packaging/changelog
-          ${IMU_PACKAGING_BINARY}/changelog.Debian
-  COMMAND gzip -9nf ${IMU_PACKAGING_BINARY}/changelog.Debian
+          ${IMU_PACKAGING_BINARY}/changelog
+  COMMAND gzip -9nf ${IMU_PACKAGING_BINARY}/changelog
   DEPENDS ${IMU_PACKAGING_SOURCE}/packaging/changelog
   VERBATIM)
 add_custom_target(imu_package_files ALL DEPENDS ${_man_pages} ${_changelog})
@@ -89,16 +90,18 @@ set(CPACK_PACKAGE_NAME imustation)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT ${IMU_PACKAGE_MAINTAINER})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "ground station for a GY-85 attitude sensor over MAVLink")
+# Debian wants extended description lines under 80 characters; "." separates paragraphs.
 set(CPACK_PACKAGE_DESCRIPTION
-    "Firmware simulator and desktop ground station for a low-cost attitude sensor: a GY-85 board
-(gyro, accelerometer, magnetometer) and a u-blox GPS on a microcontroller running a
-10-state extended Kalman filter at 100 Hz, streaming MAVLink v2.
+    "Desktop ground station and firmware simulator for a low-cost attitude
+sensor: a GY-85 board (gyro, accelerometer, magnetometer) and a u-blox GPS
+on a microcontroller running a 10-state extended Kalman filter at 100 Hz,
+streaming MAVLink v2.
 .
-imustation shows the board in 3D, an artificial horizon, GPS, sensor plots,
-messages and parameters, and guides the magnetometer calibration.
-imustation-cli does the same from scripts: link statistics, recording, export,
-EKF replay, simulation and calibration. imu-sitl runs the firmware on a
-simulated board (imustation --demo starts it).")
+imustation shows the board in 3D, an artificial horizon, GPS, sensor
+plots, messages and parameters, and guides the magnetometer calibration.
+imustation-cli does the same from scripts: link statistics, recording,
+export, EKF replay, simulation and calibration. imu-sitl runs the
+firmware on a simulated board (imustation --demo starts it).")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)

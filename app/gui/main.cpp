@@ -2,6 +2,7 @@
 //            [--screenshot FILE --quit-after S]
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QTimer>
 #include <cstdio>
 
@@ -64,6 +65,9 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("imustation"));
     QApplication::setApplicationName(QStringLiteral("imustation"));
+    // The installed desktop entry and hicolor icon (resources/desktop, resources/icons).
+    QGuiApplication::setDesktopFileName(QStringLiteral("imustation"));
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("imustation")));
 
     QCommandLineParser parser;
     addOptions(parser);
