@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>imustation</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>GPL-3.0-or-later</project_license>
   <name>imustation</name>
   <summary>Ground station for a GY-85 attitude sensor over MAVLink</summary>
   <developer_name>imustation developers</developer_name>
