@@ -213,32 +213,11 @@ void CollectPage::refresh() {
 
 // Why progress is not at 100 yet, named like the final verdict would name it.
 QString CollectPage::blockerText(const calibration::LiveStatus& st) const {
-    using calibration::MagVerdict;
-    const calibration::LiveSessionSettings& set = ctx_.session->settings();
-    auto named = [](MagVerdict v, const QString& why) {
-        return QStringLiteral("<b>%1</b> \u2014 %2")
-            .arg(QLatin1String(calibration::toString(v)), why);
-    };
     if (st.paused) return tr("the link is down.");
-    const auto& fit = ctx_.session->lastFit();
-    if (fit && !fit->good() && !fit->issues.empty())
-        return named(fit->verdict, QString::fromStdString(fit->issues.front().reason));
-    if (st.coveredFraction < set.quality.minCoverageFraction)
-        return named(MagVerdict::InsufficientCoverage,
-                     tr("%1 % of the field directions covered, %2 % needed.")
-                         .arg(st.coveredFraction * 100, 0, 'f', 0)
-                         .arg(set.quality.minCoverageFraction * 100, 0, 'f', 0));
-    for (int a = 0; a < 3; ++a)
-        if (st.axisSpread.spread[a] < set.quality.minAxisSpread)
-            return named(MagVerdict::InsufficientCoverage,
-                         tr("the field hardly moves along body %1 (spread %2, %3 needed).")
-                             .arg(QChar("XYZ"[a]))
-                             .arg(st.axisSpread.spread[a], 0, 'f', 2)
-                             .arg(set.quality.minAxisSpread, 0, 'f', 2));
-    const std::size_t need = std::max(set.quality.minSamples, set.targetSamples);
-    if (st.accepted < need)
-        return named(MagVerdict::TooFewSamples, tr("%1 of %2 samples.").arg(st.accepted).arg(need));
-    return tr("the fit is running.");
+    const calibration::LiveBlocker b = ctx_.session->blocker(st);
+    if (!b.verdict) return QString::fromStdString(b.why);
+    return QStringLiteral("<b>%1</b> \u2014 %2")
+        .arg(QLatin1String(calibration::toString(*b.verdict)), QString::fromStdString(b.why));
 }
 
 QString CollectPage::blockerText() const {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ui/calibration_wizard.hpp"
+#include "vehicle/mavlink_calibration_transport.hpp"
 
 class QButtonGroup;
 class QCPBars;
@@ -144,8 +145,7 @@ class WritePage : public QWizardPage {
     QPushButton* writeButton_;
     QTimer* timer_;
     std::unique_ptr<vehicle::CalibrationWriteback> writeback_;
-    std::map<std::string, double> seenParamAt_;
-    double seenAckAt_ = -1;
+    vehicle::WritebackFeed feed_;
     bool restoring_ = false;
 };
 

@@ -8,7 +8,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "ui/calibration_wizard_choice.hpp"
+#include "calibration/scale_bias_choice.hpp"
 #include "ui/calibration_wizard_pages.hpp"
 
 namespace imu::ui {
@@ -118,7 +118,8 @@ void ResultPage::initializePage() {
                                      2));
     row(tr("Fit status"), s.paperValid ? tr("valid") : tr("invalid"),
         QString::fromStdString(s.ellipsoidStatus));
-    const ScaleBiasChoice choice = chooseByQuality(*ctx_.report, ctx_.sessionSettings.quality);
+    const calibration::ScaleBiasChoice choice =
+        calibration::chooseByQuality(*ctx_.report, ctx_.sessionSettings.quality);
     row(tr("Heading error as written (per-axis S/B)"),
         QStringLiteral("%1 deg").arg(choice.options[0].headingErrorRmsRad * kDeg, 0, 'f', 2),
         QStringLiteral("%1 deg (diagonal)")
@@ -132,7 +133,7 @@ void ResultPage::initializePage() {
                           .arg(s.totalSamples)
                           .arg(s.spikeSamples)
                           .arg(s.overflowSamples));
-    for (const ScaleBiasOption& o : choice.options) {
+    for (const calibration::ScaleBiasOption& o : choice.options) {
         QAbstractButton* b = choice_->button(int(o.source));
         b->setText(baseText_[int(o.source)] +
                    QStringLiteral(": %1 deg, %2")

@@ -2,43 +2,8 @@
 
 #include <memory>
 
-#include "protocol/text.hpp"
 #include "ui/calibration_wizard.hpp"
 #include "ui/calibration_wizard_pages.hpp"
-
-namespace imu::ui {
-
-namespace msg = mavlink::msg;
-
-void MavlinkCalibrationTransport::sendParamRead(const std::string& name) {
-    msg::ParamRequestRead m;
-    m.targetSystem = 0;
-    m.targetComponent = 0;
-    m.paramIndex = -1;
-    m.paramId = mavlink::makeText<16>(name);
-    source_.send(m);
-}
-
-void MavlinkCalibrationTransport::sendParamSet(const std::string& name, float value) {
-    msg::ParamSet m;
-    m.targetSystem = 0;
-    m.targetComponent = 0;
-    m.paramId = mavlink::makeText<16>(name);
-    m.paramValue = value;
-    m.paramType = mavlink::MAV_PARAM_TYPE_REAL32;
-    source_.send(m);
-}
-
-void MavlinkCalibrationTransport::sendStorageWrite() {
-    msg::CommandLong m;
-    m.targetSystem = 0;
-    m.targetComponent = 0;
-    m.command = mavlink::MAV_CMD_PREFLIGHT_STORAGE;
-    m.param1 = 1;
-    source_.send(m);
-}
-
-}  // namespace imu::ui
 
 namespace imu::ui {
 

@@ -1,23 +1,10 @@
 #pragma once
-// The calibration write-back's transport over the MAVLink telemetry source: PARAM_REQUEST_READ,
-// PARAM_SET (REAL32) and MAV_CMD_PREFLIGHT_STORAGE, addressed to any system (the firmware takes
-// target 0 as "to everyone").
-#include "vehicle/calibration_writeback.hpp"
-#include "vehicle/mavlink_telemetry_source.hpp"
+// The wizard's link side: the write-back's MAVLink transport (core/vehicle), resolved per send.
+#include "vehicle/mavlink_calibration_transport.hpp"
 
 namespace imu::ui {
 
-class MavlinkCalibrationTransport : public vehicle::CalibrationTransport {
-  public:
-    explicit MavlinkCalibrationTransport(vehicle::MavlinkTelemetrySource& source)
-        : source_(source) {}
-    void sendParamRead(const std::string& name) override;
-    void sendParamSet(const std::string& name, float value) override;
-    void sendStorageWrite() override;
-
-  private:
-    vehicle::MavlinkTelemetrySource& source_;
-};
+using MavlinkCalibrationTransport = vehicle::MavlinkCalibrationTransport;
 
 }  // namespace imu::ui
 

@@ -109,9 +109,7 @@ bool WritePage::startWriteback(const Eigen::Vector3d& scale, const Eigen::Vector
     if (writeback_ && writeback_->busy()) return false;
     writeback_ = std::make_unique<vehicle::CalibrationWriteback>(*transport);
     // Answers already in the vehicle state are older than this attempt: skip them.
-    const vehicle::VehicleSnapshot s = ctx_.vehicle->state().snapshot();
-    for (const auto& [name, entry] : s.parameters) seenParamAt_[name] = entry.updatedAt;
-    seenAckAt_ = s.commandAck.updatedAt;
+    feed_.skipCurrent(ctx_.vehicle->state().snapshot());
     writeback_->start(scale, offset, vehicle::monotonicSeconds());
     writeButton_->setEnabled(false);
     timer_->start(ctx_.pollIntervalMs);
@@ -139,22 +137,7 @@ void WritePage::cancelWrite() {
 
 void WritePage::poll() {
     if (!writeback_) return;
-    const vehicle::VehicleSnapshot s = ctx_.vehicle->state().snapshot();
-    for (const char* name : vehicle::kMagCalParamNames) {
-        const auto it = s.parameters.find(name);
-        if (it == s.parameters.end()) continue;
-        double& seen = seenParamAt_[name];
-        if (it->second.updatedAt > seen) {
-            seen = it->second.updatedAt;
-            writeback_->onParamValue(
-                {name, it->second.value, it->second.type, s.parameterCount, it->second.index},
-                it->second.updatedAt);
-        }
-    }
-    if (s.commandAck.updatedAt > seenAckAt_) {
-        seenAckAt_ = s.commandAck.updatedAt;
-        writeback_->onCommandAck(s.commandAck.value, s.commandAck.updatedAt);
-    }
+    feed_.feed(ctx_.vehicle->state().snapshot(), *writeback_);
     writeback_->tick(vehicle::monotonicSeconds());
     refresh();
     if (!writeback_->busy()) {

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "vehicle/clock.hpp"
+#include "vehicle/param_compare.hpp"
 #include "vehicle/param_file.hpp"
 
 namespace imu::ui {
@@ -174,19 +175,14 @@ void ParameterEditor::loadFromFile() {
                                                       tr("Parameter files (*.params *.txt)"));
     if (path.isEmpty()) return;
     const auto file = vehicle::loadParameterFile(path.toStdString());
-    int written = 0, unknown = 0;
-    for (const auto& e : file.entries) {
-        const auto it = shown_.find(e.name);
-        if (it == shown_.end()) {
-            ++unknown;
-            continue;
-        }
-        if (it->second.value == e.value) continue;
-        vehicle_.setParameter(e.name, e.value, it->second.type, vehicle::monotonicSeconds());
-        setStatus(QString::fromStdString(e.name), tr("writing…"), QColor(160, 110, 0));
-        ++written;
+    const auto comparison = vehicle::compareParameters(file.entries, shown_);
+    for (const auto& d : comparison.differ) {
+        vehicle_.setParameter(d.name, d.file, d.type, vehicle::monotonicSeconds());
+        setStatus(QString::fromStdString(d.name), tr("writing…"), QColor(160, 110, 0));
     }
-    QString summary = tr("%1 values written, %2 unknown names").arg(written).arg(unknown);
+    QString summary = tr("%1 values written, %2 unknown names")
+                          .arg(comparison.differ.size())
+                          .arg(comparison.unknown.size());
     for (const auto& e : file.errors) summary += QLatin1Char('\n') + QString::fromStdString(e);
     QMessageBox::information(this, tr("Load parameters"), summary);
 }

@@ -2,9 +2,31 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace imu::cli {
+
+std::string printable(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", u);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+int fail(const char* command, int code, const std::string& message) {
+    std::fprintf(stderr, "imustation-cli %s: %s\n", command, printable(message).c_str());
+    return code;
+}
 
 bool parseNumberList(const std::string& text, double* out, int count) {
     int n = 0;

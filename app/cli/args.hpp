@@ -4,9 +4,17 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace imu::cli {
+
+// Text from a file or the command line made safe for a terminal: control bytes (and DEL) as
+// \xNN, so a binary file's bytes in a message cannot move the cursor or change colours.
+std::string printable(std::string_view text);
+
+// "imustation-cli COMMAND: message" on stderr (made printable); returns code.
+int fail(const char* command, int code, const std::string& message);
 
 // Parses exactly `count` comma-separated finite numbers ("38.8,-1.2,24.2") into out.
 bool parseNumberList(const std::string& text, double* out, int count);

@@ -32,8 +32,7 @@ const char* kUsage =
     "                 magnetic north and yaw errors include the declination\n";
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli compare: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("compare", code, message);
 }
 
 // Reads an attitude or truth file into NED records; "" on success, else the error.

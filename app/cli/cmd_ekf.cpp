@@ -31,8 +31,7 @@ const char* kUsage =
     "Bad rows stop the run with the line number (exit 3); nothing is written then.\n";
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli ekf: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("ekf", code, message);
 }
 
 int runEkf(const std::vector<std::string>& argv) {
@@ -71,7 +70,8 @@ int runEkf(const std::vector<std::string>& argv) {
     if (!data.openError.empty()) return fail(kExitInput, where + ": " + data.openError);
     if (!data.diagnostics.ok()) {
         for (const auto& m : data.diagnostics.messages)
-            std::fprintf(stderr, "imustation-cli ekf: %s: %s\n", where.c_str(), m.c_str());
+            std::fprintf(stderr, "imustation-cli ekf: %s: %s\n", printable(where).c_str(),
+                         printable(m).c_str());
         return fail(kExitInput, where + ": " + std::to_string(data.diagnostics.errorCount) +
                                     " bad row(s), nothing written");
     }
@@ -80,6 +80,22 @@ int runEkf(const std::vector<std::string>& argv) {
                                     ": magnetometer-only file; the filter needs "
                                     "t,gx,gy,gz,ax,ay,az,mx,my,mz");
     if (data.samples.empty()) return fail(kExitInput, where + ": no samples");
+    // A time that goes backwards is a malformed row like any other (the filter would skip
+    // it, but the output's time column would go backwards): refused, named and counted.
+    std::size_t backwards = 0, firstBackwards = 0;
+    for (std::size_t i = 1; i < data.samples.size(); ++i) {
+        if (data.samples[i].t >= data.samples[i - 1].t) continue;
+        if (backwards++ == 0) firstBackwards = i;
+    }
+    if (backwards > 0) {
+        char what[160];
+        std::snprintf(what, sizeof what,
+                      ": data row %zu: time %.9g s is before the previous row's %.9g s; %zu "
+                      "row(s) go back in time, nothing written",
+                      firstBackwards + 1, data.samples[firstBackwards].t,
+                      data.samples[firstBackwards - 1].t, backwards);
+        return fail(kExitInput, where + what);
+    }
     toFrd(data.samples, *body);
 
     const estimation::RunResult result = estimation::runFilter(data.samples, options);

@@ -17,12 +17,11 @@ const char* kUsage =
     "              expanded (q[0]...)\n"
     "  --gpx FILE  the GPS_RAW_INT track (fix >= 2D) as GPX 1.1\n"
     "  --from T, --to T  time range, seconds from the first record (inclusive)\n"
-    "Damaged bytes are skipped and reported. Exit code 3 when the log cannot be opened,\n"
-    "1 when an output cannot be written.\n";
+    "Damaged bytes are skipped and reported. Exit code 3 when the log cannot be opened or\n"
+    "holds no record, 1 when an output cannot be written.\n";
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli export: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("export", code, message);
 }
 
 int runExport(const std::vector<std::string>& argv) {
@@ -42,7 +41,9 @@ int runExport(const std::vector<std::string>& argv) {
     const auto& scan = file->report();
     std::printf("%s: %zu records, %.3f s, %s (indexed in %.3f s)\n", file->path().c_str(),
                 file->size(), file->durationS(), scan.summary().c_str(), file->indexSeconds());
-    for (const auto& m : scan.messages) std::printf("  %s\n", m.c_str());
+    for (const auto& m : scan.messages) std::printf("  %s\n", imu::cli::printable(m).c_str());
+    if (file->size() == 0)
+        return fail(kExitInput, "no records in " + file->path() + ": nothing to export");
     const auto [first, last] = imu::log::recordsInRange(*file, range);
     if (range.fromS || range.toS) std::printf("range: %zu records\n", last - first);
 

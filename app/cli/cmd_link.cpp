@@ -29,8 +29,7 @@ void onSignal(int) {
 }
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli link: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("link", code, message);
 }
 
 std::string perMessage(const imu::link::LinkStatsSnapshot& s) {

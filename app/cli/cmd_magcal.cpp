@@ -11,8 +11,8 @@
 #include "calibration/hmc5883l_scale.hpp"
 #include "calibration/mag_calibration.hpp"
 #include "command.hpp"
-#include "geo/wmm.hpp"
 #include "io/imu_csv.hpp"
+#include "magcal_text.hpp"
 
 namespace {
 
@@ -48,18 +48,7 @@ bool looksLikeJson(const std::string& path) {
 }
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli magcal: %s\n", message.c_str());
-    return code;
-}
-
-std::string vec(const Vector3d& v, const char* fmt = "%.4f") {
-    std::string out;
-    char buf[64];
-    for (int i = 0; i < 3; ++i) {
-        std::snprintf(buf, sizeof buf, fmt, v[i]);
-        out += (i ? " " : "") + std::string(buf);
-    }
-    return out;
+    return imu::cli::fail("magcal", code, message);
 }
 
 std::string jsonString(const std::string& s) {
@@ -162,78 +151,6 @@ void printJson(const cal::MagCalReport& r, const std::optional<cal::ExpectedFiel
     std::printf("%s\n", s.c_str());
 }
 
-void printQuality(const cal::MagQuality& q, const std::optional<cal::ExpectedField>& expected) {
-    std::printf("  residual          %.3f uT RMS (%.2f %%) of the calibrated field norm\n",
-                q.residualRmsMicroTesla, 100 * q.residualRmsRelative);
-    std::printf("  field             %.2f uT", q.fieldStrengthMicroTesla);
-    if (expected && q.fieldDeviation)
-        std::printf(", WMM %.2f uT (%+.1f %%)", expected->totalMicroTesla, 100 * *q.fieldDeviation);
-    std::printf("\n");
-    if (q.dip) {
-        std::printf("  dip               %.2f deg (spread %.2f deg over %zu static samples)",
-                    q.dip->medianRad * kDeg, q.dip->spreadRad * kDeg, q.dip->samples);
-        if (expected) std::printf(", WMM %.2f deg", expected->inclinationRad * kDeg);
-        std::printf("\n");
-    }
-    std::printf(
-        "  heading           predicted %.2f deg RMS, %.2f deg max over a level turn "
-        "(dip %.1f deg)\n",
-        q.predictedHeadingError.rmsRad * kDeg, q.predictedHeadingError.maxAbsRad * kDeg,
-        q.inclinationUsedRad * kDeg);
-}
-
-void printText(const cal::MagCalReport& r, const std::optional<cal::ExpectedField>& expected,
-               std::size_t badRows) {
-    std::printf(
-        "samples             %zu read, %zu used, %zu spikes rejected, %zu overflow, %zu "
-        "non-finite, %zu bad rows\n",
-        r.totalSamples, r.usedSamples, r.spikeSamples, r.overflowSamples, r.nonFiniteSamples,
-        badRows);
-    if (r.method != cal::MagCalMethod::Ellipsoid) {
-        std::printf("paper min/max       (eq. 1: M_hc = S * M_do + B; eq. 2 as printed, eq. 3)\n");
-        std::printf("  max               %s uT\n", vec(r.extremes.max, "%.3f").c_str());
-        std::printf("  min               %s uT\n", vec(r.extremes.min, "%.3f").c_str());
-        if (r.paper.valid) {
-            std::printf("  S                 %s\n", vec(r.paper.scale).c_str());
-            std::printf("  B                 %s uT\n", vec(r.paper.offset, "%.3f").c_str());
-            if (!r.paper.scale.isApprox(r.paperSymmetric.scale, 1e-9))
-                std::printf("  S (symmetric S_x) %s   (eq. 2's S_x as printed differs here)\n",
-                            vec(r.paperSymmetric.scale).c_str());
-        } else {
-            std::printf("  S, B              not computable: an axis has max == min\n");
-        }
-        printQuality(r.paperQuality, expected);
-    }
-    if (r.method != cal::MagCalMethod::MinMax) {
-        const auto& d = r.ellipsoid.diagnostics;
-        std::printf(
-            "ellipsoid           calibrated = W (raw - b); %s, %d iterations, %zu inliers, "
-            "%zu outliers%s%s\n",
-            cal::toString(d.status), d.iterations, d.inliers, d.outliers,
-            d.message.empty() ? "" : ": ", d.message.c_str());
-        std::printf("  b                 %s uT\n", vec(r.ellipsoid.model.offset, "%.3f").c_str());
-        const auto& w = r.ellipsoid.model.softIron;
-        for (int i = 0; i < 3; ++i)
-            std::printf("  W%s %s\n", i == 0 ? "                " : "                ",
-                        vec(w.row(i).transpose(), "%+.5f").c_str());
-        std::printf("  field             %.2f uT\n", r.ellipsoid.model.fieldStrength);
-        printQuality(r.ellipsoidQuality, expected);
-        std::printf("diagonal (eq. 1)    S %s, B %s uT\n", vec(r.diagonal.model.scale).c_str(),
-                    vec(r.diagonal.model.offset, "%.3f").c_str());
-        std::printf("  without W's off-diagonal terms: %.2f deg RMS, %.2f deg max heading error\n",
-                    r.diagonalCost.rmsRad * kDeg, r.diagonalCost.maxAbsRad * kDeg);
-    }
-    std::printf("coverage            %.0f %% of %d equal-area directions\n",
-                100 * r.coverage.coveredFraction, r.coverage.cellCount);
-    for (const auto& m : r.coverage.missing)
-        std::printf("  missing %-16s %3.0f %%: %s\n", cal::toString(m.face),
-                    100 * m.missingFraction, m.hint.c_str());
-    std::printf("verdict             %s\n", cal::toString(r.verdict));
-    for (const auto& issue : r.issues)
-        std::printf("  %s: %s\n    what to do: %s\n", cal::toString(issue.verdict),
-                    issue.reason.c_str(), issue.hint.c_str());
-}
-
 int runMagcal(const std::vector<std::string>& argv) {
     using namespace imu::cli;
     Args args(argv, {"in", "method", "lat", "lon", "alt", "date", "gain", "model-dir"},
@@ -259,25 +176,10 @@ int runMagcal(const std::vector<std::string>& argv) {
                     "--gain " + std::to_string(gain) + " is not an HMC5883L gain (0..7)");
 
     std::optional<cal::ExpectedField> expected;
-    const bool anyLocation =
-        args.has("lat") || args.has("lon") || args.has("date") || args.has("alt");
-    if (anyLocation) {
-        for (const char* required : {"lat", "lon", "date"})
-            if (!args.has(required))
-                return fail(kExitUsage, std::string("the WMM check needs --lat, --lon and --date; "
-                                                    "missing --") +
-                                            required);
-        const double lat = args.number("lat", 0), lon = args.number("lon", 0);
-        const double alt = args.number("alt", 0);
-        if (!args.ok()) return fail(kExitUsage, args.error());
-        const auto date = imu::geo::parseIsoDate(*args.value("date"));
-        if (!date) return fail(kExitUsage, "--date: " + date.error());
-        const auto model = imu::geo::WorldMagneticModel::load(args.valueOr("model-dir", ""));
-        if (!model) return fail(kExitInput, model.error());
-        const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, *date);
-        if (!field) return fail(kExitUsage, field.error());
-        expected = cal::ExpectedField{field->totalNt * 1e-3, field->inclinationRad};
-    }
+    std::string error;
+    if (const int code = expectedFieldFromArgs(args, std::nullopt, expected, error);
+        code != kExitOk)
+        return fail(code, error);
 
     if (looksLikeJson(*args.value("in"))) {
         if (counts) return fail(kExitUsage, "--counts does not apply to a calibration JSON (uT)");
@@ -291,7 +193,7 @@ int runMagcal(const std::vector<std::string>& argv) {
         if (args.has("json")) {
             printJson(report, input.expected, 0);
         } else {
-            printText(report, input.expected, 0);
+            printMagCalReport(report, input.expected, 0);
         }
         return report.good() ? kExitOk : kExitFailure;
     }
@@ -300,7 +202,8 @@ int runMagcal(const std::vector<std::string>& argv) {
     if (!data.openError.empty()) return fail(kExitInput, data.openError);
     for (const auto& message : data.diagnostics.messages)
         std::fprintf(stderr, "imustation-cli magcal: %s: %s (row skipped)\n",
-                     args.value("in")->c_str(), message.c_str());
+                     imu::cli::printable(*args.value("in")).c_str(),
+                     imu::cli::printable(message).c_str());
     if (data.samples.empty()) return fail(kExitInput, "no samples in " + *args.value("in"));
 
     cal::MagCalInput input;
@@ -319,7 +222,7 @@ int runMagcal(const std::vector<std::string>& argv) {
     if (args.has("json")) {
         printJson(report, expected, data.diagnostics.errorCount);
     } else {
-        printText(report, expected, data.diagnostics.errorCount);
+        printMagCalReport(report, expected, data.diagnostics.errorCount);
     }
     return report.good() ? kExitOk : kExitFailure;
 }

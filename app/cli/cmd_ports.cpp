@@ -35,8 +35,7 @@ void printPort(const char* prefix, const imu::link::PortInfo& p) {
 }
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli ports: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("ports", code, message);
 }
 
 int runPorts(const std::vector<std::string>& argv) {

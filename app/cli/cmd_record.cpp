@@ -4,8 +4,11 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "args.hpp"
 #include "command.hpp"
@@ -30,8 +33,8 @@ const char* kUsage =
     "  --duration S stop after S seconds (default 10; 0 = until Ctrl-C)\n"
     "  --no-params  do not request the parameter list at start (the host EKF replay uses it)\n"
     "  --until-closed  stop when the device closes the link (e.g. imu-sitl --duration ended)\n"
-    "The file is flushed to disk every 250 ms. Exit code 1 when nothing was received or the\n"
-    "file could not be written.\n";
+    "The file is flushed to disk every 250 ms. Exit code 1 when the link cannot open (at once,\n"
+    "no file is created), nothing was received or the file could not be written.\n";
 
 volatile std::sig_atomic_t gStop = 0;
 void onSignal(int) {
@@ -39,8 +42,7 @@ void onSignal(int) {
 }
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli record: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("record", code, message);
 }
 
 int runRecord(const std::vector<std::string>& argv) {
@@ -55,17 +57,48 @@ int runRecord(const std::vector<std::string>& argv) {
     const auto spec = imu::link::parseLinkSpec(args.positional()[0]);
     if (!spec) return fail(kExitUsage, spec.error);
 
+    // Connect first: a link that cannot open is reported at once and leaves no file behind.
+    // Bytes that arrive before the file is open wait in `early` (the runner thread's callback).
     imu::log::TlogWriter writer;
-    const bool opened = args.has("out") ? writer.open(*args.value("out"))
-                                        : writer.openInFolder(args.valueOr("folder", "."));
-    if (!opened) return fail(kExitFailure, writer.lastError());
-    imu::log::TlogRecorder recorder(writer);
-
+    std::optional<imu::log::TlogRecorder> recorder;
+    std::mutex recorderMutex;
+    std::vector<std::uint8_t> early;
     imu::link::LinkRunner runner(imu::link::makeLink(*spec.spec));
-    runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) { recorder.received(bytes); });
+    runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) {
+        std::lock_guard lock(recorderMutex);
+        if (recorder)
+            recorder->received(bytes);
+        else
+            early.insert(early.end(), bytes.begin(), bytes.end());
+    });
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     runner.start();
+    while (!gStop && runner.state() != imu::link::LinkState::Open) {
+        if (!runner.lastError().empty()) {
+            const std::string why = runner.lastError();
+            runner.stop();
+            return fail(kExitFailure, "cannot connect to " + runner.describe() + ": " + why +
+                                          " (nothing recorded)");
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (gStop) {
+        runner.stop();
+        return fail(kExitFailure, "stopped before the link opened (nothing recorded)");
+    }
+    const bool opened = args.has("out") ? writer.open(*args.value("out"))
+                                        : writer.openInFolder(args.valueOr("folder", "."));
+    if (!opened) {
+        runner.stop();
+        return fail(kExitFailure, writer.lastError());
+    }
+    {
+        std::lock_guard lock(recorderMutex);
+        recorder.emplace(writer);
+        if (!early.empty()) recorder->received(early);
+        early.clear();
+    }
     std::printf("recording %s to %s\n", runner.describe().c_str(), writer.path().c_str());
     std::fflush(stdout);
 
@@ -86,7 +119,10 @@ int runRecord(const std::vector<std::string>& argv) {
             request.targetComponent = 0;
             std::uint8_t frame[imu::mavlink::kMaxFrameLength];
             const std::size_t n = encoder.encode(request, frame);
-            if (runner.send({frame, n})) recorder.sent({frame, n});
+            if (runner.send({frame, n})) {
+                std::lock_guard lock(recorderMutex);
+                recorder->sent({frame, n});
+            }
             paramsRequested = true;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -94,7 +130,7 @@ int runRecord(const std::vector<std::string>& argv) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     runner.stop();
     writer.close();
-    const auto counts = recorder.counts();
+    const auto counts = recorder->counts();
     const auto stats = writer.stats();
     std::error_code ec;
     const auto size = std::filesystem::file_size(writer.path(), ec);

@@ -2,6 +2,7 @@
 // (core/log host_ekf_replay), its attitude as CSV, and its difference to the firmware's.
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 #include "args.hpp"
@@ -14,19 +15,19 @@
 namespace {
 
 const char* kUsage =
-    "usage: imustation-cli replay FILE.tlog --out ATT.csv [--frame ned|enu] [--settle S]\n"
+    "usage: imustation-cli replay FILE.tlog --out ATT.csv|- [--frame ned|enu] [--settle S]\n"
     "                              [--default-params]\n"
     "Runs the ground station's EKF on the RAW_IMU stream of a log as the firmware does (GY-85\n"
     "scales, MAG_S*/MAG_B* and EKF_* from the logged PARAM_VALUE messages) and writes\n"
     "t,qw,qx,qy,qz,roll,pitch,yaw (t: seconds from the first record, rad, body-to-earth).\n"
     "Prints the angle to the firmware's ATTITUDE_QUATERNION (RMS/max, deg), overall and after\n"
     "--settle S seconds (default 5).\n"
+    "  --out FILE        the attitude CSV; '-' = stdout (the report then goes to stderr)\n"
     "  --frame F         earth frame of the output, ned (default) or enu\n"
     "  --default-params  ignore the logged parameters (firmware defaults)\n";
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli replay: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("replay", code, message);
 }
 
 int runReplay(const std::vector<std::string>& argv) {
@@ -43,41 +44,50 @@ int runReplay(const std::vector<std::string>& argv) {
         return fail(kExitUsage, "--frame must be ned or enu, not '" + frameName + "'");
     const auto frame = frameName == "ned" ? imu::EarthFrame::Ned : imu::EarthFrame::Enu;
 
+    // With the attitudes on stdout, the report goes to stderr.
+    std::FILE* info = *args.value("out") == "-" ? stderr : stdout;
     std::string error;
     const auto file = imu::log::TlogFile::open(args.positional()[0], error);
     if (!file) return fail(kExitInput, error);
-    std::printf("%s: %zu records, %.3f s, %s\n", file->path().c_str(), file->size(),
-                file->durationS(), file->report().summary().c_str());
+    std::fprintf(info, "%s: %zu records, %.3f s, %s\n", file->path().c_str(), file->size(),
+                 file->durationS(), file->report().summary().c_str());
     const auto result = imu::log::runHostEkf(*file, options);
     if (result.rawSamples == 0) return fail(kExitInput, "the log has no RAW_IMU messages");
 
-    std::ofstream out(*args.value("out"));
-    if (!out) return fail(kExitFailure, "cannot write '" + *args.value("out") + "'");
-    imu::io::AttitudeCsvWriter writer(out, frame);
+    const std::string outPath = *args.value("out");
+    std::ofstream outFile;
+    std::ostream* out = &std::cout;
+    if (outPath != "-") {
+        outFile.open(outPath);
+        if (!outFile) return fail(kExitFailure, "cannot write '" + outPath + "'");
+        out = &outFile;
+    }
+    imu::io::AttitudeCsvWriter writer(*out, frame);
     for (const auto& a : result.attitudes)
         writer.write(double(a.logUs - file->startUs()) * 1e-6, a.q);
-    out.flush();
-    if (!out) return fail(kExitFailure, "writing '" + *args.value("out") + "' failed");
+    out->flush();
+    if (!*out) return fail(kExitFailure, "writing '" + outPath + "' failed");
 
     const auto& p = result.parameters;
-    std::printf("parameters: %d from the log%s\n", p.seen,
-                p.magCalibrationSeen ? " (magnetometer calibration included)"
-                                     : " (no complete MAG_S*/MAG_B*: defaults used)");
-    std::printf(
-        "host EKF: %llu RAW_IMU samples, %zu attitudes, %llu mag overflows, %llu restarts\n",
+    std::fprintf(info, "parameters: %d from the log%s\n", p.seen,
+                 p.magCalibrationSeen ? " (magnetometer calibration included)"
+                                      : " (no complete MAG_S*/MAG_B*: defaults used)");
+    std::fprintf(
+        info, "host EKF: %llu RAW_IMU samples, %zu attitudes, %llu mag overflows, %llu restarts\n",
         static_cast<unsigned long long>(result.rawSamples), result.attitudes.size(),
         static_cast<unsigned long long>(result.magOverflows),
         static_cast<unsigned long long>(result.restarts));
     if (result.all.compared == 0) {
-        std::printf("firmware attitude: none to compare with (%llu ATTITUDE_QUATERNION)\n",
-                    static_cast<unsigned long long>(result.firmwareAttitudes));
+        std::fprintf(info, "firmware attitude: none to compare with (%llu ATTITUDE_QUATERNION)\n",
+                     static_cast<unsigned long long>(result.firmwareAttitudes));
     } else {
-        std::printf("host - firmware: all %llu samples RMS %.3f deg, max %.3f deg\n",
-                    static_cast<unsigned long long>(result.all.compared), result.all.rmsDeg,
-                    result.all.maxDeg);
-        std::printf("host - firmware: after %.1f s %llu samples RMS %.3f deg, max %.3f deg\n",
-                    options.settleS, static_cast<unsigned long long>(result.settled.compared),
-                    result.settled.rmsDeg, result.settled.maxDeg);
+        std::fprintf(info, "host - firmware: all %llu samples RMS %.3f deg, max %.3f deg\n",
+                     static_cast<unsigned long long>(result.all.compared), result.all.rmsDeg,
+                     result.all.maxDeg);
+        std::fprintf(info,
+                     "host - firmware: after %.1f s %llu samples RMS %.3f deg, max %.3f deg\n",
+                     options.settleS, static_cast<unsigned long long>(result.settled.compared),
+                     result.settled.rmsDeg, result.settled.maxDeg);
     }
     return kExitOk;
 }

@@ -64,8 +64,7 @@ const char* kUsage =
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli simulate: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("simulate", code, message);
 }
 
 // "a,b,c" -> numbers; false on a malformed item.

@@ -1,6 +1,7 @@
 // imustation-cli wmm: the World Magnetic Model field at a place and date.
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "args.hpp"
 #include "command.hpp"
@@ -10,7 +11,7 @@ namespace {
 
 const char* kUsage =
     "usage: imustation-cli wmm --lat DEG --lon DEG [--alt M] --date YYYY-MM-DD\n"
-    "                          [--model-dir DIR]\n"
+    "                          [--model-dir DIR] [--json]\n"
     "World Magnetic Model (WMM2025, valid 2025-01-01 to 2030-01-01) at a geodetic position.\n"
     "  --lat DEG        geodetic latitude, -90..90 (north positive)\n"
     "  --lon DEG        longitude (east positive)\n"
@@ -18,17 +19,23 @@ const char* kUsage =
     "  --date DATE      YYYY-MM-DD\n"
     "  --model-dir DIR  folder with wmm2025.wmm and wmm2025.wmm.cof (default: searched;\n"
     "                   also $IMUSTATION_MAGNETIC_PATH)\n"
+    "  --json           one JSON object (the same figures, and \"compass\" and \"warning\")\n"
     "Prints one 'name value unit' per line: declination, inclination (deg, east/down\n"
-    "positive), horizontal H, north X, east Y, down Z, total F (nT).\n";
+    "positive), horizontal H, north X, east Y, down Z, total F (nT). Where H is weak a\n"
+    "magnetic compass cannot be trusted (NOAA: unreliable below 2000 nT, caution below\n"
+    "6000 nT): a warning on stderr, and in the JSON.\n";
+
+// NOAA's blackout and caution zones of the WMM: the horizontal field a compass needs.
+constexpr double kUnreliableBelowNt = 2000;
+constexpr double kCautionBelowNt = 6000;
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli wmm: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("wmm", code, message);
 }
 
 int runWmm(const std::vector<std::string>& argv) {
     using namespace imu::cli;
-    Args args(argv, {"lat", "lon", "alt", "date", "model-dir"}, {});
+    Args args(argv, {"lat", "lon", "alt", "date", "model-dir"}, {"json"});
     for (const char* required : {"lat", "lon", "date"})
         if (args.ok() && !args.has(required))
             return fail(kExitUsage, std::string("missing --") + required + " (see --help)");
@@ -58,6 +65,31 @@ int runWmm(const std::vector<std::string>& argv) {
     if (!field) return fail(kExitUsage, field.error());
 
     constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+    const double h = field->horizontalNt;
+    const char* compass = h < kUnreliableBelowNt ? "unreliable"
+                          : h < kCautionBelowNt  ? "caution"
+                                                 : "ok";
+    std::string warning;
+    if (h < kCautionBelowNt) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "horizontal field H = %.0f nT is below %.0f nT: a magnetic compass is %s "
+                      "here (NOAA)",
+                      h, h < kUnreliableBelowNt ? kUnreliableBelowNt : kCautionBelowNt,
+                      h < kUnreliableBelowNt ? "unreliable" : "to be used with caution");
+        warning = buf;
+        std::fprintf(stderr, "imustation-cli wmm: warning: %s\n", warning.c_str());
+    }
+    if (args.has("json")) {
+        std::printf(
+            "{\"declination_deg\":%.4f,\"inclination_deg\":%.4f,\"horizontal_nt\":%.1f,"
+            "\"north_nt\":%.1f,\"east_nt\":%.1f,\"down_nt\":%.1f,\"total_nt\":%.1f,"
+            "\"compass\":\"%s\",\"warning\":%s}\n",
+            field->declinationRad * kRadToDeg, field->inclinationRad * kRadToDeg, h, field->northNt,
+            field->eastNt, field->downNt, field->totalNt, compass,
+            warning.empty() ? "null" : ("\"" + warning + "\"").c_str());
+        return kExitOk;
+    }
     std::printf("declination %.2f deg\n", field->declinationRad * kRadToDeg);
     std::printf("inclination %.2f deg\n", field->inclinationRad * kRadToDeg);
     std::printf("horizontal %.1f nT\n", field->horizontalNt);

@@ -17,8 +17,7 @@ const char* kUsage =
     "  --name NAME  model file name (default wmm2025)\n";
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "imustation-cli wmm-convert: %s\n", message.c_str());
-    return code;
+    return imu::cli::fail("wmm-convert", code, message);
 }
 
 int runWmmConvert(const std::vector<std::string>& argv) {

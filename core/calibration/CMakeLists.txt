@@ -6,4 +6,5 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/heading_error.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/live_session.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mag_calibration.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scale_bias_choice.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sphere_coverage.cpp)

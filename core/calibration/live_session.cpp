@@ -371,4 +371,42 @@ LiveStatus LiveCalibrationSession::status() const {
     return s;
 }
 
+namespace {
+int firstNarrowAxis(const AxisSpread& spread, double minimum) {
+    for (int a = 0; a < 3; ++a)
+        if (spread.spread[a] < minimum) return a;
+    return -1;
+}
+}  // namespace
+
+LiveBlocker LiveCalibrationSession::blocker(const LiveStatus& st) const {
+    LiveBlocker b;
+    if (st.progress >= 100) return b;
+    const MagQualitySettings& q = settings_.quality;
+    char buf[160];
+    if (lastFit_ && !lastFit_->good() && !lastFit_->issues.empty()) {
+        b.verdict = lastFit_->verdict;
+        b.why = lastFit_->issues.front().reason;
+    } else if (st.coveredFraction < q.minCoverageFraction) {
+        b.verdict = MagVerdict::InsufficientCoverage;
+        std::snprintf(buf, sizeof buf, "%.0f %% of the field directions covered, %.0f %% needed.",
+                      st.coveredFraction * 100, q.minCoverageFraction * 100);
+        b.why = buf;
+    } else if (const int a = firstNarrowAxis(st.axisSpread, q.minAxisSpread); a >= 0) {
+        b.verdict = MagVerdict::InsufficientCoverage;
+        std::snprintf(buf, sizeof buf,
+                      "the field hardly moves along body %c (spread %.2f, %.2f needed).", "XYZ"[a],
+                      st.axisSpread.spread[a], q.minAxisSpread);
+        b.why = buf;
+    } else if (const std::size_t need = std::max(q.minSamples, settings_.targetSamples);
+               st.accepted < need) {
+        b.verdict = MagVerdict::TooFewSamples;
+        std::snprintf(buf, sizeof buf, "%zu of %zu samples.", st.accepted, need);
+        b.why = buf;
+    } else {
+        b.why = "the fit is running.";
+    }
+    return b;
+}
+
 }  // namespace imu::calibration

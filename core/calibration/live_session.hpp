@@ -75,6 +75,13 @@ struct LiveStatus {
     std::optional<MagVerdict> lastVerdict;  // of the last fit
 };
 
+// Why progress is not at 100 yet, named like the final verdict would name it. `verdict` is empty
+// when nothing blocks (progress 100) or only the fit is still to run ("the fit is running.").
+struct LiveBlocker {
+    std::optional<MagVerdict> verdict;
+    std::string why;  // e.g. "40 % of the field directions covered, 65 % needed."
+};
+
 class LiveCalibrationSession {
   public:
     explicit LiveCalibrationSession(LiveSessionSettings settings = {});
@@ -95,6 +102,7 @@ class LiveCalibrationSession {
     void reset();
 
     LiveStatus status() const;
+    LiveBlocker blocker(const LiveStatus& status) const;
     double progress() const { return progress_; }
     // The last fit, when one ran.
     const std::optional<MagCalReport>& lastFit() const { return lastFit_; }

@@ -290,8 +290,12 @@ MagCalReport calibrateMagnetometer(const MagCalInput& input, MagCalMethod method
     r.usedSamples = used.mag.size();
 
     r.extremes = collector.extremes();
-    r.paper = paperCalibration(r.extremes, PaperScaleForm::AsPrinted);
-    r.paperSymmetric = paperCalibration(r.extremes, PaperScaleForm::Symmetric);
+    // Extremes of fewer samples than the minimum are no calibration (3 samples give S = 6):
+    // invalid, identity, like extremes that cannot be used.
+    if (r.usedSamples >= s.minSamples) {
+        r.paper = paperCalibration(r.extremes, PaperScaleForm::AsPrinted);
+        r.paperSymmetric = paperCalibration(r.extremes, PaperScaleForm::Symmetric);
+    }
 
     r.ellipsoid = fitEllipsoid(used.mag, fitSettings);
     const bool fitOk = r.ellipsoid.diagnostics.ok();

@@ -82,10 +82,17 @@ LinkSpecResult parseNetwork(std::string_view spec, std::string_view rest, LinkKi
     if (!splitHostPort(rest, host, portText)) {
         return failure(spec, std::string("bad ") + name + " address (expected HOST:PORT)");
     }
+    const auto port = parsePort(portText);
+    // "tcp:127.0.0.1" / "udp:localhost": a host with its port left out, not a bad port.
+    if (host.empty() && !port && !portText.empty() &&
+        portText.find_first_not_of("0123456789") != std::string_view::npos) {
+        return failure(spec, std::string("missing ") + name + " port after '" +
+                                 std::string(portText) + "' (expected " +
+                                 (kind == LinkKind::Tcp ? "tcp" : "udp") + ":HOST:PORT)");
+    }
     if (kind == LinkKind::Tcp && host.empty()) {
         return failure(spec, "missing TCP host (expected tcp:HOST:PORT)");
     }
-    const auto port = parsePort(portText);
     if (!port) {
         return failure(spec, std::string("bad ") + name + " port '" + std::string(portText) +
                                  "' (expected 1..65535)");

@@ -31,6 +31,19 @@ bool isTerminal(const std::string& path) {
     return tty;
 }
 
+// A path that exists but cannot be a serial port (a file, /dev/null): why, or "" when it may be
+// one (or cannot be told: opening it fails, and the real open says why).
+std::string notASerialPort(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return {};
+    if (!S_ISCHR(st.st_mode)) return "not a serial port (not a character device)";
+    const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return {};
+    const bool tty = ::isatty(fd) == 1;
+    ::close(fd);
+    return tty ? std::string() : "not a serial port (a character device, but not a terminal)";
+}
+
 constexpr auto kPresenceCheckInterval = std::chrono::milliseconds(250);
 
 }  // namespace
@@ -51,6 +64,11 @@ bool SerialLink::open() {
     std::string path = path_;
     if (!pathExists(path) && identity_) {
         if (auto moved = findSameDevice(*identity_, listSerialPorts())) path = moved->name;
+    }
+    if (const std::string why = notASerialPort(path); !why.empty()) {
+        setError(path + ": " + why);
+        setState(LinkState::Closed);
+        return false;
     }
     bool ok = isPseudoTerminal(path) ? openTermiosPath(path) : openLibserialport(path);
     if (!ok && port_ == nullptr && isTerminal(path)) {

@@ -68,7 +68,7 @@ void ParameterClient::onParamValue(const ParamValueInput& m, double now) {
     p.echoSeen = true;
     p.lastEcho = m.value;
     if (withinTolerance(p.value, m.value)) {
-        outcomes_.push_back({m.name, p.value, m.value, true, p.attempts, "verified by echo"});
+        outcomes_.push_back({m.name, p.value, m.value, true, true, p.attempts, "verified by echo"});
         pendingSets_.erase(it);
     }
     // A different echo may be an older broadcast; the timeout decides.
@@ -127,7 +127,7 @@ void ParameterClient::tick(double now) {
             continue;
         }
         if (p.attempts > settings_.maxSetRetries) {
-            SetOutcome o{it->first, p.value, p.lastEcho, false, p.attempts, {}};
+            SetOutcome o{it->first, p.value, p.lastEcho, false, p.echoSeen, p.attempts, {}};
             o.message = p.echoSeen
                             ? "the vehicle answers " + std::to_string(p.lastEcho) + " instead of " +
                                   std::to_string(p.value) + " (out of range or read-only?)"

@@ -52,6 +52,7 @@ struct SetOutcome {
     float requested = 0;
     float echoed = 0;
     bool ok = false;
+    bool answered = false;  // the vehicle echoed, with another value (refused the new one)
     int attempts = 0;
     std::string message;
 };

@@ -21,10 +21,10 @@ inline bool cliBuilt() {
     return !std::string(IMU_CLI_PATH).empty();
 }
 
-inline CliRun runCli(const std::string& command, const std::string& args) {
+// Any command line through the shell (imu-sitl, ...), stdout and stderr together.
+inline CliRun runCommand(const std::string& commandLine) {
     CliRun r;
-    const std::string cmd = std::string(IMU_CLI_PATH) + " " + command + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
+    FILE* pipe = popen((commandLine + " 2>&1").c_str(), "r");
     if (pipe == nullptr) return r;
     char buf[4096];
     std::size_t n;
@@ -32,6 +32,10 @@ inline CliRun runCli(const std::string& command, const std::string& args) {
     const int status = pclose(pipe);
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+inline CliRun runCli(const std::string& command, const std::string& args) {
+    return runCommand(std::string(IMU_CLI_PATH) + " " + command + " " + args);
 }
 
 }  // namespace imu::testing_support

@@ -38,7 +38,8 @@ constexpr const char* kUsage =
     "  --com2-baud B        COM2 baud rate (default 921600)\n"
     "  --truth-out FILE     write the simulated distortions and biases as JSON\n"
     "  --fail-gyro | --fail-accel | --fail-mag   that chip does not answer\n"
-    "  --fail-mag-at S      the magnetometer stops answering at S simulated seconds\n";
+    "  --fail-mag-at S      the magnetometer stops answering at S simulated seconds\n"
+    "Exit code 2 on a bad command line, 1 when it cannot run (port in use, unreadable file).\n";
 
 struct Options {
     imu::fw::host::SitlOptions board;
@@ -56,9 +57,16 @@ bool parseNumber(const char* text, double& out) {
     return end != text && *end == '\0';
 }
 
+// A bad command line: the reason and the usage, exit 2.
 int fail(const std::string& why) {
     std::fprintf(stderr, "imu-sitl: %s\n%s", why.c_str(), kUsage);
     return 2;
+}
+
+// A command line that is fine but cannot run (port in use, unreadable file): the reason, exit 1.
+int failRuntime(const std::string& why) {
+    std::fprintf(stderr, "imu-sitl: %s\n", why.c_str());
+    return 1;
 }
 
 }  // namespace
@@ -143,30 +151,33 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (!o.pty && o.tcpPort == 0)
+        return fail("--tcp 0 with --no-pty leaves COM2 with no interface (no TCP, no pty)");
+
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGPIPE, SIG_IGN);
 
     SitlBoard board(o.board);
-    if (!board.error().empty()) return fail(board.error());
+    if (!board.error().empty()) return failRuntime(board.error());
     if (!o.truthOut.empty()) {
         std::ofstream out(o.truthOut);
         out << board.truthJson();
-        if (!out) return fail("cannot write " + o.truthOut);
+        if (!out) return failRuntime("cannot write " + o.truthOut);
     }
 
     PtyEndpoint pty;
     TcpServerEndpoint tcp;
     std::string error;
     if (o.pty) {
-        if (!pty.open(o.ptyLink, error)) return fail(error);
+        if (!pty.open(o.ptyLink, error)) return failRuntime(error);
         std::printf("COM2 pty %s\n", pty.path().c_str());
         if (!o.ptyLink.empty()) std::printf("COM2 pty-link %s\n", o.ptyLink.c_str());
     }
     if (o.tcpPort != 0) {
         if (!tcp.listen(o.tcpHost, o.tcpPort < 0 ? 0 : static_cast<std::uint16_t>(o.tcpPort),
                         error))
-            return fail(error);
+            return failRuntime(error);
         std::printf("COM2 tcp %s:%u\n", o.tcpHost.c_str(), tcp.port());
     }
     std::fflush(stdout);
