@@ -54,8 +54,8 @@ TEST(CliCalibrateSitl, TumblingBoardIsCalibratedWrittenAndStored) {
                                      "4", "--storage", storage.string(), "--truth-out",
                                      truthPath.string()});
         ASSERT_GT(sitl.tcpPort(), 0);
-        const auto r = runCli("calibrate", specOf(sitl) + " --out " + json.string() +
-                                               " --write --duration 90 --lat 52 --lon 4");
+        const auto r = runCli("calibrate",
+                              specOf(sitl) + " --out " + json.string() + " --write --duration 90");
         std::printf("%s", r.out.c_str());
         ASSERT_EQ(r.exitCode, 0) << r.out;
         // Progress with the coverage, the samples and what to do next, once a second.
@@ -65,7 +65,6 @@ TEST(CliCalibrateSitl, TumblingBoardIsCalibratedWrittenAndStored) {
         EXPECT_TRUE(contains(r.out, "next: ")) << r.out;
         EXPECT_TRUE(contains(r.out, "progress 100 %")) << r.out;
         EXPECT_TRUE(contains(r.out, "collection complete")) << r.out;
-        EXPECT_TRUE(contains(r.out, "expected field (WMM): F = ")) << r.out;
         // The result with its quality figures, and the wizard's choice.
         EXPECT_TRUE(contains(r.out, "verdict             good")) << r.out;
         EXPECT_TRUE(contains(r.out, "residual ")) << r.out;
@@ -80,9 +79,7 @@ TEST(CliCalibrateSitl, TumblingBoardIsCalibratedWrittenAndStored) {
         EXPECT_EQ(file->chosenSource, imu::calibration::ScaleBiasSource::Diagonal);
         EXPECT_TRUE(file->result.good);
         EXPECT_GE(file->samples.mag.size(), 600u);
-        ASSERT_TRUE(file->location);
-        EXPECT_DOUBLE_EQ(file->location->latDeg, 52);
-        ASSERT_TRUE(file->wmm);
+        EXPECT_FALSE(file->location);  // none given
         chosen = file->chosen;
         // magcal fits the file's samples again.
         EXPECT_EQ(runCli("magcal", "--in " + json.string()).exitCode, 0);

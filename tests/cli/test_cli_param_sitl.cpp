@@ -155,8 +155,9 @@ TEST(CliParamSitl, StoreSurvivesARestart) {
 TEST(CliParamSitl, NoLinkAndASilentLink) {
     auto r = runCli("param", "list tcp:127.0.0.1:1");
     EXPECT_EQ(r.exitCode, 4) << r.out;
-    EXPECT_TRUE(contains(r.out, "no link to tcp:127.0.0.1:1: connect tcp 127.0.0.1:1: Connection "
-                                "refused"))
+    EXPECT_TRUE(contains(r.out,
+                         "no link to tcp:127.0.0.1:1: connect tcp 127.0.0.1:1: Connection "
+                         "refused"))
         << r.out;
 
     // A server that accepts (the kernel's backlog) and never speaks.

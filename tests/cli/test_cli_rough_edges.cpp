@@ -135,6 +135,14 @@ TEST(CliRoughEdges, ImuSitlRefusesToRunWithNoInterface) {
     const auto r = runCommand(std::string(IMU_SITL_PATH) + " --tcp 0 --no-pty --duration 1");
     EXPECT_EQ(r.exitCode, 2) << r.out;
     EXPECT_TRUE(contains(r.out, "no interface")) << r.out;
+    // With --truth-out that file is all it can be asked for: written, then it stops.
+    const auto truth = tempDir() / "truth.json";
+    fs::remove(truth);
+    const auto t =
+        runCommand(std::string(IMU_SITL_PATH) + " --tcp 0 --no-pty --truth-out " + truth.string());
+    EXPECT_EQ(t.exitCode, 0) << t.out;
+    EXPECT_TRUE(contains(t.out, "wrote the truth to")) << t.out;
+    EXPECT_GT(fs::file_size(truth), 100u);
 }
 
 TEST(CliRoughEdges, EkfRefusesRowsWhoseTimeGoesBackwards) {

@@ -36,7 +36,8 @@ constexpr const char* kUsage =
     "  --gps-nmea FILE      feed a recorded NMEA stream to COM1 instead of the simulated GPS\n"
     "  --gps-rate HZ        simulated GPS fix rate, 1..5 (default 1)\n"
     "  --com2-baud B        COM2 baud rate (default 921600)\n"
-    "  --truth-out FILE     write the simulated distortions and biases as JSON\n"
+    "  --truth-out FILE     write the simulated distortions and biases as JSON (with --tcp 0\n"
+    "                       --no-pty: only that, then stop)\n"
     "  --fail-gyro | --fail-accel | --fail-mag   that chip does not answer\n"
     "  --fail-mag-at S      the magnetometer stops answering at S simulated seconds\n"
     "Exit code 2 on a bad command line, 1 when it cannot run (port in use, unreadable file).\n";
@@ -151,7 +152,9 @@ int main(int argc, char** argv) {
         }
     }
 
-    if (!o.pty && o.tcpPort == 0)
+    // No COM2 interface: nothing could talk to the firmware. Only the truth file can be wanted.
+    const bool noInterface = !o.pty && o.tcpPort == 0;
+    if (noInterface && o.truthOut.empty())
         return fail("--tcp 0 with --no-pty leaves COM2 with no interface (no TCP, no pty)");
 
     std::signal(SIGINT, onSignal);
@@ -164,6 +167,11 @@ int main(int argc, char** argv) {
         std::ofstream out(o.truthOut);
         out << board.truthJson();
         if (!out) return failRuntime("cannot write " + o.truthOut);
+        if (noInterface) {
+            std::printf("no COM2 interface (--tcp 0 --no-pty): wrote the truth to %s, stopping\n",
+                        o.truthOut.c_str());
+            return 0;
+        }
     }
 
     PtyEndpoint pty;
