@@ -28,7 +28,8 @@ const char* kUsage =
     "  --filter F     ekf (default, the paper's 10-state EKF), madgwick, mahony\n"
     "  --mag-ref N,E,D  earth magnetic field (uT, NED), e.g. from 'imustation-cli wmm'; without\n"
     "                 it north is magnetic north, dip and strength come from the first samples\n"
-    "Bad rows stop the run with the line number (exit 3); nothing is written then.\n";
+    "Bad rows, and rows whose time goes back, stop the run with the line (exit 3); nothing is\n"
+    "written then.\n";
 
 int fail(int code, const std::string& message) {
     return imu::cli::fail("ekf", code, message);

@@ -1,8 +1,9 @@
 // imustation-cli calibrate against the firmware (imu-sitl --motion tumble --speed 4 over TCP):
-// the headless guided calibration reaches 100 % from the live session, prints progress and
-// hints, writes the wizard's JSON, writes S/B back verified and stored (a restart on the same
-// storage holds exactly the chosen values, within 2 % of the simulator's distortions); a board
-// that does not turn times out with the reason, its JSON still written and nothing sent.
+// the headless guided calibration reaches 100 % from the live session (the WMM field at the
+// device's GPS fix), prints progress and hints, writes the wizard's JSON, writes S/B back verified
+// and stored (a restart on the same storage holds exactly the chosen values, within 2 % of the
+// simulator's distortions); a board that does not turn times out with the reason, its JSON still
+// written and nothing sent.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -54,8 +55,8 @@ TEST(CliCalibrateSitl, TumblingBoardIsCalibratedWrittenAndStored) {
                                      "4", "--storage", storage.string(), "--truth-out",
                                      truthPath.string()});
         ASSERT_GT(sitl.tcpPort(), 0);
-        const auto r = runCli("calibrate",
-                              specOf(sitl) + " --out " + json.string() + " --write --duration 90");
+        const auto r = runCli(
+            "calibrate", specOf(sitl) + " --out " + json.string() + " --write --duration 90 --gps");
         std::printf("%s", r.out.c_str());
         ASSERT_EQ(r.exitCode, 0) << r.out;
         // Progress with the coverage, the samples and what to do next, once a second.
@@ -65,6 +66,8 @@ TEST(CliCalibrateSitl, TumblingBoardIsCalibratedWrittenAndStored) {
         EXPECT_TRUE(contains(r.out, "next: ")) << r.out;
         EXPECT_TRUE(contains(r.out, "progress 100 %")) << r.out;
         EXPECT_TRUE(contains(r.out, "collection complete")) << r.out;
+        // --gps: the WMM at the simulated receiver's fix, which the simulated field matches.
+        EXPECT_TRUE(contains(r.out, "expected field (WMM): F = ")) << r.out;  // today's WMM
         // The result with its quality figures, and the wizard's choice.
         EXPECT_TRUE(contains(r.out, "verdict             good")) << r.out;
         EXPECT_TRUE(contains(r.out, "residual ")) << r.out;
@@ -79,7 +82,9 @@ TEST(CliCalibrateSitl, TumblingBoardIsCalibratedWrittenAndStored) {
         EXPECT_EQ(file->chosenSource, imu::calibration::ScaleBiasSource::Diagonal);
         EXPECT_TRUE(file->result.good);
         EXPECT_GE(file->samples.mag.size(), 600u);
-        EXPECT_FALSE(file->location);  // none given
+        ASSERT_TRUE(file->location);
+        ASSERT_TRUE(file->wmm);
+        EXPECT_NEAR(file->wmm->totalMicroTesla, 45.7, 0.5);
         chosen = file->chosen;
         // magcal fits the file's samples again.
         EXPECT_EQ(runCli("magcal", "--in " + json.string()).exitCode, 0);
