@@ -209,13 +209,12 @@ int runParam(const std::vector<std::string>& argv) {
     if (action == "save") {
         std::vector<veh::ParameterFileEntry> entries;
         for (const auto& [name, p] : params) entries.push_back({name, p.value, p.type});
-        if (rest[0] == "-") {
-            for (const auto& e : entries)
-                std::printf("1\t1\t%s\t%.9g\t%d\n", e.name.c_str(), double(e.value), int(e.type));
-            return kExitOk;
-        }
-        if (!veh::saveParameterFile(rest[0], entries, error)) return fail(kExitFailure, error);
-        std::printf("saved %zu parameters to %s\n", entries.size(), rest[0].c_str());
+        // The file's own writer, on stdout for '-'.
+        const std::string path = rest[0] == "-" ? "/dev/stdout" : rest[0];
+        std::fflush(stdout);
+        if (!veh::saveParameterFile(path, entries, error)) return fail(kExitFailure, error);
+        if (rest[0] != "-")
+            std::printf("saved %zu parameters to %s\n", entries.size(), rest[0].c_str());
         return kExitOk;
     }
 

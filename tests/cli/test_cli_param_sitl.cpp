@@ -105,6 +105,11 @@ TEST(CliParamSitl, SaveDiffLoadRoundTrip) {
     r = runCli("param", "diff " + spec + " " + file.string());
     EXPECT_EQ(r.exitCode, 0) << r.out;
     EXPECT_TRUE(contains(r.out, "0 differ, 21 same")) << r.out;
+    // '-' writes the same layout to stdout.
+    r = runCli("param", "save " + spec + " -");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(imu::vehicle::parseParameterText(r.out, "stdout").entries.size(), 21u) << r.out;
+    EXPECT_TRUE(contains(r.out, "1\t1\tMAG_SX\t1\t9\n")) << r.out;
 
     ASSERT_EQ(runCli("param", "set " + spec + " MAG_BX 12.5 SR_SYS_STATUS 2").exitCode, 0);
     r = runCli("param", "diff " + spec + " " + file.string());
