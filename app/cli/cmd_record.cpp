@@ -74,7 +74,14 @@ int runRecord(const std::vector<std::string>& argv) {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     runner.start();
+    const auto connectStart = std::chrono::steady_clock::now();
     while (!gStop && runner.state() != imu::link::LinkState::Open) {
+        if (seconds > 0 && std::chrono::steady_clock::now() - connectStart >
+                               std::chrono::duration<double>(seconds)) {
+            runner.stop();
+            return fail(kExitFailure, runner.describe() + " did not open within --duration (" +
+                                          args.valueOr("duration", "10") + " s; nothing recorded)");
+        }
         if (!runner.lastError().empty()) {
             const std::string why = runner.lastError();
             runner.stop();
