@@ -32,7 +32,7 @@ bool isTerminal(const std::string& path) {
 }
 
 // A path that exists but cannot be a serial port (a file, /dev/null): why, or "" when it may be
-// one (or cannot be told: opening it fails, and the real open says why).
+// one (or cannot be told: opening it fails, and the open's own error says why).
 std::string notASerialPort(const std::string& path) {
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) return {};
@@ -65,11 +65,6 @@ bool SerialLink::open() {
     if (!pathExists(path) && identity_) {
         if (auto moved = findSameDevice(*identity_, listSerialPorts())) path = moved->name;
     }
-    if (const std::string why = notASerialPort(path); !why.empty()) {
-        setError(path + ": " + why);
-        setState(LinkState::Closed);
-        return false;
-    }
     bool ok = isPseudoTerminal(path) ? openTermiosPath(path) : openLibserialport(path);
     if (!ok && port_ == nullptr && isTerminal(path)) {
         // A tty libserialport does not know (gadget serial, some virtual ports): plain termios.
@@ -78,6 +73,8 @@ bool SerialLink::open() {
         if (!ok) setError(libserialportError + "; termios: " + lastError());
     }
     if (!ok) {
+        // Checked only now: opening a real port just to look would pulse its DTR once more.
+        if (const std::string why = notASerialPort(path); !why.empty()) setError(path + ": " + why);
         setState(LinkState::Closed);
         return false;
     }
