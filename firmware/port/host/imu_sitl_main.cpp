@@ -36,9 +36,11 @@ constexpr const char* kUsage =
     "  --gps-nmea FILE      feed a recorded NMEA stream to COM1 instead of the simulated GPS\n"
     "  --gps-rate HZ        simulated GPS fix rate, 1..5 (default 1)\n"
     "  --com2-baud B        COM2 baud rate (default 921600)\n"
-    "  --truth-out FILE     write the simulated distortions and biases as JSON\n"
+    "  --truth-out FILE     write the simulated distortions and biases as JSON (with --tcp 0\n"
+    "                       --no-pty: only that, then stop)\n"
     "  --fail-gyro | --fail-accel | --fail-mag   that chip does not answer\n"
-    "  --fail-mag-at S      the magnetometer stops answering at S simulated seconds\n";
+    "  --fail-mag-at S      the magnetometer stops answering at S simulated seconds\n"
+    "Exit code 2 on a bad command line, 1 when it cannot run (port in use, unreadable file).\n";
 
 struct Options {
     imu::fw::host::SitlOptions board;
@@ -56,9 +58,16 @@ bool parseNumber(const char* text, double& out) {
     return end != text && *end == '\0';
 }
 
+// A bad command line: the reason and the usage, exit 2.
 int fail(const std::string& why) {
     std::fprintf(stderr, "imu-sitl: %s\n%s", why.c_str(), kUsage);
     return 2;
+}
+
+// A command line that is fine but cannot run (port in use, unreadable file): the reason, exit 1.
+int failRuntime(const std::string& why) {
+    std::fprintf(stderr, "imu-sitl: %s\n", why.c_str());
+    return 1;
 }
 
 }  // namespace
@@ -143,30 +152,40 @@ int main(int argc, char** argv) {
         }
     }
 
+    // No COM2 interface: nothing could talk to the firmware. Only the truth file can be wanted.
+    const bool noInterface = !o.pty && o.tcpPort == 0;
+    if (noInterface && o.truthOut.empty())
+        return fail("--tcp 0 with --no-pty leaves COM2 with no interface (no TCP, no pty)");
+
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGPIPE, SIG_IGN);
 
     SitlBoard board(o.board);
-    if (!board.error().empty()) return fail(board.error());
+    if (!board.error().empty()) return failRuntime(board.error());
     if (!o.truthOut.empty()) {
         std::ofstream out(o.truthOut);
         out << board.truthJson();
-        if (!out) return fail("cannot write " + o.truthOut);
+        if (!out) return failRuntime("cannot write " + o.truthOut);
+        if (noInterface) {
+            std::printf("no COM2 interface (--tcp 0 --no-pty): wrote the truth to %s, stopping\n",
+                        o.truthOut.c_str());
+            return 0;
+        }
     }
 
     PtyEndpoint pty;
     TcpServerEndpoint tcp;
     std::string error;
     if (o.pty) {
-        if (!pty.open(o.ptyLink, error)) return fail(error);
+        if (!pty.open(o.ptyLink, error)) return failRuntime(error);
         std::printf("COM2 pty %s\n", pty.path().c_str());
         if (!o.ptyLink.empty()) std::printf("COM2 pty-link %s\n", o.ptyLink.c_str());
     }
     if (o.tcpPort != 0) {
         if (!tcp.listen(o.tcpHost, o.tcpPort < 0 ? 0 : static_cast<std::uint16_t>(o.tcpPort),
                         error))
-            return fail(error);
+            return failRuntime(error);
         std::printf("COM2 tcp %s:%u\n", o.tcpHost.c_str(), tcp.port());
     }
     std::fflush(stdout);
