@@ -7,6 +7,7 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/fd_io.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/link.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/link_factory.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/link_failure.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/link_runner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/link_spec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/link_stats.cpp
@@ -14,6 +15,7 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_monitor.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/port_watcher.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/replay_link.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/serial_access.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/serial_link.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/serial_ports.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tcp_link.cpp

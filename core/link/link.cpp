@@ -21,9 +21,22 @@ std::string Link::lastError() const {
     return lastError_;
 }
 
-void Link::setError(std::string message) {
+void Link::setState(LinkState state) {
+    state_.store(state);
+    if (state != LinkState::Open) return;
+    std::lock_guard lock(errorMutex_);
+    failure_ = LinkFailure::None;
+}
+
+LinkFailure Link::failure() const {
+    std::lock_guard lock(errorMutex_);
+    return failure_;
+}
+
+void Link::setError(std::string message, LinkFailure failure) {
     std::lock_guard lock(errorMutex_);
     lastError_ = std::move(message);
+    failure_ = failure;
 }
 
 }  // namespace imu::link

@@ -9,6 +9,8 @@
 #include <span>
 #include <string>
 
+#include "link/link_failure.hpp"
+
 namespace imu::link {
 
 enum class LinkState { Closed, Connecting, Open, Lost };
@@ -24,7 +26,8 @@ class Link {
   public:
     virtual ~Link() = default;
 
-    // Opens (or reopens) the transport. On failure the state is Closed and lastError() says why.
+    // Opens (or reopens) the transport. On failure the state is Closed, lastError() says why and
+    // failure() names the reason (refused, no such port, permission denied, busy...).
     virtual bool open() = 0;
     virtual void close() = 0;
 
@@ -52,11 +55,13 @@ class Link {
 
     LinkState state() const { return state_.load(); }
     std::string lastError() const;
+    LinkFailure failure() const;
     LinkCounters counters() const { return {bytesIn_.load(), bytesOut_.load()}; }
 
   protected:
-    void setState(LinkState state) { state_.store(state); }
-    void setError(std::string message);
+    // Opening successfully forgets the reason of an earlier failure.
+    void setState(LinkState state);
+    void setError(std::string message, LinkFailure failure = LinkFailure::Other);
     void countIn(std::size_t n) { bytesIn_ += n; }
     void countOut(std::size_t n) { bytesOut_ += n; }
 
@@ -66,6 +71,7 @@ class Link {
     std::atomic<std::uint64_t> bytesOut_{0};
     mutable std::mutex errorMutex_;
     std::string lastError_;
+    LinkFailure failure_{LinkFailure::None};
 };
 
 }  // namespace imu::link

@@ -62,6 +62,11 @@ std::string LinkRunner::lastError() const {
     return lastError_;
 }
 
+LinkFailure LinkRunner::lastFailure() const {
+    std::lock_guard lock(mutex_);
+    return lastFailure_;
+}
+
 LinkRunnerCounters LinkRunner::counters() const {
     std::lock_guard lock(mutex_);
     return counters_;
@@ -72,10 +77,11 @@ bool LinkRunner::waitForState(LinkState wanted, std::chrono::milliseconds timeou
     return changed_.wait_for(lock, timeout, [&] { return state_.load() == wanted; });
 }
 
-void LinkRunner::changeState(LinkState state, const std::string& error) {
+void LinkRunner::changeState(LinkState state, const std::string& error, LinkFailure failure) {
     {
         std::lock_guard lock(mutex_);
         if (!error.empty()) lastError_ = error;
+        if (!error.empty() || state == LinkState::Open) lastFailure_ = failure;
         if (state == LinkState::Lost && state_.load() == LinkState::Open) ++counters_.losses;
         if (state == LinkState::Open) ++counters_.connects;
         state_ = state;
@@ -154,7 +160,8 @@ void LinkRunner::run() {
     while (!stopRequested_) {
         std::string error;
         if (!connect(error)) {
-            changeState(everOpen ? LinkState::Lost : LinkState::Connecting, error);
+            changeState(everOpen ? LinkState::Lost : LinkState::Connecting, error,
+                        link_->failure());
             sleepFor(options_.reconnectInterval);
             continue;
         }
@@ -168,7 +175,7 @@ void LinkRunner::run() {
         }
         if (stopRequested_) break;
         link_->close();  // already closed by the failing call; make sure
-        changeState(LinkState::Lost, link_->lastError());
+        changeState(LinkState::Lost, link_->lastError(), link_->failure());
         sleepFor(options_.reconnectInterval);
     }
     link_->close();

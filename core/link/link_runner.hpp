@@ -74,6 +74,8 @@ class LinkRunner {
 
     LinkState state() const { return state_.load(); }
     std::string lastError() const;
+    // The reason of the last failed open or loss; None while the link is open.
+    LinkFailure lastFailure() const;
     LinkRunnerCounters counters() const;
     std::string describe() const;
     // Waits until the state is `wanted` (or the timeout passes); true if it is.
@@ -84,7 +86,8 @@ class LinkRunner {
     bool connect(std::string& error);
     void deliver(std::span<const std::uint8_t> bytes);
     void flushOutbound();
-    void changeState(LinkState state, const std::string& error);
+    void changeState(LinkState state, const std::string& error,
+                     LinkFailure failure = LinkFailure::None);
     void sleepFor(std::chrono::milliseconds duration);
 
     std::unique_ptr<Link> link_;
@@ -105,6 +108,7 @@ class LinkRunner {
     ByteQueue outbound_;
     LinkRunnerCounters counters_;
     std::string lastError_;
+    LinkFailure lastFailure_{LinkFailure::None};
 };
 
 }  // namespace imu::link

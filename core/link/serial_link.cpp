@@ -1,15 +1,24 @@
 #include "link/serial_link.hpp"
 
+#include <cerrno>
+
 #include <fcntl.h>
 #include <libserialport.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "link/fd_io.hpp"
+#include "link/serial_access.hpp"
 #include "link/termios_port.hpp"
 
 namespace imu::link {
 namespace {
+
+// The failure's text with what to do about it (group to join, program holding the port).
+std::string withHint(std::string message, const std::string& path, LinkFailure failure) {
+    const std::string hint = serialAccessHint(path, failure);
+    return hint.empty() ? message : message + ". " + hint;
+}
 
 std::string spError(const std::string& what) {
     char* message = sp_last_error_message();
@@ -56,8 +65,9 @@ bool SerialLink::open() {
     if (!ok && port_ == nullptr && isTerminal(path)) {
         // A tty libserialport does not know (gadget serial, some virtual ports): plain termios.
         const std::string libserialportError = lastError();
+        const LinkFailure libserialportFailure = failure();
         ok = openTermiosPath(path);
-        if (!ok) setError(libserialportError + "; termios: " + lastError());
+        if (!ok) setError(libserialportError + "; termios: " + lastError(), libserialportFailure);
     }
     if (!ok) {
         setState(LinkState::Closed);
@@ -76,7 +86,8 @@ bool SerialLink::openTermiosPath(const std::string& path) {
     std::string error;
     fd_ = openTermios(path, baud_, error);
     if (fd_ < 0) {
-        setError(error);
+        const LinkFailure why = failureFromErrno(errno);
+        setError(withHint(error, path, why), why);
         return false;
     }
     return true;
@@ -85,12 +96,17 @@ bool SerialLink::openTermiosPath(const std::string& path) {
 bool SerialLink::openLibserialport(const std::string& path) {
     if (sp_get_port_by_name(path.c_str(), &port_) != SP_OK) {
         port_ = nullptr;
-        setError(pathExists(path) ? spError("not a serial port " + path) : "no such port: " + path);
+        if (pathExists(path))
+            setError(spError("not a serial port " + path), LinkFailure::NotSerial);
+        else
+            setError("no such port: " + path, LinkFailure::NoSuchPort);
         return false;
     }
     std::string error;
+    LinkFailure why = LinkFailure::Other;
     if (sp_open(port_, SP_MODE_READ_WRITE) != SP_OK) {
-        error = spError("cannot open " + path);
+        why = failureFromErrno(sp_last_error_code());
+        error = withHint(spError("cannot open " + path), path, why);
     } else if (sp_set_baudrate(port_, baud_) != SP_OK || sp_set_bits(port_, 8) != SP_OK ||
                sp_set_parity(port_, SP_PARITY_NONE) != SP_OK ||
                sp_set_stopbits(port_, 1) != SP_OK ||
@@ -102,7 +118,7 @@ bool SerialLink::openLibserialport(const std::string& path) {
         setNonBlocking(fd_, error);
     }
     if (!error.empty()) {
-        setError(error);
+        setError(error, why);
         fd_ = -1;
         sp_close(port_);
         sp_free_port(port_);

@@ -25,15 +25,17 @@ std::string TcpLink::describe() const {
     return "tcp " + host_ + ":" + std::to_string(port_);
 }
 
-bool TcpLink::connectTo(const addrinfo& address, std::string& error) {
+bool TcpLink::connectTo(const addrinfo& address, std::string& error, LinkFailure& failure) {
     fd_ = ::socket(address.ai_family, address.ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC,
                    address.ai_protocol);
     if (fd_ < 0) {
         error = errnoText("socket");
+        failure = failureFromErrno(errno);
         return false;
     }
     if (::connect(fd_, address.ai_addr, address.ai_addrlen) != 0) {
         if (errno != EINPROGRESS) {
+            failure = failureFromErrno(errno);
             error = errnoText("connect " + describe());
             ::close(fd_);
             fd_ = -1;
@@ -46,11 +48,14 @@ bool TcpLink::connectTo(const addrinfo& address, std::string& error) {
         if (ready == 0) {
             error = "connect " + describe() + ": timed out after " +
                     std::to_string(connectTimeout_.count()) + " ms";
+            failure = LinkFailure::TimedOut;
         } else if (ready < 0) {
+            failure = LinkFailure::Other;
             error = errnoText("poll");
         } else if (::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &soError, &length) != 0 ||
                    soError != 0) {
             error = "connect " + describe() + ": " + std::strerror(soError);
+            failure = failureFromErrno(soError);
         }
         if (!error.empty()) {
             ::close(fd_);
@@ -72,18 +77,20 @@ bool TcpLink::open() {
     addrinfo* addresses = nullptr;
     const std::string service = std::to_string(port_);
     if (const int rc = ::getaddrinfo(host_.c_str(), service.c_str(), &hints, &addresses); rc != 0) {
-        setError("cannot resolve host '" + host_ + "': " + ::gai_strerror(rc));
+        setError("cannot resolve host '" + host_ + "': " + ::gai_strerror(rc),
+                 LinkFailure::UnknownHost);
         setState(LinkState::Closed);
         return false;
     }
     std::string error;
+    LinkFailure failure = LinkFailure::Other;
     for (addrinfo* a = addresses; a != nullptr; a = a->ai_next) {
         error.clear();
-        if (connectTo(*a, error)) break;
+        if (connectTo(*a, error, failure)) break;
     }
     ::freeaddrinfo(addresses);
     if (fd_ < 0) {
-        setError(error);
+        setError(error, failure);
         setState(LinkState::Closed);
         return false;
     }

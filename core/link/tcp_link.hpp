@@ -27,7 +27,7 @@ class TcpLink final : public Link {
 
   private:
     void fail(const std::string& message);
-    bool connectTo(const ::addrinfo& address, std::string& error);
+    bool connectTo(const ::addrinfo& address, std::string& error, LinkFailure& failure);
 
     std::string host_;
     int port_;

@@ -40,6 +40,7 @@ bool UdpLink::open() {
     setState(LinkState::Connecting);
     peerLength_ = 0;
     std::string error;
+    LinkFailure failure = LinkFailure::Other;
     if (host_.empty()) {
         fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
         sockaddr_in local{};
@@ -47,6 +48,7 @@ bool UdpLink::open() {
         local.sin_addr.s_addr = htonl(INADDR_ANY);
         local.sin_port = htons(static_cast<std::uint16_t>(port_));
         if (fd_ < 0 || ::bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0) {
+            failure = failureFromErrno(errno);
             error = errnoText("bind udp port " + std::to_string(port_));
         }
     } else {
@@ -58,6 +60,7 @@ bool UdpLink::open() {
         if (const int rc = ::getaddrinfo(host_.c_str(), service.c_str(), &hints, &addresses);
             rc != 0 || addresses == nullptr) {
             error = "cannot resolve host '" + host_ + "': " + ::gai_strerror(rc);
+            failure = LinkFailure::UnknownHost;
         } else {
             fd_ = ::socket(addresses->ai_family, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
             if (fd_ < 0) error = errnoText("socket");
@@ -69,7 +72,7 @@ bool UdpLink::open() {
     if (!error.empty()) {
         if (fd_ >= 0) ::close(fd_);
         fd_ = -1;
-        setError(error);
+        setError(error, failure);
         setState(LinkState::Closed);
         return false;
     }

@@ -6,24 +6,6 @@
 #include "vehicle/clock.hpp"
 
 namespace imu::vehicle {
-namespace {
-
-LinkState toVehicleState(link::LinkState s) {
-    switch (s) {
-        case link::LinkState::Closed:
-            return LinkState::Disconnected;
-        case link::LinkState::Connecting:
-            return LinkState::Connecting;
-        case link::LinkState::Open:
-            return LinkState::Connected;
-        case link::LinkState::Lost:
-            return LinkState::Reconnecting;
-    }
-    return LinkState::Disconnected;
-}
-
-}  // namespace
-
 MavlinkTelemetrySource::MavlinkTelemetrySource(Vehicle& vehicle, link::LinkSpec spec,
                                                MavlinkSourceOptions options)
     : vehicle_(vehicle),
@@ -106,6 +88,8 @@ void MavlinkTelemetrySource::stop() {
     vehicle_.setParameterTransport(nullptr);
     LinkHealth h = vehicle_.linkHealth();
     h.state = LinkState::Disconnected;
+    h.failure = link::LinkFailure::None;
+    h.error.clear();
     h.bytesPerS = h.framesPerS = 0;
     vehicle_.setLinkHealth(h);
 }
@@ -192,7 +176,16 @@ void MavlinkTelemetrySource::tickLoop() {
 void MavlinkTelemetrySource::publishHealth() {
     const link::LinkStatsSnapshot s = stats_.snapshot();
     LinkHealth h = vehicle_.linkHealth();
-    h.state = toVehicleState(runner_ ? runner_->state() : link::LinkState::Closed);
+    LinkObservation o;
+    if (runner_) {
+        o.transport = runner_->state();
+        o.failure = runner_->lastFailure();
+    }
+    o.heartbeatAgeS = s.heartbeatAgeSeconds;
+    h.state = classifyLink(o);
+    h.failure = o.failure;
+    h.error =
+        o.transport == link::LinkState::Open || !runner_ ? std::string() : runner_->lastError();
     h.description = description();
     h.bytesPerS = s.bytesInPerSecond;
     h.framesPerS = s.framesPerSecond;

@@ -115,9 +115,11 @@ TEST(TcpLink, RefusedConnectFailsWithClearError) {
     EXPECT_FALSE(link.open());
     EXPECT_EQ(link.state(), LinkState::Closed);
     EXPECT_NE(link.lastError().find("refused"), std::string::npos) << link.lastError();
+    EXPECT_EQ(link.failure(), LinkFailure::Refused);
 
     TcpLink unknown("no-such-host.invalid", 5760);
     EXPECT_FALSE(unknown.open());
+    EXPECT_EQ(unknown.failure(), LinkFailure::UnknownHost);
     EXPECT_NE(unknown.lastError().find("no-such-host.invalid"), std::string::npos)
         << unknown.lastError();
 }
