@@ -12,12 +12,14 @@ find_package(QCustomPlotQt6 REQUIRED)
 
 add_library(imuui STATIC
   artificial_horizon.cpp
+  attitude_freshness.cpp
   attitude_panel.cpp
   attitude_view_3d.cpp
   scene_mesh.cpp
   connection_toolbar.cpp
   gps_panel.cpp
   heading_indicator.cpp
+  link_state_view.cpp
   link_status_bar.cpp
   live_label.cpp
   main_window.cpp
@@ -34,6 +36,8 @@ target_sources(imuui PRIVATE
 # Logs (issue 7): recording every connection, replay of a .tlog, export.
 target_sources(imuui PRIVATE
   export_dialog.cpp log_settings.cpp recording_controller.cpp replay_panel.cpp)
+# Connection states and MAVLink forwarding (issue 14).
+target_sources(imuui PRIVATE forward_dialog.cpp)
 # Host EKF beside the firmware's (issue 7).
 target_sources(imuui PRIVATE host_ekf_panel.cpp)
 target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})

@@ -92,13 +92,24 @@ void ArtificialHorizon::renderOverlay(double r) {
     p.drawEllipse(QPointF(0, 0), r, r);
 }
 
+void ArtificialHorizon::setStatus(const AttitudeStatus& status) {
+    if (status == status_) return;
+    status_ = status;
+    update();
+}
+
 void ArtificialHorizon::paintEvent(QPaintEvent*) {
     const double side = std::min(width(), height()) - 4;
     const double r = side / 2;
     if (r <= 1) return;
+    const QPointF c(width() / 2.0, height() / 2.0);
+    if (status_.freshness == AttitudeFreshness::None) {
+        QPainter p(this);
+        paintFreshnessCover(p, c, r, status_);
+        return;
+    }
     if (ladder_.isNull()) renderLadder(r);
     if (overlay_.isNull()) renderOverlay(r);
-    const QPointF c(width() / 2.0, height() / 2.0);
     const double pxPerDeg = r / kVisiblePitchDeg;
     const double rollDeg = roll_ * 180 / M_PI, pitchDeg = pitch_ * 180 / M_PI;
 
@@ -146,6 +157,7 @@ void ArtificialHorizon::paintEvent(QPaintEvent*) {
 
     p.resetTransform();
     p.drawPixmap(c - centreOf(overlay_), overlay_);
+    paintFreshnessCover(p, c, r, status_);
 }
 
 }  // namespace imu::ui

@@ -6,6 +6,8 @@
 #include <QPixmap>
 #include <QWidget>
 
+#include "ui/attitude_freshness.hpp"
+
 namespace imu::ui {
 
 class ArtificialHorizon : public QWidget {
@@ -13,6 +15,9 @@ class ArtificialHorizon : public QWidget {
   public:
     explicit ArtificialHorizon(QWidget* parent = nullptr);
     void setAttitude(double rollRad, double pitchRad);
+    // Live draws the attitude; Stale greys it with the text; None draws no attitude at all.
+    void setStatus(const AttitudeStatus& status);
+    const AttitudeStatus& status() const { return status_; }
     QSize sizeHint() const override { return {220, 220}; }
     QSize minimumSizeHint() const override { return {120, 120}; }
 
@@ -25,7 +30,8 @@ class ArtificialHorizon : public QWidget {
     void renderOverlay(double r);
     double roll_ = 0, pitch_ = 0;
     QPixmap ladder_;   // centred on the 0 deg line; empty when it must be drawn again
-    QPixmap overlay_;  // centred on the widget
+    QPixmap overlay_;
+    AttitudeStatus status_{AttitudeFreshness::None, tr("no attitude yet")};  // centred on the widget
 };
 
 }  // namespace imu::ui

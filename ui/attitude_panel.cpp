@@ -18,6 +18,7 @@ constexpr double kDeg = 180.0 / M_PI;
 // Rates, quaternion and age are read, not watched: 10 times a second is plenty.
 constexpr double kDetailIntervalS = 0.1;
 const QColor kAlarm(0xd3, 0x33, 0x33);
+const QColor kStale(0x90, 0x90, 0x90);
 
 LiveLabel* bigValue(QWidget* parent) {
     auto* l = new LiveLabel(QStringLiteral("-179.9°"), parent);
@@ -94,27 +95,45 @@ QString AttitudePanel::rollText() const {
     return roll_->text();
 }
 
+QString AttitudePanel::ageText() const {
+    return age_->text();
+}
+
+QColor AttitudePanel::rollColor() const {
+    return roll_->color();
+}
+
 QString AttitudePanel::declinationText() const {
     return declination_->text();
 }
 
 void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, double declinationRad,
                             const QString& declinationSource) {
-    if (!s.attitude.received()) {
-        age_->setText(tr("No attitude received yet."));
+    const AttitudeStatus status = attitudeStatus(s.attitude, now);
+    horizon_->setStatus(status);
+    heading_->setStatus(status);
+    status_ = status;
+    if (status.freshness == AttitudeFreshness::None) {
+        // Nothing received: no number at all, rather than a level attitude that never came.
+        for (LiveLabel* l : {roll_, pitch_, yaw_, trueHeading_}) l->setText(QStringLiteral("--"));
+        rates_->setText(QString());
+        quaternion_->setText(QString());
+        age_->setText(tr("No attitude received yet."), kAlarm);
         detailsAt_ = -1e9;
         return;
     }
+    const QColor valueColor = status.freshness == AttitudeFreshness::Stale ? kStale : QColor();
     const auto& a = s.attitude.value;
     const bool knownDeclination = !std::isnan(declinationRad);
     const double trueHeading = a.euler.yaw + (knownDeclination ? declinationRad : 0);
     displayed_ = {a.euler.roll * kDeg, a.euler.pitch * kDeg, wrap360(a.euler.yaw * kDeg),
                   wrap360(trueHeading * kDeg), a.timeBootS};
-    roll_->setText(QString::asprintf("%+.1f°", displayed_.rollDeg));
-    pitch_->setText(QString::asprintf("%+.1f°", displayed_.pitchDeg));
-    yaw_->setText(QString::asprintf("%.1f°", displayed_.yawDeg));
+    roll_->setText(QString::asprintf("%+.1f°", displayed_.rollDeg), valueColor);
+    pitch_->setText(QString::asprintf("%+.1f°", displayed_.pitchDeg), valueColor);
+    yaw_->setText(QString::asprintf("%.1f°", displayed_.yawDeg), valueColor);
     trueHeading_->setText(knownDeclination ? QString::asprintf("%.1f°", displayed_.trueHeadingDeg)
-                                           : tr("unknown"));
+                                           : tr("unknown"),
+                          valueColor);
     horizon_->setAttitude(a.euler.roll, a.euler.pitch);
     heading_->setHeading(trueHeading, declinationRad);
     if (std::abs(now - detailsAt_) < kDetailIntervalS) return;
@@ -127,15 +146,18 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
     rates_->setText(tr("Rates  p %1  q %2  r %3 °/s")
                         .arg(a.bodyRate[0] * kDeg, 6, 'f', 1)
                         .arg(a.bodyRate[1] * kDeg, 6, 'f', 1)
-                        .arg(a.bodyRate[2] * kDeg, 6, 'f', 1));
+                        .arg(a.bodyRate[2] * kDeg, 6, 'f', 1),
+                    valueColor);
     quaternion_->setText(tr("q  [%1  %2  %3  %4]")
                              .arg(a.q[0], 0, 'f', 4)
                              .arg(a.q[1], 0, 'f', 4)
                              .arg(a.q[2], 0, 'f', 4)
-                             .arg(a.q[3], 0, 'f', 4));
+                             .arg(a.q[3], 0, 'f', 4),
+                         valueColor);
     const double age = s.attitude.age(now);
-    if (age > 1.0)
-        age_->setText(tr("Attitude stale: %1 s old").arg(age, 0, 'f', 1), kAlarm);
+    if (status.freshness == AttitudeFreshness::Stale)
+        age_->setText(tr("Attitude stale: %1 (%2 s old)").arg(status.text).arg(age, 0, 'f', 1),
+                      kAlarm);
     else
         age_->setText(tr("Attitude age %1 ms").arg(age * 1000, 0, 'f', 0));
 }

@@ -4,6 +4,7 @@
 #include <QWidget>
 #include <optional>
 
+#include "ui/attitude_freshness.hpp"
 #include "vehicle/vehicle_state.hpp"
 
 namespace imu::ui {
@@ -40,6 +41,10 @@ class AttitudePanel : public QWidget {
                  const QString& declinationSource);
     const DisplayedAttitude& displayed() const { return displayed_; }
     QString rollText() const;
+    QString ageText() const;
+    // What the instruments show: live, stale (greyed) or no attitude yet.
+    const AttitudeStatus& status() const { return status_; }
+    QColor rollColor() const;
     QString declinationText() const;
 
   private:
@@ -54,6 +59,7 @@ class AttitudePanel : public QWidget {
     LiveLabel* quaternion_;
     LiveLabel* age_;
     DisplayedAttitude displayed_;
+    AttitudeStatus status_;
     double detailsAt_ = -1e9;  // when rates, quaternion and age were last written
 };
 

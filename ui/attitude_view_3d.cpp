@@ -7,6 +7,7 @@
 #include <QPainter>
 #include <QQuaternion>
 #include <QResizeEvent>
+#include <QLabel>
 #include <QVBoxLayout>
 #include <QWindow>
 #include <Qt3DCore/QAspectEngine>
@@ -120,6 +121,16 @@ Qt3DRender::QMaterial* paletteMaterial() {
     m->setSpecular(paletteTexture(PaletteImage::Channel::Specular));
     m->setAmbient(QColor(34, 36, 40));
     m->setShininess(40);
+    return m;
+}
+
+// The board while its attitude is stale: flat grey, no colours to read as live.
+Qt3DRender::QMaterial* staleMaterial(Qt3DCore::QNode* parent) {
+    auto* m = new Qt3DExtras::QDiffuseSpecularMaterial(parent);
+    m->setDiffuse(QColor(120, 122, 126));
+    m->setAmbient(QColor(45, 46, 48));
+    m->setSpecular(QColor(20, 20, 20));
+    m->setShininess(5);
     return m;
 }
 
@@ -256,7 +267,10 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     Qt3DRender::QMaterial* opaque = paletteMaterial();
     addMeshEntity(root_, scene::groundMesh(), opaque);
     boardTransform_ = new Qt3DCore::QTransform();
-    addMeshEntity(root_, scene::boardMesh(), opaque, boardTransform_);
+    board_ = addMeshEntity(root_, scene::boardMesh(), opaque, boardTransform_);
+    boardMaterial_ = opaque;
+    staleMaterial_ = staleMaterial(root_);
+    board_->setEnabled(false);  // no attitude yet: no board, rather than a level one
     referenceTransform_ = new Qt3DCore::QTransform();
     reference_ =
         addMeshEntity(root_, scene::referenceBoardMesh(), referenceMaterial(), referenceTransform_);
@@ -278,6 +292,15 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    // Above the 3D window, not over it: a native window covers any widget put on top.
+    banner_ = new QLabel(this);
+    banner_->setObjectName(QStringLiteral("view3dBanner"));
+    banner_->setAlignment(Qt::AlignCenter);
+    banner_->setStyleSheet(QStringLiteral(
+        "QLabel { background: #4a4c50; color: #ffc85a; font-weight: bold; padding: 4px; }"));
+    layout->addWidget(banner_);
+    banner_->setText(status_.text);
     QWidget* container = QWidget::createWindowContainer(window_, this);
     container->setMinimumSize(200, 150);
     container->setFocusPolicy(Qt::StrongFocus);
@@ -367,7 +390,28 @@ bool AttitudeView3D::updateTransform(Qt3DCore::QTransform* t, quat::Quat<double>
 }
 
 void AttitudeView3D::setAttitude(const quat::Quat<double>& qNed) {
+    if (status_.freshness == AttitudeFreshness::None) setStatus({AttitudeFreshness::Live, {}});
     updateTransform(boardTransform_, drawn_, qNed);
+}
+
+QString AttitudeView3D::bannerText() const {
+    return banner_->isVisibleTo(this) ? banner_->text() : QString();
+}
+
+void AttitudeView3D::setStatus(const AttitudeStatus& status) {
+    if (status == status_) return;
+    const AttitudeFreshness was = status_.freshness;
+    status_ = status;
+    banner_->setText(status.text);
+    banner_->setVisible(status.freshness != AttitudeFreshness::Live);
+    board_->setEnabled(status.freshness != AttitudeFreshness::None);
+    const bool greyWas = was == AttitudeFreshness::Stale;
+    const bool grey = status.freshness == AttitudeFreshness::Stale;
+    if (grey != greyWas) {
+        board_->removeComponent(grey ? boardMaterial_ : staleMaterial_);
+        board_->addComponent(grey ? staleMaterial_ : boardMaterial_);
+    }
+    requestFrames(2);
 }
 
 void AttitudeView3D::setReferenceAttitude(const quat::Quat<double>& qNed) {

@@ -13,10 +13,13 @@
 #include <QWidget>
 
 #include "math/quaternion.hpp"
+#include "ui/attitude_freshness.hpp"
 
+class QLabel;
 class QWindow;
 namespace Qt3DCore {
 class QAspectEngine;
+class QComponent;
 class QEntity;
 class QTransform;
 }  // namespace Qt3DCore
@@ -40,8 +43,13 @@ class AttitudeView3D : public QWidget {
     explicit AttitudeView3D(QWidget* parent = nullptr);
     ~AttitudeView3D() override;
 
-    // Body FRD to earth NED, as everywhere in the project.
+    // Body FRD to earth NED, as everywhere in the project. The board shows from the first one.
     void setAttitude(const quat::Quat<double>& qNed);
+    // No attitude yet: no board, a banner says so. Stale: the board grey, the banner says since
+    // when. Live: the board in colour, no banner.
+    void setStatus(const AttitudeStatus& status);
+    const AttitudeStatus& status() const { return status_; }
+    QString bannerText() const;
     // A second, translucent board for a reference attitude (e.g. the host EKF); hidden by default.
     void setReferenceAttitude(const quat::Quat<double>& qNed);
     void setReferenceVisible(bool visible);
@@ -76,6 +84,11 @@ class AttitudeView3D : public QWidget {
     Qt3DRender::QCamera* camera_ = nullptr;
     Qt3DRender::QRenderSettings* renderSettings_ = nullptr;
     Qt3DCore::QTransform* boardTransform_ = nullptr;
+    Qt3DCore::QEntity* board_ = nullptr;
+    Qt3DCore::QComponent* boardMaterial_ = nullptr;
+    Qt3DCore::QComponent* staleMaterial_ = nullptr;
+    QLabel* banner_ = nullptr;
+    AttitudeStatus status_{AttitudeFreshness::None, tr("no attitude yet")};
     Qt3DCore::QEntity* reference_ = nullptr;
     Qt3DCore::QTransform* referenceTransform_ = nullptr;
     quat::Quat<double> drawn_ = quat::identity<double>();

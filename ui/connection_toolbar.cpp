@@ -37,6 +37,9 @@ ConnectionToolbar::ConnectionToolbar(QWidget* parent) : QToolBar(tr("Connection"
     record_->setObjectName(QStringLiteral("recordAction"));
     record_->setCheckable(true);
     setRecordingAllowed(true);
+    forward_ = addAction(QString());
+    forward_->setObjectName(QStringLiteral("forwardAction"));
+    setForwardCount(0);
     addSeparator();
     addWidget(state_);
 
@@ -155,6 +158,12 @@ void ConnectionToolbar::setSpec(const QString& spec) {
     target_->setEditText(rest);
 }
 
+void ConnectionToolbar::setForwardCount(int peers) {
+    forward_->setText(peers > 0 ? tr("⇄ Forward (%1)").arg(peers) : tr("⇄ Forward..."));
+    forward_->setToolTip(tr("MAVLink forwarding: share this link with QGroundControl, MAVProxy... "
+                            "over UDP"));
+}
+
 void ConnectionToolbar::setRecordingAllowed(bool allowed) {
     record_->setEnabled(allowed);
     record_->setToolTip(
@@ -162,20 +171,31 @@ void ConnectionToolbar::setRecordingAllowed(bool allowed) {
                 : tr("Replays are not recorded"));
 }
 
-void ConnectionToolbar::setState(vehicle::LinkState state, const QString& detail) {
-    if (state == shownState_ && detail == shownDetail_) return;  // called at display rate
-    shownState_ = state;
-    shownDetail_ = detail;
-    connected_ = state != vehicle::LinkState::Disconnected;
+void ConnectionToolbar::setState(const LinkStateView& view) {
+    if (view == shown_) return;  // called at display rate
+    shown_ = view;
+    connected_ = view.state != vehicle::LinkState::Disconnected;
     connect_->setText(connected_ ? tr("Disconnect") : tr("Connect"));
     type_->setEnabled(!connected_);
     target_->setEnabled(!connected_);
     baud_->setEnabled(!connected_ && type_->currentData().toString() == QLatin1String("serial"));
-    static const char* const colors[] = {"#888", "#c80", "#1a8a2a", "#c80"};
-    state_->setText(QStringLiteral("<span style='color:%1'>&#9679;</span> %2 %3")
-                        .arg(QLatin1String(colors[int(state)]),
-                             QLatin1String(vehicle::toString(state)), detail.toHtmlEscaped()));
+    const QColor color = view.color.isValid() ? view.color : QColor(0x88, 0x88, 0x88);
+    const bool bad = view.state == vehicle::LinkState::Failed ||
+                     view.state == vehicle::LinkState::CommunicationLost;
+    state_->setText(QStringLiteral("<span style='color:%1'>&#9679;</span> %2%3%4%5")
+                        .arg(color.name(), bad ? QStringLiteral("<b>") : QString(),
+                             view.headline.toHtmlEscaped(), bad ? QStringLiteral("</b>") : QString(),
+                             view.detail.isEmpty()
+                                 ? QString()
+                                 : QStringLiteral(" — ") + view.detail.toHtmlEscaped()));
+    state_->setToolTip(view.explanation);
     updateWatcher();
+}
+
+QString ConnectionToolbar::stateText() const {
+    QString text = shown_.headline;
+    if (!shown_.detail.isEmpty()) text += QStringLiteral(" — ") + shown_.detail;
+    return text;
 }
 
 }  // namespace imu::ui

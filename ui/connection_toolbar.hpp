@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "link/serial_ports.hpp"
-#include "vehicle/link_health.hpp"
+#include "ui/link_state_view.hpp"
 
 class QAction;
 class QComboBox;
@@ -27,13 +27,19 @@ class ConnectionToolbar : public QToolBar {
     // "serial:/dev/ttyUSB0:921600" ("auto" probes), "tcp:host:port", "udp:port".
     QString spec() const;
     void setSpec(const QString& spec);
-    void setState(vehicle::LinkState state, const QString& detail);
+    // The state label ("● failed: connection refused — retrying", its tooltip the whole reason);
+    // connect/disconnect follows (Disconnect while connecting or retrying).
+    void setState(const LinkStateView& view);
+    QString stateText() const;  // the label's plain text
     // The serial ports shown (after the watcher's last report).
     const std::vector<link::PortInfo>& ports() const { return ports_; }
     // The text of a port in the list: "/dev/ttyUSB0  CP2102 USB to UART [10c4:ea60]".
     static QString portLabel(const link::PortInfo& port);
     // The "Record" toggle (checkable): recording of every live connection on or off.
     QAction* recordAction() const { return record_; }
+    // "Forward...": the link settings' forward peers (the window opens the dialog).
+    QAction* forwardAction() const { return forward_; }
+    void setForwardCount(int peers);
     // A replay is never recorded: the toggle is greyed out and says so.
     void setRecordingAllowed(bool allowed);
 
@@ -52,11 +58,11 @@ class ConnectionToolbar : public QToolBar {
     QPushButton* connect_;
     QLabel* state_;
     QAction* record_;
+    QAction* forward_;
     std::unique_ptr<link::PortWatcher> watcher_;
     std::vector<link::PortInfo> ports_;
     bool connected_ = false;
-    vehicle::LinkState shownState_ = vehicle::LinkState::Disconnected;
-    QString shownDetail_;
+    LinkStateView shown_;
 };
 
 }  // namespace imu::ui

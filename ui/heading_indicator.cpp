@@ -99,9 +99,21 @@ void HeadingIndicator::renderOverlay(double r) {
     p.drawLine(QPointF(-r * 0.08, r * 0.22), QPointF(r * 0.08, r * 0.22));
 }
 
+void HeadingIndicator::setStatus(const AttitudeStatus& status) {
+    if (status == status_) return;
+    status_ = status;
+    update();
+}
+
 void HeadingIndicator::paintEvent(QPaintEvent*) {
     const double r = radiusFor(*this);
     if (r <= 1) return;
+    const QPointF centre(width() / 2.0, height() / 2.0);
+    if (status_.freshness == AttitudeFreshness::None) {
+        QPainter p(this);
+        paintFreshnessCover(p, centre, r, status_);
+        return;
+    }
     if (card_.isNull()) renderCard(r);
     if (overlay_.isNull()) renderOverlay(r);
     const double headingDeg = heading_ * 180 / M_PI;
@@ -129,6 +141,7 @@ void HeadingIndicator::paintEvent(QPaintEvent*) {
     p.setPen(Qt::white);
     p.drawStaticText(QPointF(-textSize.width() / 2, r * 0.425 - textSize.height() / 2),
                      headingText_);
+    paintFreshnessCover(p, centre, r, status_);
 }
 
 }  // namespace imu::ui

@@ -8,6 +8,8 @@
 #include <QStaticText>
 #include <QWidget>
 
+#include "ui/attitude_freshness.hpp"
+
 namespace imu::ui {
 
 class HeadingIndicator : public QWidget {
@@ -16,6 +18,9 @@ class HeadingIndicator : public QWidget {
     explicit HeadingIndicator(QWidget* parent = nullptr);
     // trueHeadingRad: from true north, clockwise. declinationRad: NaN when unknown.
     void setHeading(double trueHeadingRad, double declinationRad);
+    // Live draws the attitude; Stale greys it with the text; None draws no attitude at all.
+    void setStatus(const AttitudeStatus& status);
+    const AttitudeStatus& status() const { return status_; }
     QSize sizeHint() const override { return {220, 220}; }
     QSize minimumSizeHint() const override { return {120, 120}; }
 
@@ -29,7 +34,8 @@ class HeadingIndicator : public QWidget {
     double heading_ = 0;
     double declination_ = 0;
     QPixmap card_;     // turns with the heading; empty when it must be drawn again
-    QPixmap overlay_;  // lubber line and aircraft, fixed
+    QPixmap overlay_;
+    AttitudeStatus status_{AttitudeFreshness::None, tr("no attitude yet")};  // lubber line and aircraft, fixed
     QStaticText headingText_;
     int headingShown_ = -1;  // whole degrees in headingText_
 };

@@ -4,6 +4,7 @@
 #include <QStatusBar>
 #include <QString>
 
+#include "ui/link_state_view.hpp"
 #include "vehicle/link_health.hpp"
 
 namespace imu::ui {
@@ -14,14 +15,21 @@ class LinkStatusBar : public QStatusBar {
     Q_OBJECT
   public:
     explicit LinkStatusBar(QWidget* parent = nullptr);
-    // heartbeatAgeS < 0: no heartbeat yet.
-    void refresh(const vehicle::LinkHealth& h, double heartbeatAgeS, const QString& lastText);
-    // The recording field: "● REC name.tlog 1.2 MB", "not recording", or the error in red.
-    void setRecording(bool active, const QString& path, quint64 bytes, const QString& error);
+    // heartbeatAgeS < 0: no heartbeat yet. When the link is not well, the left field explains
+    // why (view.explanation) instead of showing the vehicle's last text.
+    void refresh(const vehicle::LinkHealth& h, double heartbeatAgeS, const QString& lastText,
+                 const LinkStateView& view);
+    // The recording field: "● REC name.tlog 1.2 MB" once the file exists, "recording from the
+    // first frame" while armed, "not recording", or the error in red.
+    void setRecording(bool active, bool created, const QString& path, quint64 bytes,
+                      const QString& error);
     QString recordingText() const;
+    QString stateText() const;
+    QString messageText() const;
     static constexpr int kRefreshIntervalMs = 250;
 
   private:
+    LiveLabel* state_;
     LiveLabel* rates_;
     LiveLabel* loss_;
     LiveLabel* heartbeat_;

@@ -12,13 +12,16 @@
 
 #include "geo/wmm.hpp"
 #include "io/thread_name.hpp"
+#include "ui/attitude_freshness.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/calibration_wizard_transport.hpp"
 #include "ui/connection_toolbar.hpp"
 #include "ui/export_dialog.hpp"
+#include "ui/forward_dialog.hpp"
 #include "ui/gps_panel.hpp"
 #include "ui/host_ekf_panel.hpp"
+#include "ui/link_state_view.hpp"
 #include "ui/link_status_bar.hpp"
 #include "ui/log_settings.hpp"
 #include "ui/message_inspector.hpp"
@@ -78,6 +81,8 @@ MainWindow::MainWindow(vehicle::Vehicle& vehicle, SourceFactory factory, QWidget
         if (!connectTo(spec, &error)) statusBar_->showMessage(error, 8000);
     });
     connect(toolbar_, &ConnectionToolbar::disconnectRequested, this, &MainWindow::disconnectSource);
+    connect(toolbar_->forwardAction(), &QAction::triggered, this, &MainWindow::editForwards);
+    setForwardTargets(QSettings().value(QStringLiteral("link/forwards")).toStringList(), false);
 
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
@@ -120,7 +125,7 @@ void MainWindow::buildLogDocks() {
     recording_ = new RecordingController(this);
     connect(recording_, &RecordingController::statusChanged, this,
             [this](const RecordingStatus& r) {
-                statusBar_->setRecording(r.active, r.path, r.bytes, r.error);
+                statusBar_->setRecording(r.active, r.created, r.path, r.bytes, r.error);
             });
     QAction* record = toolbar_->recordAction();
     record->setChecked(recording_->enabled());
@@ -236,20 +241,29 @@ bool MainWindow::connectTo(const QString& spec, QString* error) {
     auto source = factory_ ? factory_(spec.toStdString(), vehicle_, why) : nullptr;
     if (!source) {
         if (error) *error = QString::fromStdString(why);
-        toolbar_->setState(vehicle::LinkState::Disconnected, QString::fromStdString(why));
+        showRefused(QString::fromStdString(why));
         return false;
+    }
+    if (auto* mavlink = dynamic_cast<vehicle::MavlinkTelemetrySource*>(source.get());
+        mavlink && !mavlink->isReplay()) {
+        std::vector<link::ForwardTarget> targets;
+        for (const QString& t : forwards_)
+            if (auto target = link::parseForwardTarget(t.toStdString(), why)) targets.push_back(*target);
+        mavlink->setForwards(std::move(targets));
     }
     vehicle_.state().clear();
     vehicle_.series().clear();
     if (!source->start(why)) {
         if (error) *error = QString::fromStdString(why);
-        toolbar_->setState(vehicle::LinkState::Disconnected, QString::fromStdString(why));
+        showRefused(QString::fromStdString(why));
         return false;
     }
     source_ = std::move(source);
     spec_ = spec;
     toolbar_->setSpec(spec);
-    toolbar_->setState(vehicle::LinkState::Connecting, spec);
+    vehicle::LinkHealth connecting;
+    connecting.state = vehicle::LinkState::Connecting;
+    toolbar_->setState(describeLinkState(connecting, -1, spec));
     attachLogs();
     return true;
 }
@@ -297,7 +311,41 @@ void MainWindow::disconnectSource() {
     detachLogs();
     source_->stop();
     source_.reset();
-    toolbar_->setState(vehicle::LinkState::Disconnected, QString());
+    toolbar_->setState(describeLinkState({}, -1, QString()));
+}
+
+bool MainWindow::setForwardTargets(const QStringList& targets, bool remember, QString* error) {
+    const QString wrong = ForwardDialog::check(targets);
+    if (!wrong.isEmpty()) {
+        if (error) *error = wrong;
+        return false;
+    }
+    forwards_ = targets;
+    if (remember) QSettings().setValue(QStringLiteral("link/forwards"), targets);
+    toolbar_->setForwardCount(int(targets.size()));
+    return true;
+}
+
+std::vector<link::ForwardPeerCounters> MainWindow::forwardCounters() const {
+    const auto* mavlink = dynamic_cast<const vehicle::MavlinkTelemetrySource*>(source_.get());
+    return mavlink ? mavlink->forwardCounters() : std::vector<link::ForwardPeerCounters>{};
+}
+
+void MainWindow::editForwards() {
+    ForwardDialog dialog(forwards_, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    setForwardTargets(dialog.targets(), true);
+    if (source_) {
+        QString error;
+        if (!connectTo(spec_, &error)) statusBar_->showMessage(error, 8000);
+    }
+}
+
+void MainWindow::showRefused(const QString& why) {
+    LinkStateView view = describeLinkState({}, -1, QString());
+    view.detail = why;
+    view.explanation = why;
+    toolbar_->setState(view);
 }
 
 double MainWindow::chooseDeclination(const vehicle::VehicleSnapshot& s, QString& source) const {
@@ -319,7 +367,11 @@ void MainWindow::tick() {
     const double now = vehicle::monotonicSeconds();
     const vehicle::VehicleSnapshot s = vehicle_.state().snapshot();
     // Hidden views and docks (closed, or tabbed behind another) skip their work.
-    if (s.attitude.received() && view3d_->isVisible()) view3d_->setAttitude(s.attitude.value.q);
+    // Never a level board that was not received; greyed when the attitude stopped coming.
+    if (view3d_->isVisible()) {
+        view3d_->setStatus(attitudeStatus(s.attitude, now));
+        if (s.attitude.received()) view3d_->setAttitude(s.attitude.value.q);
+    }
     hostEkf_->refresh(now);  // the host EKF steps even while its dock is hidden
     gps_->refresh(s, now, modelReady_);
     QString declinationSource;
@@ -329,18 +381,17 @@ void MainWindow::tick() {
     params_->refresh(s, now);
     if (refreshes_ % 8 == 0) inspector_->refresh(vehicle_.messages().snapshot(now));
 
-    const vehicle::LinkHealth health = vehicle_.linkHealth();
-    if (source_)
-        toolbar_->setState(health.state == vehicle::LinkState::Disconnected
-                               ? vehicle::LinkState::Connecting
-                               : health.state,
-                           spec_);
+    vehicle::LinkHealth health = vehicle_.linkHealth();
+    if (source_ && health.state == vehicle::LinkState::Disconnected)
+        health.state = vehicle::LinkState::Connecting;  // started, not reported yet
+    const LinkStateView linkView = describeLinkState(health, s.heartbeat.age(now), spec_);
+    if (source_) toolbar_->setState(linkView);
     const QString lastText = s.statusTexts.empty()
                                  ? QString()
                                  : QStringLiteral("[%1] %2")
                                        .arg(s.statusTexts.back().severity)
                                        .arg(QString::fromStdString(s.statusTexts.back().text));
-    statusBar_->refresh(health, s.heartbeat.age(now), lastText);
+    statusBar_->refresh(health, s.heartbeat.age(now), lastText, linkView);
     ++refreshes_;
     if (recordStats_) {
         stats_.refreshMs.push_back(work.nsecsElapsed() * 1e-6);

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "link/mavlink_forwarder.hpp"
 #include "vehicle/telemetry_source.hpp"
 #include "vehicle/vehicle.hpp"
 
@@ -60,6 +61,13 @@ class MainWindow : public QMainWindow {
     ~MainWindow() override;
 
     bool connectTo(const QString& spec, QString* error = nullptr);
+
+    // MAVLink forward peers ("udp:HOST:PORT") of the next connections; `remember` keeps them in
+    // the settings for the next start. False (and `error`) when one is malformed.
+    bool setForwardTargets(const QStringList& targets, bool remember, QString* error = nullptr);
+    const QStringList& forwardTargets() const { return forwards_; }
+    // The forward peers' counters of the current connection (empty when none).
+    std::vector<link::ForwardPeerCounters> forwardCounters() const;
     void disconnectSource();
 
     // Logs (issue 7): live connections are recorded; a .tlog opens as a replay link.
@@ -70,6 +78,7 @@ class MainWindow : public QMainWindow {
     ReplayPanel* replayPanel() const { return replay_; }
     QDockWidget* replayDock() const { return replayDock_; }
     LinkStatusBar* linkStatusBar() const { return statusBar_; }
+    ConnectionToolbar* connectionToolbar() const { return toolbar_; }
 
     AttitudePanel* attitudePanel() const { return attitude_; }
     GpsPanel* gpsPanel() const { return gps_; }
@@ -87,11 +96,14 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildFileMenu();
+    void editForwards();
     void buildLogDocks();
     void buildDocks();
     void attachLogs();
     void detachLogs();
     void tick();
+    // A connection that could not even start (malformed spec, unreadable log): said in the toolbar.
+    void showRefused(const QString& why);
     void saveLayout();
     void restoreLayout();
     double chooseDeclination(const vehicle::VehicleSnapshot& s, QString& source) const;
@@ -100,6 +112,7 @@ class MainWindow : public QMainWindow {
     SourceFactory factory_;
     std::unique_ptr<vehicle::TelemetrySource> source_;
     QString spec_;
+    QStringList forwards_;
     ConnectionToolbar* toolbar_;
     LinkStatusBar* statusBar_;
     AttitudeView3D* view3d_;

@@ -13,9 +13,18 @@
 
 namespace imu::ui {
 
+namespace {
+log::TlogWriterOptions deferredCreation() {
+    log::TlogWriterOptions options;
+    options.createOnFirstRecord = true;
+    return options;
+}
+}  // namespace
+
 // The writer and the recorder live as long as the last tap call that uses them.
 struct RecordingController::Session {
-    log::TlogWriter writer;
+    // The file appears with the first frame: a link that never comes up leaves none.
+    log::TlogWriter writer{deferredCreation()};
     log::TlogRecorder recorder{writer};
 };
 
@@ -131,6 +140,7 @@ RecordingStatus RecordingController::status() const {
         const auto w = session_->writer.stats();
         const auto c = session_->recorder.counts();
         s.active = session_->writer.isOpen();
+        s.created = session_->writer.created();
         s.path = QString::fromStdString(session_->writer.path());
         s.bytes = w.bytesWritten;
         s.frames = c.framesReceived + c.framesSent;

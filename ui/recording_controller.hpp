@@ -22,7 +22,8 @@ class MavlinkTelemetrySource;
 namespace imu::ui {
 
 struct RecordingStatus {
-    bool active = false;  // a file is open and being written
+    bool active = false;   // recording is armed: every frame goes to `path`
+    bool created = false;  // the file exists (from the first frame on)
     QString path;         // the file (also after a failure, when known)
     std::uint64_t bytes = 0;
     std::uint64_t frames = 0;  // both directions

@@ -44,8 +44,10 @@ Args::Args(const std::vector<std::string>& argv, std::set<std::string> valueOpti
         } else if (valueOptions.count(name)) {
             if (hasInline) {
                 values_[name] = inlineValue;
+                all_[name].push_back(inlineValue);
             } else if (i + 1 < argv.size()) {
                 values_[name] = argv[++i];
+                all_[name].push_back(values_[name]);
             } else if (error_.empty()) {
                 error_ = "option --" + name + " needs a value";
             }
@@ -63,6 +65,11 @@ std::optional<std::string> Args::value(const std::string& name) const {
     const auto it = values_.find(name);
     if (it == values_.end()) return std::nullopt;
     return it->second;
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+    const auto it = all_.find(name);
+    return it == all_.end() ? std::vector<std::string>() : it->second;
 }
 
 std::string Args::valueOr(const std::string& name, const std::string& fallback) const {

@@ -15,12 +15,14 @@
 namespace {
 
 const char* kUsage =
-    "usage: imustation-cli link SPEC [--seconds S]\n"
+    "usage: imustation-cli link SPEC [--seconds S] [--forward udp:HOST:PORT]...\n"
     "Connects to a MAVLink device and prints the link statistics once a second: bytes/s,\n"
     "frames/s per message, checksum errors, loss % (sequence gaps), heartbeat age, state.\n"
     "  SPEC         serial:/dev/ttyUSB0:921600 | serial:/dev/ttyUSB0:auto | /dev/ttyUSB0 (auto)\n"
     "               | tcp:HOST:PORT | udp:PORT (listen) | udp:HOST:PORT\n"
     "  --seconds S  stop after S seconds (default 10; 0 = until Ctrl-C)\n"
+    "  --forward udp:HOST:PORT  also send every frame from the device to HOST:PORT, and what\n"
+    "               comes back to the device (QGroundControl, MAVProxy...); repeatable\n"
     "Exit code 1 when no valid frame arrived.\n";
 
 volatile std::sig_atomic_t gStop = 0;
@@ -48,17 +50,23 @@ std::string perMessage(const imu::link::LinkStatsSnapshot& s) {
 
 int runLink(const std::vector<std::string>& argv) {
     using namespace imu::cli;
-    Args args(argv, {"seconds"}, {});
+    Args args(argv, {"seconds", "forward"}, {});
     const double seconds = args.number("seconds", 10);
     if (!args.ok()) return fail(kExitUsage, args.error());
     if (args.positional().size() != 1)
         return fail(kExitUsage, "expected one link SPEC (see --help)");
     if (seconds < 0) return fail(kExitUsage, "--seconds must be >= 0");
 
-    imu::vehicle::Vehicle vehicle(1000);
     std::string error;
-    auto source =
-        imu::vehicle::MavlinkTelemetrySource::fromSpec(args.positional()[0], vehicle, error);
+    imu::vehicle::MavlinkSourceOptions options;
+    for (const std::string& text : args.values("forward")) {
+        const auto target = imu::link::parseForwardTarget(text, error);
+        if (!target) return fail(kExitUsage, "--forward: " + error);
+        options.forwards.push_back(*target);
+    }
+    imu::vehicle::Vehicle vehicle(1000);
+    auto source = imu::vehicle::MavlinkTelemetrySource::fromSpec(args.positional()[0], vehicle,
+                                                                 error, options);
     if (!source) return fail(kExitUsage, error);
     if (!source->start(error)) return fail(kExitFailure, error);
     std::signal(SIGINT, onSignal);
@@ -93,6 +101,14 @@ int runLink(const std::vector<std::string>& argv) {
     const auto rc = source->runnerCounters();
     const auto progress = vehicle.parameterProgress();
     source->stop();
+    for (const auto& f : source->forwardCounters())
+        std::printf("forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams (%llu "
+                    "bytes) in\n",
+                    f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
+                    static_cast<unsigned long long>(f.bytesOut),
+                    static_cast<unsigned long long>(f.framesDropped),
+                    static_cast<unsigned long long>(f.datagramsIn),
+                    static_cast<unsigned long long>(f.bytesIn));
 
     const double lost = s.framesLost + s.frames > 0
                             ? 100.0 * double(s.framesLost) / double(s.framesLost + s.frames)

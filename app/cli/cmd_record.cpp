@@ -12,6 +12,7 @@
 #include "link/link_factory.hpp"
 #include "link/link_runner.hpp"
 #include "link/link_spec.hpp"
+#include "link/mavlink_forwarder.hpp"
 #include "log/tlog_recorder.hpp"
 #include "log/tlog_writer.hpp"
 #include "protocol/encoder.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 const char* kUsage =
     "usage: imustation-cli record SPEC [--out FILE.tlog | --folder DIR] [--duration S]\n"
-    "                              [--no-params] [--until-closed]\n"
+    "                              [--no-params] [--until-closed] [--forward udp:HOST:PORT]...\n"
     "Records the MAVLink stream of a device into a standard .tlog ([uint64 big-endian us since\n"
     "the Unix epoch][frame] per record; received and sent frames in arrival order).\n"
     "  SPEC         serial:/dev/ttyUSB0:921600 | tcp:HOST:PORT | udp:PORT | udp:HOST:PORT\n"
@@ -30,6 +31,8 @@ const char* kUsage =
     "  --duration S stop after S seconds (default 10; 0 = until Ctrl-C)\n"
     "  --no-params  do not request the parameter list at start (the host EKF replay uses it)\n"
     "  --until-closed  stop when the device closes the link (e.g. imu-sitl --duration ended)\n"
+    "  --forward udp:HOST:PORT  also send every frame from the device to HOST:PORT, and what\n"
+    "               comes back to the device (recorded as sent); repeatable\n"
     "The file is flushed to disk every 250 ms. Exit code 1 when nothing was received or the\n"
     "file could not be written.\n";
 
@@ -45,7 +48,7 @@ int fail(int code, const std::string& message) {
 
 int runRecord(const std::vector<std::string>& argv) {
     using namespace imu::cli;
-    Args args(argv, {"out", "folder", "duration"}, {"no-params", "until-closed"});
+    Args args(argv, {"out", "folder", "duration", "forward"}, {"no-params", "until-closed"});
     const double seconds = args.number("duration", 10);
     if (!args.ok()) return fail(kExitUsage, args.error());
     if (args.positional().size() != 1) return fail(kExitUsage, "expected one link SPEC");
@@ -54,6 +57,13 @@ int runRecord(const std::vector<std::string>& argv) {
         return fail(kExitUsage, "--out and --folder exclude each other");
     const auto spec = imu::link::parseLinkSpec(args.positional()[0]);
     if (!spec) return fail(kExitUsage, spec.error);
+    std::vector<imu::link::ForwardTarget> forwards;
+    for (const std::string& text : args.values("forward")) {
+        std::string error;
+        const auto target = imu::link::parseForwardTarget(text, error);
+        if (!target) return fail(kExitUsage, "--forward: " + error);
+        forwards.push_back(*target);
+    }
 
     imu::log::TlogWriter writer;
     const bool opened = args.has("out") ? writer.open(*args.value("out"))
@@ -62,7 +72,20 @@ int runRecord(const std::vector<std::string>& argv) {
     imu::log::TlogRecorder recorder(writer);
 
     imu::link::LinkRunner runner(imu::link::makeLink(*spec.spec));
-    runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) { recorder.received(bytes); });
+    imu::link::MavlinkForwarder forwarder(forwards);
+    if (!forwards.empty()) {
+        std::string error;
+        const bool started = forwarder.start(
+            [&](std::span<const std::uint8_t> bytes) {
+                if (runner.send(bytes)) recorder.sent(bytes);
+            },
+            error);
+        if (!started) return fail(kExitFailure, error);
+    }
+    runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) {
+        recorder.received(bytes);
+        forwarder.fromVehicle(bytes);
+    });
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     runner.start();
@@ -93,6 +116,7 @@ int runRecord(const std::vector<std::string>& argv) {
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     runner.stop();
+    forwarder.stop();
     writer.close();
     const auto counts = recorder.counts();
     const auto stats = writer.stats();
@@ -108,6 +132,12 @@ int runRecord(const std::vector<std::string>& argv) {
         static_cast<unsigned long long>(ec ? 0 : size),
         static_cast<unsigned long long>(stats.recordsDropped),
         static_cast<unsigned long long>(stats.writeErrors));
+    for (const auto& f : forwarder.counters())
+        std::printf("forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams in\n",
+                    f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
+                    static_cast<unsigned long long>(f.bytesOut),
+                    static_cast<unsigned long long>(f.framesDropped),
+                    static_cast<unsigned long long>(f.datagramsIn));
     if (!stats.lastError.empty()) std::printf("error: %s\n", stats.lastError.c_str());
     if (runner.state() != imu::link::LinkState::Open && !runner.lastError().empty())
         std::printf("link: %s\n", runner.lastError().c_str());

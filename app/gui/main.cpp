@@ -1,4 +1,5 @@
-// imustation [--demo [--demo-motion NAME] [--demo-target sitl|qemu]] [--connect SPEC] [--bench]
+// imustation [--demo [--demo-motion NAME] [--demo-target sitl|qemu]] [--connect SPEC]
+//            [--forward udp:HOST:PORT]... [--bench]
 //            [--screenshot FILE --quit-after S]
 #include <QApplication>
 #include <QCommandLineParser>
@@ -30,6 +31,12 @@ void addOptions(QCommandLineParser& parser) {
                       QStringLiteral("Connect at start: serial:DEV:BAUD|auto, tcp:HOST:PORT, "
                                      "udp:PORT, or replay:FILE.tlog to play a log back."),
                       QStringLiteral("spec")});
+    parser.addOption({QStringLiteral("forward"),
+                      QStringLiteral("Share the link: send every MAVLink frame from the IMU to "
+                                     "udp:HOST:PORT, and what comes back to the IMU (QGroundControl, "
+                                     "MAVProxy...). Repeatable; overrides the link settings' list "
+                                     "for this run."),
+                      QStringLiteral("udp:HOST:PORT")});
     parser.addOption({QStringLiteral("bench"),
                       QStringLiteral("Drive the window with 100 Hz and 1 kHz synthetic streams and "
                                      "imu-sitl, print frame times and CPU use.")});
@@ -75,6 +82,13 @@ int main(int argc, char** argv) {
     imu::vehicle::Vehicle vehicle;
     imu::ui::MainWindow window(vehicle, imu::ui::linkSourceFactory());
     window.show();
+    if (parser.isSet(QStringLiteral("forward"))) {
+        QString error;
+        if (!window.setForwardTargets(parser.values(QStringLiteral("forward")), false, &error)) {
+            std::fprintf(stderr, "imustation: --forward %s\n", qPrintable(error));
+            return 2;
+        }
+    }
 
     // Declared after the window: destroyed (and the child terminated) before it.
     imu::ui::SitlLauncher sitl;

@@ -12,6 +12,7 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/link_spec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/link_stats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lossy_link.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_forwarder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_monitor.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/port_watcher.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/replay_link.cpp

@@ -36,14 +36,23 @@ TlogWriter::~TlogWriter() {
 
 bool TlogWriter::open(const std::string& path) {
     close();
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    int fd = -1;
+    int error = 0;
+    if (!options_.createOnFirstRecord) {
+        fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        error = fd < 0 ? errno : 0;
+    } else {
+        const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+        if (::access(parent.empty() ? "." : parent.c_str(), W_OK | X_OK) != 0) error = errno;
+    }
     std::lock_guard lock(mutex_);
-    if (fd < 0) {
-        stats_.lastError = "cannot create '" + path + "': " + std::strerror(errno);
+    if (error != 0) {
+        stats_.lastError = "cannot create '" + path + "': " + std::strerror(error);
         ++stats_.writeErrors;
         return false;
     }
     fd_ = fd;
+    open_ = true;
     path_ = path;
     stop_ = false;
     buffer_.clear();
@@ -72,6 +81,11 @@ bool TlogWriter::openInFolder(const std::string& folder,
 
 bool TlogWriter::isOpen() const {
     std::lock_guard lock(mutex_);
+    return open_;
+}
+
+bool TlogWriter::created() const {
+    std::lock_guard lock(mutex_);
     return fd_ >= 0;
 }
 
@@ -82,7 +96,7 @@ std::string TlogWriter::path() const {
 
 void TlogWriter::write(std::uint64_t timeUs, std::span<const std::uint8_t> frame) {
     std::lock_guard lock(mutex_);
-    if (fd_ < 0 || stop_ ||
+    if (!open_ || stop_ ||
         buffer_.size() + kTimestampLength + frame.size() > options_.maxBufferedBytes) {
         ++stats_.recordsDropped;
         return;
@@ -97,23 +111,24 @@ void TlogWriter::write(std::uint64_t timeUs, std::span<const std::uint8_t> frame
 
 void TlogWriter::flush() {
     std::unique_lock lock(mutex_);
-    if (fd_ < 0) return;
+    if (!open_) return;
     const std::uint64_t ticket = ++flushRequests_;
     wake_.notify_all();
-    flushed_.wait(lock, [&] { return flushesDone_ >= ticket || fd_ < 0; });
+    flushed_.wait(lock, [&] { return flushesDone_ >= ticket || !open_; });
 }
 
 void TlogWriter::close() {
     {
         std::lock_guard lock(mutex_);
-        if (fd_ < 0) return;
+        if (!open_) return;
         stop_ = true;
     }
     wake_.notify_all();
     if (thread_.joinable()) thread_.join();
     std::lock_guard lock(mutex_);
-    ::close(fd_);
+    if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
+    open_ = false;
     flushed_.notify_all();
 }
 
@@ -134,6 +149,19 @@ void TlogWriter::fail(const std::string& message) {
 }
 
 void TlogWriter::writeOut(std::vector<std::uint8_t>& chunk, std::uint64_t records, bool sync) {
+    if (fd_ < 0 && !chunk.empty()) {  // createOnFirstRecord: now there is something to keep
+        const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (fd < 0) {
+            fail("cannot create '" + path_ + "': " + std::strerror(errno));
+            std::lock_guard lock(mutex_);
+            stats_.recordsDropped += records;
+            chunk.clear();
+            return;
+        }
+        std::lock_guard lock(mutex_);
+        fd_ = fd;
+    }
+    if (fd_ < 0) return;
     std::size_t done = 0;
     while (done < chunk.size()) {
         const ssize_t n = ::write(fd_, chunk.data() + done, chunk.size() - done);

@@ -19,6 +19,9 @@ struct TlogWriterOptions {
     std::chrono::milliseconds flushInterval{250};
     std::size_t maxBufferedBytes{8u << 20};  // records beyond this are dropped and counted
     bool syncToDisk{true};                   // fdatasync after each flush
+    // The file is created by the first flush that has a record, so a link that never delivers
+    // leaves no empty file behind (open() then only checks that the folder is writable).
+    bool createOnFirstRecord{false};
 };
 
 struct TlogWriterStats {
@@ -51,7 +54,8 @@ class TlogWriter {
     // Writes what is buffered, syncs and closes. Safe to call twice.
     void close();
 
-    bool isOpen() const;
+    bool isOpen() const;  // accepting records
+    bool created() const;  // the file exists (always, unless createOnFirstRecord and no record)
     std::string path() const;
 
     // Thread-safe; never waits for the disk.
@@ -77,6 +81,7 @@ class TlogWriter {
     std::uint64_t flushesDone_ = 0;
     bool stop_ = false;
     int fd_ = -1;
+    bool open_ = false;
     std::string path_;
     TlogWriterStats stats_;
     std::thread thread_;

@@ -22,6 +22,8 @@ enum class LinkState {
 
 // No HEARTBEAT for this long: communication lost (MAVLink's usual GCS timeout).
 inline constexpr double kHeartbeatLostAfterS = 3.0;
+// No ATTITUDE for this long: what the instruments and the 3D view show is stale.
+inline constexpr double kAttitudeStaleAfterS = 1.0;
 
 struct LinkObservation {
     link::LinkState transport = link::LinkState::Closed;

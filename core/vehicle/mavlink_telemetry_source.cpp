@@ -60,6 +60,16 @@ bool MavlinkTelemetrySource::start(std::string& error) {
     runner_->setBytesCallback([this](std::span<const std::uint8_t> b) { onBytes(b); });
     runner_->setStateCallback(
         [this](link::LinkState s, const std::string& why) { onState(s, why); });
+    forwarder_.reset();
+    if (!options_.forwards.empty()) {
+        forwarder_ = std::make_unique<link::MavlinkForwarder>(options_.forwards);
+        // A peer's frames go to the IMU as the ground station's own would (and are recorded).
+        if (!forwarder_->start([this](std::span<const std::uint8_t> b) { queue(b); }, error)) {
+            forwarder_.reset();
+            runner_.reset();
+            return false;
+        }
+    }
     stats_.reset();
     tap_ = std::make_unique<link::MavlinkStatsTap>(stats_);
     adapter_.reset();
@@ -85,6 +95,7 @@ void MavlinkTelemetrySource::stop() {
     wake_.notify_all();
     if (ticker_.joinable()) ticker_.join();
     runner_->stop();
+    if (forwarder_) forwarder_->stop();
     vehicle_.setParameterTransport(nullptr);
     LinkHealth h = vehicle_.linkHealth();
     h.state = LinkState::Disconnected;
@@ -101,6 +112,7 @@ void MavlinkTelemetrySource::onState(link::LinkState state, const std::string&) 
         tap_ = std::make_unique<link::MavlinkStatsTap>(stats_);
         adapter_.reset();
         stats_.resetSequences();
+        if (forwarder_) forwarder_->resetParser();
         fetchOnFirstFrame_ = true;
         std::lock_guard lock(mutex_);
         ++counters_.connects;
@@ -122,6 +134,7 @@ void MavlinkTelemetrySource::onBytes(std::span<const std::uint8_t> bytes) {
         byteTap = byteTap_;
     }
     if (byteTap) (*byteTap)(bytes, false);
+    if (forwarder_) forwarder_->fromVehicle(bytes);
     tap_->feed(bytes, [&](const mavlink::Frame& frame) {
         adapter_.ingest(frame, now);
         if (fetchOnFirstFrame_ && adapter_.vehicleSystemId() != 0) {
@@ -244,6 +257,10 @@ std::string MavlinkTelemetrySource::lastError() const {
 
 link::LinkRunnerCounters MavlinkTelemetrySource::runnerCounters() const {
     return runner_ ? runner_->counters() : link::LinkRunnerCounters{};
+}
+
+std::vector<link::ForwardPeerCounters> MavlinkTelemetrySource::forwardCounters() const {
+    return forwarder_ ? forwarder_->counters() : std::vector<link::ForwardPeerCounters>{};
 }
 
 MavlinkSourceCounters MavlinkTelemetrySource::counters() const {

@@ -18,6 +18,7 @@
 #include "link/link_runner.hpp"
 #include "link/link_spec.hpp"
 #include "link/link_stats.hpp"
+#include "link/mavlink_forwarder.hpp"
 #include "link/mavlink_monitor.hpp"
 #include "link/replay_link.hpp"
 #include "protocol/encoder.hpp"
@@ -34,6 +35,8 @@ struct MavlinkSourceOptions {
     double tickIntervalS = 0.05;   // parameter timeouts and health publishing
     double refetchAfterFailureS = 5;
     std::chrono::milliseconds reconnectInterval{200};
+    // Peers that get every frame from the IMU and may talk to it (README "Forwarding").
+    std::vector<link::ForwardTarget> forwards;
 };
 
 struct MavlinkSourceCounters {
@@ -70,6 +73,13 @@ class MavlinkTelemetrySource : public TelemetrySource, private ParameterTranspor
     MavlinkSourceCounters counters() const;
     mavlink::ParserStats parserStats() const;
 
+    // The forward peers' counters (empty without --forward).
+    std::vector<link::ForwardPeerCounters> forwardCounters() const;
+    // Before start(): replaces the forward peers of the options.
+    void setForwards(std::vector<link::ForwardTarget> forwards) {
+        options_.forwards = std::move(forwards);
+    }
+
     // Installs (or, with an empty tap, removes) the byte tap; any thread, any time.
     void setByteTap(ByteTap tap);
     // The replay link of a replay:PATH source while it runs (play, pause, seek); null otherwise.
@@ -104,6 +114,7 @@ class MavlinkTelemetrySource : public TelemetrySource, private ParameterTranspor
     MavlinkSourceOptions options_;
     link::LinkStats stats_;
     std::unique_ptr<link::LinkRunner> runner_;
+    std::unique_ptr<link::MavlinkForwarder> forwarder_;
 
     // Runner thread only (reset on each connect).
     std::unique_ptr<link::MavlinkStatsTap> tap_;

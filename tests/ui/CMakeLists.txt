@@ -10,6 +10,9 @@ imu_add_test(test_ui_pixels SERIAL SOURCES test_view3d_pixels.cpp LIBS imuui Qt6
 target_compile_definitions(test_ui PRIVATE
   IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/main-window.png"
   IMU_TEST_SCREENSHOT_SYNTHETIC="${CMAKE_BINARY_DIR}/screenshots/main-window-synthetic.png")
+imu_add_test(test_ui_connection SOURCES test_connection_states.cpp LIBS imuui Qt6::Test)
+target_compile_definitions(test_ui_connection PRIVATE
+  IMU_TEST_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
 # The demo test runs the real firmware (skipped when imu-sitl is not in the build).
 imu_test_uses_sitl(test_ui)
 # The 3D view's meshes, without a display.

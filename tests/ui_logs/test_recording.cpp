@@ -58,8 +58,12 @@ TEST(Recording, ALinkThatNeverCameUpLeavesNoEmptyLog) {
     ASSERT_TRUE(w.connectTo(QStringLiteral("tcp:127.0.0.1:1"), &error)) << error.toStdString();
     ASSERT_TRUE(waitUntil([&] { return w.recording()->status().active; }, 2000));
     const QString path = w.recording()->status().path;
-    EXPECT_TRUE(QFileInfo::exists(path)) << "recording starts with the connection";
+    EXPECT_FALSE(w.recording()->status().created);
     QTest::qWait(1500);
+    // Armed, but no file and no REC: the file appears with the first frame.
+    EXPECT_FALSE(QFileInfo::exists(path)) << path.toStdString();
+    EXPECT_FALSE(w.linkStatusBar()->recordingText().contains(QLatin1String("REC")))
+        << w.linkStatusBar()->recordingText().toStdString();
     w.disconnectSource();
     EXPECT_FALSE(QFileInfo::exists(path)) << path.toStdString();
     EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.tlog")}, QDir::Files).isEmpty());
