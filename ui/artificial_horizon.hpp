@@ -29,9 +29,10 @@ class ArtificialHorizon : public QWidget {
     void renderLadder(double r);
     void renderOverlay(double r);
     double roll_ = 0, pitch_ = 0;
-    QPixmap ladder_;   // centred on the 0 deg line; empty when it must be drawn again
+    QPixmap ladder_;  // centred on the 0 deg line; empty when it must be drawn again
     QPixmap overlay_;
-    AttitudeStatus status_{AttitudeFreshness::None, tr("no attitude yet")};  // centred on the widget
+    AttitudeStatus status_{AttitudeFreshness::None,
+                           tr("no attitude yet")};  // centred on the widget
 };
 
 }  // namespace imu::ui

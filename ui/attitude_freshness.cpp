@@ -9,8 +9,7 @@
 
 namespace imu::ui {
 
-AttitudeStatus attitudeStatus(const vehicle::Stamped<vehicle::AttitudeData>& attitude,
-                              double now) {
+AttitudeStatus attitudeStatus(const vehicle::Stamped<vehicle::AttitudeData>& attitude, double now) {
     if (!attitude.received())
         return {AttitudeFreshness::None,
                 QCoreApplication::translate("AttitudeStatus", "no attitude yet")};

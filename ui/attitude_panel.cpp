@@ -131,9 +131,9 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
     roll_->setText(QString::asprintf("%+.1f°", displayed_.rollDeg), valueColor);
     pitch_->setText(QString::asprintf("%+.1f°", displayed_.pitchDeg), valueColor);
     yaw_->setText(QString::asprintf("%.1f°", displayed_.yawDeg), valueColor);
-    trueHeading_->setText(knownDeclination ? QString::asprintf("%.1f°", displayed_.trueHeadingDeg)
-                                           : tr("unknown"),
-                          valueColor);
+    trueHeading_->setText(
+        knownDeclination ? QString::asprintf("%.1f°", displayed_.trueHeadingDeg) : tr("unknown"),
+        valueColor);
     horizon_->setAttitude(a.euler.roll, a.euler.pitch);
     heading_->setHeading(trueHeading, declinationRad);
     if (std::abs(now - detailsAt_) < kDetailIntervalS) return;

@@ -1,5 +1,6 @@
 #include "ui/attitude_view_3d.hpp"
 
+#include <QLabel>
 #include <QMatrix3x3>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -7,7 +8,6 @@
 #include <QPainter>
 #include <QQuaternion>
 #include <QResizeEvent>
-#include <QLabel>
 #include <QVBoxLayout>
 #include <QWindow>
 #include <Qt3DCore/QAspectEngine>
@@ -297,6 +297,7 @@ AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     banner_ = new QLabel(this);
     banner_->setObjectName(QStringLiteral("view3dBanner"));
     banner_->setAlignment(Qt::AlignCenter);
+    banner_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     banner_->setStyleSheet(QStringLiteral(
         "QLabel { background: #4a4c50; color: #ffc85a; font-weight: bold; padding: 4px; }"));
     layout->addWidget(banner_);

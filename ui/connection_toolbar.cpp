@@ -160,8 +160,9 @@ void ConnectionToolbar::setSpec(const QString& spec) {
 
 void ConnectionToolbar::setForwardCount(int peers) {
     forward_->setText(peers > 0 ? tr("⇄ Forward (%1)").arg(peers) : tr("⇄ Forward..."));
-    forward_->setToolTip(tr("MAVLink forwarding: share this link with QGroundControl, MAVProxy... "
-                            "over UDP"));
+    forward_->setToolTip(
+        tr("MAVLink forwarding: share this link with QGroundControl, MAVProxy... "
+           "over UDP"));
 }
 
 void ConnectionToolbar::setRecordingAllowed(bool allowed) {
@@ -182,12 +183,12 @@ void ConnectionToolbar::setState(const LinkStateView& view) {
     const QColor color = view.color.isValid() ? view.color : QColor(0x88, 0x88, 0x88);
     const bool bad = view.state == vehicle::LinkState::Failed ||
                      view.state == vehicle::LinkState::CommunicationLost;
-    state_->setText(QStringLiteral("<span style='color:%1'>&#9679;</span> %2%3%4%5")
-                        .arg(color.name(), bad ? QStringLiteral("<b>") : QString(),
-                             view.headline.toHtmlEscaped(), bad ? QStringLiteral("</b>") : QString(),
-                             view.detail.isEmpty()
-                                 ? QString()
-                                 : QStringLiteral(" — ") + view.detail.toHtmlEscaped()));
+    state_->setText(
+        QStringLiteral("<span style='color:%1'>&#9679;</span> %2%3%4%5")
+            .arg(color.name(), bad ? QStringLiteral("<b>") : QString(),
+                 view.headline.toHtmlEscaped(), bad ? QStringLiteral("</b>") : QString(),
+                 view.detail.isEmpty() ? QString()
+                                       : QStringLiteral(" — ") + view.detail.toHtmlEscaped()));
     state_->setToolTip(view.explanation);
     updateWatcher();
 }

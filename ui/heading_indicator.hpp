@@ -33,9 +33,10 @@ class HeadingIndicator : public QWidget {
     void renderOverlay(double r);
     double heading_ = 0;
     double declination_ = 0;
-    QPixmap card_;     // turns with the heading; empty when it must be drawn again
+    QPixmap card_;  // turns with the heading; empty when it must be drawn again
     QPixmap overlay_;
-    AttitudeStatus status_{AttitudeFreshness::None, tr("no attitude yet")};  // lubber line and aircraft, fixed
+    AttitudeStatus status_{AttitudeFreshness::None,
+                           tr("no attitude yet")};  // lubber line and aircraft, fixed
     QStaticText headingText_;
     int headingShown_ = -1;  // whole degrees in headingText_
 };

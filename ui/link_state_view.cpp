@@ -37,18 +37,18 @@ LinkStateView describeLinkState(const vehicle::LinkHealth& h, double heartbeatAg
         case LinkState::NoData:
             v.color = kAmber;
             v.detail = tr("no heartbeat yet");
-            v.explanation = h.bytesPerS > 0 && h.framesPerS == 0
-                                ? tr("%1 is open and bytes arrive, but no MAVLink frame: wrong baud "
-                                     "rate, or not the IMU?")
-                                      .arg(spec)
-                                : tr("%1 is open, waiting for the IMU's first heartbeat").arg(spec);
+            v.explanation =
+                h.bytesPerS > 0 && h.framesPerS == 0
+                    ? tr("%1 is open and bytes arrive, but no MAVLink frame: wrong baud "
+                         "rate, or not the IMU?")
+                          .arg(spec)
+                    : tr("%1 is open, waiting for the IMU's first heartbeat").arg(spec);
             break;
         case LinkState::CommunicationLost:
             v.color = kRed;
             v.detail = tr("no heartbeat for %1 s").arg(heartbeatAgeS, 0, 'f', 0);
-            v.explanation = tr("Communication lost: %1 is open but the IMU has sent no heartbeat "
-                               "for %2 s")
-                                .arg(spec)
+            v.explanation = tr("Communication lost: no heartbeat from the IMU for %1 s (the link "
+                               "is open)")
                                 .arg(heartbeatAgeS, 0, 'f', 1);
             break;
         case LinkState::Failed:

@@ -15,7 +15,7 @@ const QColor kBad(0xcc, 0x22, 0x22), kGood(0x1a, 0x8a, 0x2a);
 
 LinkStatusBar::LinkStatusBar(QWidget* parent) : QStatusBar(parent) {
     text_ = new LiveLabel(QString(), this);
-    state_ = new LiveLabel(tr("● communication lost"), this);
+    state_ = new LiveLabel(tr("● failed: connection refused"), this);
     state_->setText(tr("● disconnected"), QColor(0x88, 0x88, 0x88));
     rates_ = new LiveLabel(tr("9999.9 kB/s  9999 frames/s"), this);
     loss_ = new LiveLabel(tr("loss 100.0 %  crc err 99999"), this);

@@ -248,7 +248,8 @@ bool MainWindow::connectTo(const QString& spec, QString* error) {
         mavlink && !mavlink->isReplay()) {
         std::vector<link::ForwardTarget> targets;
         for (const QString& t : forwards_)
-            if (auto target = link::parseForwardTarget(t.toStdString(), why)) targets.push_back(*target);
+            if (auto target = link::parseForwardTarget(t.toStdString(), why))
+                targets.push_back(*target);
         mavlink->setForwards(std::move(targets));
     }
     vehicle_.state().clear();

@@ -24,7 +24,7 @@ namespace imu::ui {
 struct RecordingStatus {
     bool active = false;   // recording is armed: every frame goes to `path`
     bool created = false;  // the file exists (from the first frame on)
-    QString path;         // the file (also after a failure, when known)
+    QString path;          // the file (also after a failure, when known)
     std::uint64_t bytes = 0;
     std::uint64_t frames = 0;  // both directions
     std::uint64_t dropped = 0;

@@ -23,7 +23,8 @@ class Args {
     bool has(const std::string& name) const;
     std::optional<std::string> value(const std::string& name) const;
     std::string valueOr(const std::string& name, const std::string& fallback) const;
-    // Every value of a repeatable option ("--forward A --forward B"), in order; value() is the last.
+    // Every value of a repeatable option ("--forward A --forward B"), in order; value() is the
+    // last.
     std::vector<std::string> values(const std::string& name) const;
     // Numeric options: on a malformed number sets error() and returns the fallback.
     double number(const std::string& name, double fallback);

@@ -102,13 +102,14 @@ int runLink(const std::vector<std::string>& argv) {
     const auto progress = vehicle.parameterProgress();
     source->stop();
     for (const auto& f : source->forwardCounters())
-        std::printf("forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams (%llu "
-                    "bytes) in\n",
-                    f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
-                    static_cast<unsigned long long>(f.bytesOut),
-                    static_cast<unsigned long long>(f.framesDropped),
-                    static_cast<unsigned long long>(f.datagramsIn),
-                    static_cast<unsigned long long>(f.bytesIn));
+        std::printf(
+            "forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams (%llu "
+            "bytes) in\n",
+            f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
+            static_cast<unsigned long long>(f.bytesOut),
+            static_cast<unsigned long long>(f.framesDropped),
+            static_cast<unsigned long long>(f.datagramsIn),
+            static_cast<unsigned long long>(f.bytesIn));
 
     const double lost = s.framesLost + s.frames > 0
                             ? 100.0 * double(s.framesLost) / double(s.framesLost + s.frames)

@@ -31,12 +31,13 @@ void addOptions(QCommandLineParser& parser) {
                       QStringLiteral("Connect at start: serial:DEV:BAUD|auto, tcp:HOST:PORT, "
                                      "udp:PORT, or replay:FILE.tlog to play a log back."),
                       QStringLiteral("spec")});
-    parser.addOption({QStringLiteral("forward"),
-                      QStringLiteral("Share the link: send every MAVLink frame from the IMU to "
-                                     "udp:HOST:PORT, and what comes back to the IMU (QGroundControl, "
-                                     "MAVProxy...). Repeatable; overrides the link settings' list "
-                                     "for this run."),
-                      QStringLiteral("udp:HOST:PORT")});
+    parser.addOption(
+        {QStringLiteral("forward"),
+         QStringLiteral("Share the link: send every MAVLink frame from the IMU to "
+                        "udp:HOST:PORT, and what comes back to the IMU (QGroundControl, "
+                        "MAVProxy...). Repeatable; overrides the link settings' list "
+                        "for this run."),
+         QStringLiteral("udp:HOST:PORT")});
     parser.addOption({QStringLiteral("bench"),
                       QStringLiteral("Drive the window with 100 Hz and 1 kHz synthetic streams and "
                                      "imu-sitl, print frame times and CPU use.")});

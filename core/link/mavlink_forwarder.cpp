@@ -70,8 +70,8 @@ bool MavlinkForwarder::start(ToVehicle toVehicle, std::string& error) {
         peer->target = t;
         peer->fd = ::socket(address->ai_family, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
         // Connected: send() needs no address, and only this peer's datagrams are received.
-        const bool ok = peer->fd >= 0 &&
-                        ::connect(peer->fd, address->ai_addr, address->ai_addrlen) == 0;
+        const bool ok =
+            peer->fd >= 0 && ::connect(peer->fd, address->ai_addr, address->ai_addrlen) == 0;
         const int err = errno;
         ::freeaddrinfo(address);
         if (!ok) {

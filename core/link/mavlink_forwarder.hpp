@@ -35,8 +35,8 @@ std::optional<ForwardTarget> parseForwardTarget(std::string_view text, std::stri
 std::string toString(const ForwardTarget& target);
 
 struct ForwardPeerCounters {
-    std::string target;            // "udp:127.0.0.1:14550"
-    std::uint64_t framesOut{0};    // frames from the IMU sent to the peer
+    std::string target;          // "udp:127.0.0.1:14550"
+    std::uint64_t framesOut{0};  // frames from the IMU sent to the peer
     std::uint64_t bytesOut{0};
     std::uint64_t framesDropped{0};  // socket buffer full, or the peer refused (not listening)
     std::uint64_t datagramsIn{0};    // datagrams from the peer, handed to the IMU

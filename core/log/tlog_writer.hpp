@@ -54,7 +54,7 @@ class TlogWriter {
     // Writes what is buffered, syncs and closes. Safe to call twice.
     void close();
 
-    bool isOpen() const;  // accepting records
+    bool isOpen() const;   // accepting records
     bool created() const;  // the file exists (always, unless createOnFirstRecord and no record)
     std::string path() const;
 

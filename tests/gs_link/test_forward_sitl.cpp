@@ -2,8 +2,8 @@
 // the forward port sees every frame the ground station received (count and bytes equal, one
 // frame per datagram, unchanged), and its PARAM_SET goes through the ground station to imu-sitl,
 // whose PARAM_VALUE echo comes back to the client with the new value.
-#include <gtest/gtest.h>
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -70,8 +70,8 @@ class ForwardClient {
         std::lock_guard lock(mutex_);
         if (peerLength_ == 0) return false;
         return ::sendto(fd_, frame.data(), frame.size(), 0,
-                        reinterpret_cast<const sockaddr*>(&peer_), peerLength_) ==
-               static_cast<ssize_t>(frame.size());
+                        reinterpret_cast<const sockaddr*>(&peer_),
+                        peerLength_) == static_cast<ssize_t>(frame.size());
     }
 
   private:
@@ -170,16 +170,15 @@ TEST(ForwardSitl, SecondClientSeesEveryFrameAndItsParamSetReachesTheFirmware) {
     ASSERT_TRUE(waitUntil([&] { return client.datagrams() >= forwarded[0].framesOut; }, 2));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const std::uint64_t framesIn = std::uint64_t(parsed.framesOk) + parsed.unknownMessages;
-    std::printf("main link: %llu bytes, %llu frames (%llu bytes in frames); forwarded %llu frames "
-                "(%llu bytes), %llu dropped; client received %llu datagrams (%llu bytes), "
-                "%llu datagrams from the client\n",
-                (unsigned long long)source->linkStats().bytesIn, (unsigned long long)framesIn,
-                (unsigned long long)parsed.bytesInFrames,
-                (unsigned long long)forwarded[0].framesOut,
-                (unsigned long long)forwarded[0].bytesOut,
-                (unsigned long long)forwarded[0].framesDropped,
-                (unsigned long long)client.datagrams(), (unsigned long long)client.bytes(),
-                (unsigned long long)forwarded[0].datagramsIn);
+    std::printf(
+        "main link: %llu bytes, %llu frames (%llu bytes in frames); forwarded %llu frames "
+        "(%llu bytes), %llu dropped; client received %llu datagrams (%llu bytes), "
+        "%llu datagrams from the client\n",
+        (unsigned long long)source->linkStats().bytesIn, (unsigned long long)framesIn,
+        (unsigned long long)parsed.bytesInFrames, (unsigned long long)forwarded[0].framesOut,
+        (unsigned long long)forwarded[0].bytesOut, (unsigned long long)forwarded[0].framesDropped,
+        (unsigned long long)client.datagrams(), (unsigned long long)client.bytes(),
+        (unsigned long long)forwarded[0].datagramsIn);
     EXPECT_EQ(forwarded[0].framesDropped, 0u);
     EXPECT_EQ(client.notOneFrame(), 0u);
     EXPECT_EQ(client.datagrams(), framesIn);

@@ -1,6 +1,7 @@
 // Writing a .tlog from synthetic frames and reading it back; writer errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <regex>
 #include <thread>
 
@@ -91,6 +92,35 @@ TEST(TlogWriter, UnwritableFolderIsReportedNotThrown) {
     w.write(1, frame);  // not open: dropped and counted
     EXPECT_EQ(w.stats().recordsDropped, 1u);
     std::printf("unwritable: %s\n", w.lastError().c_str());
+}
+
+TEST(TlogWriter, CreateOnFirstRecordLeavesNoFileWithoutOne) {
+    imu::test::TempDir dir;
+    TlogWriterOptions options;
+    options.createOnFirstRecord = true;
+    TlogWriter quiet(options);
+    ASSERT_TRUE(quiet.open(dir.file("quiet.tlog"))) << quiet.lastError();
+    EXPECT_TRUE(quiet.isOpen());
+    quiet.flush();
+    EXPECT_FALSE(quiet.created());
+    quiet.close();
+    EXPECT_FALSE(std::filesystem::exists(dir.file("quiet.tlog"))) << "nothing came: no file";
+
+    TlogWriter w(options);
+    ASSERT_TRUE(w.open(dir.file("a.tlog")));
+    const std::uint8_t frame[12] = {0xFD, 2};
+    w.write(7, frame);
+    w.flush();
+    EXPECT_TRUE(w.created());
+    EXPECT_TRUE(std::filesystem::exists(dir.file("a.tlog")));
+    w.close();
+    EXPECT_EQ(std::filesystem::file_size(dir.file("a.tlog")), 8u + sizeof frame);
+    EXPECT_EQ(w.stats().recordsDropped, 0u);
+
+    // The folder is still checked at open().
+    TlogWriter nowhere(options);
+    EXPECT_FALSE(nowhere.open(dir.file("missing") + "/x.tlog"));
+    EXPECT_NE(nowhere.lastError().find("cannot create"), std::string::npos);
 }
 
 TEST(TlogWriter, DiskFullIsCountedNotACrash) {

@@ -13,6 +13,7 @@ target_compile_definitions(test_ui PRIVATE
 imu_add_test(test_ui_connection SOURCES test_connection_states.cpp LIBS imuui Qt6::Test)
 target_compile_definitions(test_ui_connection PRIVATE
   IMU_TEST_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+target_include_directories(test_ui_connection PRIVATE ${CMAKE_SOURCE_DIR}/tests/vehicle)
 # The demo test runs the real firmware (skipped when imu-sitl is not in the build).
 imu_test_uses_sitl(test_ui)
 # The 3D view's meshes, without a display.

@@ -66,6 +66,10 @@ TEST(AttitudeView3D, ManualFramesStillDrawTheBoard) {
         GTEST_SKIP() << "needs an X server to read the GL window back (run under xvfb-run)";
     ui::AttitudeView3D view;
     view.resize(480, 360);
+    // The board shows from the first attitude received (before it: no board, "no attitude yet").
+    EXPECT_EQ(view.bannerText(), QStringLiteral("no attitude yet"));
+    view.setAttitude(quat::identity<double>());
+    EXPECT_TRUE(view.bannerText().isEmpty());
     view.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
     ASSERT_TRUE(

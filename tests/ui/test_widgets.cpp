@@ -90,6 +90,7 @@ void showUntilDrawn(ui::AttitudeView3D& view) {
 TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
     qtApp();
     ui::AttitudeView3D view;
+    view.setAttitude(yawBy(0));  // the first attitude shows the board
     ASSERT_NO_FATAL_FAILURE(showUntilDrawn(view));
 
     // Nothing changes: no frames at all (Qt3D's own loop would draw about 60 a second).

@@ -52,6 +52,8 @@ class FakeVehicleServer {
     unsigned long readRequests() const { return readRequests_; }
     unsigned long accepted() const { return accepted_; }
     std::size_t paramCount() const { return params_.size(); }
+    // Off: the vehicle goes silent (no HEARTBEAT, no attitude), the connection stays up.
+    void setStreaming(bool on) { streaming_ = on; }
 
     // Closes the client and the listening socket, like a killed process.
     void stop() {
@@ -140,6 +142,10 @@ class FakeVehicleServer {
             }
             const auto now = Clock::now();
             const double t = std::chrono::duration<double>(now - start).count();
+            if (!streaming_) {
+                nextHeartbeat = nextAttitude = now;
+                continue;
+            }
             if (now >= nextHeartbeat) {
                 nextHeartbeat += std::chrono::seconds(1);
                 mavlink::msg::Heartbeat hb;
@@ -166,6 +172,7 @@ class FakeVehicleServer {
     int port_ = 0;
     std::thread thread_;
     std::atomic<bool> stop_{false};
+    std::atomic<bool> streaming_{true};
     std::atomic<unsigned long> listRequests_{0}, readRequests_{0}, accepted_{0};
     mavlink::Encoder encoder_{1, 1};
     mavlink::Parser parser_;
