@@ -15,6 +15,7 @@
 #include "link/link_factory.hpp"
 #include "link/link_runner.hpp"
 #include "link/link_spec.hpp"
+#include "link/mavlink_forwarder.hpp"
 #include "log/tlog_recorder.hpp"
 #include "log/tlog_writer.hpp"
 #include "protocol/encoder.hpp"
@@ -24,7 +25,7 @@ namespace {
 
 const char* kUsage =
     "usage: imustation-cli record SPEC [--out FILE.tlog | --folder DIR] [--duration S]\n"
-    "                              [--no-params] [--until-closed]\n"
+    "                              [--no-params] [--until-closed] [--forward udp:HOST:PORT]...\n"
     "Records the MAVLink stream of a device into a standard .tlog ([uint64 big-endian us since\n"
     "the Unix epoch][frame] per record; received and sent frames in arrival order).\n"
     "  SPEC         serial:/dev/ttyUSB0:921600 | tcp:HOST:PORT | udp:PORT | udp:HOST:PORT\n"
@@ -33,6 +34,8 @@ const char* kUsage =
     "  --duration S stop after S seconds (default 10; 0 = until Ctrl-C)\n"
     "  --no-params  do not request the parameter list at start (the host EKF replay uses it)\n"
     "  --until-closed  stop when the device closes the link (e.g. imu-sitl --duration ended)\n"
+    "  --forward udp:HOST:PORT  also send every frame from the device to HOST:PORT, and what\n"
+    "               comes back to the device (recorded as sent); repeatable\n"
     "The file is flushed to disk every 250 ms. Exit code 1 when the link cannot open (at once,\n"
     "no file is created), nothing was received or the file could not be written.\n";
 
@@ -47,7 +50,7 @@ int fail(int code, const std::string& message) {
 
 int runRecord(const std::vector<std::string>& argv) {
     using namespace imu::cli;
-    Args args(argv, {"out", "folder", "duration"}, {"no-params", "until-closed"});
+    Args args(argv, {"out", "folder", "duration", "forward"}, {"no-params", "until-closed"});
     const double seconds = args.number("duration", 10);
     if (!args.ok()) return fail(kExitUsage, args.error());
     if (args.positional().size() != 1) return fail(kExitUsage, "expected one link SPEC");
@@ -56,6 +59,13 @@ int runRecord(const std::vector<std::string>& argv) {
         return fail(kExitUsage, "--out and --folder exclude each other");
     const auto spec = imu::link::parseLinkSpec(args.positional()[0]);
     if (!spec) return fail(kExitUsage, spec.error);
+    std::vector<imu::link::ForwardTarget> forwards;
+    for (const std::string& text : args.values("forward")) {
+        std::string error;
+        const auto target = imu::link::parseForwardTarget(text, error);
+        if (!target) return fail(kExitUsage, "--forward: " + error);
+        forwards.push_back(*target);
+    }
 
     // Connect first: a link that cannot open is reported at once and leaves no file behind.
     // Bytes that arrive before the file is open wait in `early` (the runner thread's callback).
@@ -64,7 +74,20 @@ int runRecord(const std::vector<std::string>& argv) {
     std::mutex recorderMutex;
     std::vector<std::uint8_t> early;
     imu::link::LinkRunner runner(imu::link::makeLink(*spec.spec));
+    imu::link::MavlinkForwarder forwarder(forwards);
+    if (!forwards.empty()) {
+        std::string error;
+        const bool started = forwarder.start(
+            [&](std::span<const std::uint8_t> bytes) {
+                if (!runner.send(bytes)) return;
+                std::lock_guard lock(recorderMutex);
+                if (recorder) recorder->sent(bytes);
+            },
+            error);
+        if (!started) return fail(kExitFailure, error);
+    }
     runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) {
+        forwarder.fromVehicle(bytes);
         std::lock_guard lock(recorderMutex);
         if (recorder)
             recorder->received(bytes);
@@ -136,6 +159,7 @@ int runRecord(const std::vector<std::string>& argv) {
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     runner.stop();
+    forwarder.stop();
     writer.close();
     const auto counts = recorder->counts();
     const auto stats = writer.stats();
@@ -151,6 +175,12 @@ int runRecord(const std::vector<std::string>& argv) {
         static_cast<unsigned long long>(ec ? 0 : size),
         static_cast<unsigned long long>(stats.recordsDropped),
         static_cast<unsigned long long>(stats.writeErrors));
+    for (const auto& f : forwarder.counters())
+        std::printf("forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams in\n",
+                    f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
+                    static_cast<unsigned long long>(f.bytesOut),
+                    static_cast<unsigned long long>(f.framesDropped),
+                    static_cast<unsigned long long>(f.datagramsIn));
     if (!stats.lastError.empty()) std::printf("error: %s\n", stats.lastError.c_str());
     if (runner.state() != imu::link::LinkState::Open && !runner.lastError().empty())
         std::printf("link: %s\n", runner.lastError().c_str());
