@@ -34,6 +34,8 @@ target_sources(imuui PRIVATE
 # Logs (issue 7): recording every connection, replay of a .tlog, export.
 target_sources(imuui PRIVATE
   export_dialog.cpp log_settings.cpp recording_controller.cpp replay_panel.cpp)
+# SIGTERM/SIGINT/SIGHUP end the window as closing it does (issue 15).
+target_sources(imuui PRIVATE termination_signals.cpp)
 # Host EKF beside the firmware's (issue 7).
 target_sources(imuui PRIVATE host_ekf_panel.cpp)
 target_include_directories(imuui PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,14 +1,26 @@
 #include "ui/sitl_launcher.hpp"
 
+#include <sys/prctl.h>
+#include <unistd.h>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <csignal>
 
 namespace imu::ui {
 
 SitlLauncher::SitlLauncher(QObject* parent) : QObject(parent), process_(new QProcess(this)) {
     process_->setProcessChannelMode(QProcess::SeparateChannels);
+    // The child is told (SIGTERM) when this process ends in any way, a crash or SIGKILL included;
+    // without it an ended window leaves imu-sitl streaming, re-parented to init. getppid() closes
+    // the race of a parent that died between fork() and prctl(). The death signal follows the
+    // thread that forked: start() runs on the GUI thread, which lives as long as the process.
+    const pid_t parent = getpid();
+    process_->setChildProcessModifier([parent] {
+        prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (getppid() != parent) _exit(1);
+    });
     connect(process_, &QProcess::readyReadStandardOutput, this, &SitlLauncher::readOutput);
     connect(process_, &QProcess::readyReadStandardError, this,
             [this] { output_ += process_->readAllStandardError(); });

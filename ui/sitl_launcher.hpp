@@ -1,7 +1,8 @@
 #pragma once
 // `imustation --demo`: runs the firmware's host port (imu-sitl) as a child process, waits for its
 // "COM2 tcp HOST:PORT" line (it picks a free port itself with --tcp auto) and reports the link
-// spec to connect to. The child is terminated when the launcher goes (with the window).
+// spec to connect to. The child is terminated when the launcher goes (with the window), and
+// gets SIGTERM from the kernel when this process ends any other way (signal, crash).
 #include <QObject>
 #include <QProcess>
 #include <QStringList>

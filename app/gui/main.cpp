@@ -9,6 +9,7 @@
 #include "ui/main_window.hpp"
 #include "ui/screenshot.hpp"
 #include "ui/sitl_launcher.hpp"
+#include "ui/termination_signals.hpp"
 
 namespace {
 void addOptions(QCommandLineParser& parser) {
@@ -76,6 +77,18 @@ int main(int argc, char** argv) {
     imu::ui::MainWindow window(vehicle, imu::ui::linkSourceFactory());
     window.show();
 
+    // A kill, Ctrl+C or a logout ends the window as closing it does (the recording complete);
+    // the exit status is the shell's 128 + signal number.
+    int endedBySignal = 0;
+    imu::ui::TerminationSignals termination;
+    QObject::connect(&termination, &imu::ui::TerminationSignals::received, &app, [&](int sig) {
+        if (endedBySignal) return;
+        endedBySignal = sig;
+        std::fprintf(stderr, "imustation: signal %d, closing\n", sig);
+        window.close();
+        app.exit(128 + sig);
+    });
+
     // Declared after the window: destroyed (and the child terminated) before it.
     imu::ui::SitlLauncher sitl;
     QString spec = parser.value(QStringLiteral("connect"));
@@ -99,6 +112,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         if (!sitl.waitReady(10000)) {
+            if (endedBySignal) return 128 + endedBySignal;
             std::fprintf(stderr, "imustation --demo: %s did not report its TCP port: %s\n",
                          qemu ? "firmware-qemu" : "imu-sitl", qPrintable(sitl.output()));
             return 1;
@@ -129,8 +143,8 @@ int main(int argc, char** argv) {
             app.quit();
         });
     }
-    const int code = app.exec();
+    const int code = endedBySignal ? 128 + endedBySignal : app.exec();
     window.disconnectSource();
     sitl.stop();
-    return code;
+    return endedBySignal ? 128 + endedBySignal : code;
 }

@@ -12,5 +12,15 @@ target_compile_definitions(test_ui PRIVATE
   IMU_TEST_SCREENSHOT_SYNTHETIC="${CMAKE_BINARY_DIR}/screenshots/main-window-synthetic.png")
 # The demo test runs the real firmware (skipped when imu-sitl is not in the build).
 imu_test_uses_sitl(test_ui)
+# `imustation --demo` ended by signals and crashes leaves no imu-sitl behind (issue 15).
+if(TARGET imu-sitl)
+  imu_add_test(test_demo_lifetime SOURCES test_demo_lifetime.cpp LIBS imucore)
+  target_compile_definitions(test_demo_lifetime PRIVATE IMU_GUI_PATH="$<TARGET_FILE:imustation>")
+  add_dependencies(test_demo_lifetime imustation imu-sitl)
+  if(IMU_MCU_AVAILABLE)
+    target_compile_definitions(test_demo_lifetime PRIVATE
+      IMU_FIRMWARE_QEMU_ELF="${IMU_MCU_QEMU_ELF}")
+  endif()
+endif()
 # The 3D view's meshes, without a display.
 imu_add_test(test_scene_mesh SOURCES test_scene_mesh.cpp LIBS imuui)
