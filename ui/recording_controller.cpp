@@ -101,6 +101,8 @@ void RecordingController::begin() {
     source_->setByteTap([session](std::span<const std::uint8_t> bytes, bool sent) {
         if (sent)
             session->recorder.sent(bytes);
+        else if (bytes.empty())
+            session->recorder.newConnection();  // a reconnect (see ByteTap)
         else
             session->recorder.received(bytes);
     });

@@ -63,6 +63,9 @@ int runRecord(const std::vector<std::string>& argv) {
 
     imu::link::LinkRunner runner(imu::link::makeLink(*spec.spec));
     runner.setBytesCallback([&](std::span<const std::uint8_t> bytes) { recorder.received(bytes); });
+    runner.setStateCallback([&](imu::link::LinkState state, const std::string&) {
+        if (state == imu::link::LinkState::Open) recorder.newConnection();
+    });
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     runner.start();

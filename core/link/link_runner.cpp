@@ -100,7 +100,7 @@ void LinkRunner::deliver(std::span<const std::uint8_t> bytes) {
     if (onBytes_) onBytes_(bytes);
 }
 
-bool LinkRunner::connect(std::string& error) {
+bool LinkRunner::connect(std::string& error, std::vector<std::uint8_t>& firstBytes) {
     if (!link_->open()) {
         error = link_->lastError();
         return false;
@@ -115,7 +115,7 @@ bool LinkRunner::connect(std::string& error) {
             return false;
         }
         lockedBaud_ = probe.baud;
-        deliver(probe.bytes);
+        firstBytes = probe.bytes;
     }
     {
         std::lock_guard lock(mutex_);
@@ -151,15 +151,20 @@ void LinkRunner::run() {
     changeState(LinkState::Connecting, {});
     bool everOpen = false;
     std::array<std::uint8_t, 16384> buffer{};
+    std::vector<std::uint8_t> probed;
     while (!stopRequested_) {
         std::string error;
-        if (!connect(error)) {
+        probed.clear();
+        if (!connect(error, probed)) {
             changeState(everOpen ? LinkState::Lost : LinkState::Connecting, error);
             sleepFor(options_.reconnectInterval);
             continue;
         }
         everOpen = true;
+        // Open is reported before any byte of the new connection (the probe's included), so a
+        // consumer restarts its parser there.
         changeState(LinkState::Open, {});
+        deliver(probed);
         while (!stopRequested_) {
             flushOutbound();
             const auto n = link_->read(buffer, options_.readTimeout);

@@ -58,7 +58,10 @@ class LinkRunner {
     LinkRunner(const LinkRunner&) = delete;
     LinkRunner& operator=(const LinkRunner&) = delete;
 
-    // Set these before start(). Callbacks run on the runner thread.
+    // Set these before start(). Callbacks run on the runner thread. Every (re)connect calls the
+    // state callback with Open before the bytes callback sees the first byte of that connection:
+    // a consumer that parses the stream restarts its parser there (a partial frame of the old
+    // connection must not join the new bytes).
     void setBytesCallback(BytesCallback callback) { onBytes_ = std::move(callback); }
     void setStateCallback(StateCallback callback) { onState_ = std::move(callback); }
     void setStats(LinkStats* stats) { stats_ = stats; }
@@ -81,7 +84,7 @@ class LinkRunner {
 
   private:
     void run();
-    bool connect(std::string& error);
+    bool connect(std::string& error, std::vector<std::uint8_t>& firstBytes);
     void deliver(std::span<const std::uint8_t> bytes);
     void flushOutbound();
     void changeState(LinkState state, const std::string& error);

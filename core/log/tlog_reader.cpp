@@ -14,10 +14,17 @@ namespace imu::log {
 
 std::string TlogScanReport::summary() const {
     if (clean()) return "clean";
-    std::string s = std::to_string(damagedRegions) + " damaged region(s), " +
-                    std::to_string(bytesSkipped) + " bytes skipped";
-    if (truncatedTailBytes > 0)
-        s += " (incl. " + std::to_string(truncatedTailBytes) + "-byte truncated tail)";
+    std::string s;
+    if (bytesSkipped > 0) {
+        s = std::to_string(damagedRegions) + " damaged region(s), " + std::to_string(bytesSkipped) +
+            " bytes skipped";
+        if (truncatedTailBytes > 0)
+            s += " (incl. " + std::to_string(truncatedTailBytes) + "-byte truncated tail)";
+    }
+    if (unverifiedRecords > 0) {
+        if (!s.empty()) s += ", ";
+        s += std::to_string(unverifiedRecords) + " undecodable record(s) (unknown message ids)";
+    }
     return s;
 }
 

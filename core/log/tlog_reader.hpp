@@ -35,8 +35,11 @@ struct TlogScanReport {
     std::uint64_t truncatedTailBytes = 0;
     std::vector<std::string> messages;  // the first kMaxMessages descriptions
     static constexpr std::size_t kMaxMessages = 20;
-    bool clean() const { return bytesSkipped == 0; }
-    // "3 damaged regions, 120 bytes skipped (incl. 17-byte truncated tail)" or "clean".
+    // No damaged bytes and every record decodable (a frame of an unknown id is not: it may be one
+    // nobody sent, e.g. spliced from two streams).
+    bool clean() const { return bytesSkipped == 0 && unverifiedRecords == 0; }
+    // "3 damaged regions, 120 bytes skipped (incl. 17-byte truncated tail), 2 undecodable
+    // records (unknown message ids)" or "clean".
     std::string summary() const;
 };
 

@@ -19,6 +19,11 @@ void TlogRecorder::sent(std::span<const std::uint8_t> bytes, std::uint64_t nowUs
     record(out_, bytes, nowUs);
 }
 
+void TlogRecorder::newConnection() {
+    std::lock_guard lock(in_.mutex);
+    in_.parser.restart();
+}
+
 TlogRecorderCounts TlogRecorder::counts() const {
     TlogRecorderCounts c;
     {

@@ -25,6 +25,9 @@ class TlogRecorder {
 
     void received(std::span<const std::uint8_t> bytes, std::uint64_t nowUs = unixMicros());
     void sent(std::span<const std::uint8_t> bytes, std::uint64_t nowUs = unixMicros());
+    // The link (re)connected: a partial frame received before is dropped, never joined to the
+    // new stream's bytes.
+    void newConnection();
 
     TlogRecorderCounts counts() const;
 

@@ -77,6 +77,18 @@ class Parser {
         }
     }
 
+    // A new byte stream begins (a reconnect, a device restart): the frame being assembled is
+    // dropped (its bytes counted as discarded), so the old stream's tail never joins the new
+    // stream's first bytes into a frame nobody sent, and the sequence history is forgotten.
+    // The counters are kept.
+    void restart() {
+        stats_.bytesDiscarded += pendingBytes();
+        head_ = cursor_ = tail_ = coveredEnd_ = 0;
+        crc_ = kCrcInit;
+        info_ = nullptr;
+        sourceCount_ = 0;
+    }
+
     const ParserStats& stats() const { return stats_; }
     std::span<const SourceStats> sources() const { return {sources_.data(), sourceCount_}; }
     const SourceStats* source(std::uint8_t sysid, std::uint8_t compid) const {

@@ -118,10 +118,17 @@ void MavlinkTelemetrySource::onState(link::LinkState state, const std::string&) 
         adapter_.reset();
         stats_.resetSequences();
         fetchOnFirstFrame_ = true;
+        const std::shared_ptr<const ByteTap> byteTap = currentByteTap();
+        if (byteTap) (*byteTap)({}, false);
         std::lock_guard lock(mutex_);
         ++counters_.connects;
     }
     publishHealth();
+}
+
+std::shared_ptr<const ByteTap> MavlinkTelemetrySource::currentByteTap() const {
+    std::lock_guard lock(tapMutex_);
+    return byteTap_;
 }
 
 void MavlinkTelemetrySource::setByteTap(ByteTap tap) {
@@ -132,11 +139,7 @@ void MavlinkTelemetrySource::setByteTap(ByteTap tap) {
 
 void MavlinkTelemetrySource::onBytes(std::span<const std::uint8_t> bytes) {
     const double now = monotonicSeconds();
-    std::shared_ptr<const ByteTap> byteTap;
-    {
-        std::lock_guard lock(tapMutex_);
-        byteTap = byteTap_;
-    }
+    const std::shared_ptr<const ByteTap> byteTap = currentByteTap();
     if (byteTap) (*byteTap)(bytes, false);
     tap_->feed(bytes, [&](const mavlink::Frame& frame) {
         adapter_.ingest(frame, now);
@@ -204,11 +207,7 @@ void MavlinkTelemetrySource::publishHealth() {
 bool MavlinkTelemetrySource::queue(std::span<const std::uint8_t> frame) {
     const bool ok = !frame.empty() && runner_ && runner_->send(frame);
     if (ok) {
-        std::shared_ptr<const ByteTap> byteTap;
-        {
-            std::lock_guard lock(tapMutex_);
-            byteTap = byteTap_;
-        }
+        const std::shared_ptr<const ByteTap> byteTap = currentByteTap();
         if (byteTap) (*byteTap)(frame, true);
     }
     std::lock_guard lock(mutex_);

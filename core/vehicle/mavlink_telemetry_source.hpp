@@ -44,7 +44,9 @@ struct MavlinkSourceCounters {
 };
 
 // Sees every byte the source receives (sent = false, on the link thread) and every frame it
-// sends (sent = true, on the sender's thread), e.g. to record them. Must not block.
+// sends (sent = true, on the sender's thread), e.g. to record them. Must not block. At every
+// (re)connect, before the first byte of the new connection, it is called with no bytes and
+// sent = false: a tap that parses drops its partial frame there.
 using ByteTap = std::function<void(std::span<const std::uint8_t> bytes, bool sent)>;
 
 class MavlinkTelemetrySource : public TelemetrySource, private ParameterTransport {
@@ -125,6 +127,7 @@ class MavlinkTelemetrySource : public TelemetrySource, private ParameterTranspor
     std::atomic<bool> running_{false};
     link::ReplayLink* replay_ = nullptr;  // owned by runner_
 
+    std::shared_ptr<const ByteTap> currentByteTap() const;
     mutable std::mutex tapMutex_;
     std::shared_ptr<const ByteTap> byteTap_;
 };

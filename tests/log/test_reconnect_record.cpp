@@ -1,0 +1,201 @@
+// `imustation-cli record` against an imu-sitl that is killed (SIGKILL, mid-frame) and started
+// again on the same port, many times: every record of the log decodes, every frame is one that
+// imu-sitl (or the recorder, as the ground station) sent, and the recorder is connected to each
+// new imu-sitl within 1 s of it listening. Once over TCP, once through a pseudo-terminal.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "../support/child_process.hpp"
+#include "log/tlog_reader.hpp"
+#include "log/tlog_writer.hpp"
+#include "log_test_util.hpp"
+#include "protocol/frame.hpp"
+#include "protocol/registry.hpp"
+
+namespace {
+
+using namespace std::chrono;
+using imu::testing_support::ChildProcess;
+
+// A port nothing listens on now (the kernel's choice for an ephemeral bind).
+int freeTcpPort() {
+    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    int port = 0;
+    if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+        ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0)
+        port = ntohs(a.sin_port);
+    ::close(s);
+    return port;
+}
+
+// An established TCP connection to 127.0.0.1:port (the server's end) in /proc/net/tcp.
+bool tcpEstablished(int port) {
+    std::ifstream in("/proc/net/tcp");
+    char local[32];
+    std::snprintf(local, sizeof local, "0100007F:%04X", port);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream f(line);
+        std::string slot, loc, rem, state;
+        f >> slot >> loc >> rem >> state;
+        if (loc == local && state == "01") return true;
+    }
+    return false;
+}
+
+// `pid` has `path` open (e.g. the recorder has the new pseudo-terminal open).
+bool hasOpen(pid_t pid, const std::string& path) {
+    std::error_code ec;
+    const std::string dir = "/proc/" + std::to_string(pid) + "/fd";
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+        std::error_code lec;
+        if (std::filesystem::read_symlink(e.path(), lec).string() == path) return true;
+    }
+    return false;
+}
+
+struct Instance {
+    std::uint64_t listeningUs = 0;  // Unix time imu-sitl reported its port
+    std::uint64_t killedUs = 0;
+    double connectS = -1;  // listening to connected
+};
+
+bool waitUntil(const std::function<bool()>& done, milliseconds timeout) {
+    const auto deadline = steady_clock::now() + timeout;
+    while (!done()) {
+        if (steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(milliseconds(2));
+    }
+    return true;
+}
+
+struct Transport {
+    bool pty = false;
+    int port = 0;
+    std::string ptyLink;
+};
+
+// Runs `restarts` imu-sitl instances one after the other, each killed 20..80 ms after the
+// recorder connected; the recorder runs throughout. Returns what happened to each.
+std::vector<Instance> recordAcrossRestarts(const Transport& t, int restarts,
+                                           const std::string& tlog, ChildProcess& recorder) {
+    std::vector<Instance> runs;
+    std::mt19937 rng(15);
+    std::uniform_int_distribution<int> lifeMs(20, 80);
+    const std::string spec =
+        t.pty ? "serial:" + t.ptyLink + ":921600" : "tcp:127.0.0.1:" + std::to_string(t.port);
+    for (int i = 0; i < restarts; ++i) {
+        ChildProcess sitl;
+        std::vector<std::string> args{"--seed", std::to_string(i + 1)};
+        if (t.pty)
+            args.insert(args.end(), {"--tcp", "0", "--pty-link", t.ptyLink});
+        else
+            args.insert(args.end(), {"--tcp", std::to_string(t.port), "--no-pty"});
+        EXPECT_TRUE(sitl.start(IMU_SITL_PATH, args));
+        const std::string ready = t.pty ? "COM2 pty-link" : "COM2 tcp";
+        if (!sitl.waitForOutput(ready, seconds(10))) {
+            ADD_FAILURE() << "imu-sitl " << i << " did not start: " << sitl.output();
+            break;
+        }
+        Instance run;
+        run.listeningUs = imu::log::unixMicros();
+        const auto listening = steady_clock::now();
+        if (i == 0) {
+            EXPECT_TRUE(recorder.start(
+                IMU_CLI_PATH, {"record", spec, "--out", tlog, "--duration", "0", "--no-params"}));
+        }
+        const std::string ptyPath = t.pty ? sitl.lineAfter("COM2 pty ") : std::string();
+        const bool connected = waitUntil(
+            [&] { return t.pty ? hasOpen(recorder.pid(), ptyPath) : tcpEstablished(t.port); },
+            seconds(5));
+        if (connected) run.connectS = duration<double>(steady_clock::now() - listening).count();
+        std::this_thread::sleep_for(milliseconds(lifeMs(rng)));
+        sitl.signal(SIGKILL);
+        sitl.wait();
+        run.killedUs = imu::log::unixMicros();
+        runs.push_back(run);
+        // The recorder has let go of the old line before the next one exists (a new pty may
+        // get the same number).
+        if (t.pty) waitUntil([&] { return !hasOpen(recorder.pid(), ptyPath); }, seconds(5));
+    }
+    return runs;
+}
+
+void checkLog(const std::string& tlog, const std::vector<Instance>& runs, const char* what) {
+    std::string error;
+    const auto file = imu::log::TlogFile::open(tlog, error);
+    ASSERT_TRUE(file) << error;
+    const auto& report = file->report();
+    std::size_t foreign = 0, undecodable = 0;
+    for (std::size_t i = 0; i < file->size(); ++i) {
+        imu::mavlink::Frame f;
+        if (!file->frame(i, f)) {
+            ++undecodable;
+            continue;
+        }
+        const bool fromSitl = f.sysid == 1 && f.compid == 1;
+        const bool fromRecorder = f.sysid == 255 && f.compid == 190;
+        if (!fromSitl && !fromRecorder) ++foreign;
+    }
+    // Each instance's frames arrived while it lived (after it listened, before it was killed).
+    std::size_t next = 0, silent = 0;
+    double worstConnectS = 0;
+    for (const Instance& run : runs) {
+        while (next < file->size() && file->timeUs(next) < run.listeningUs) ++next;
+        std::size_t during = 0;
+        while (next < file->size() && file->timeUs(next) <= run.killedUs) ++during, ++next;
+        if (during == 0) ++silent;
+        worstConnectS = std::max(worstConnectS, run.connectS < 0 ? 1e9 : run.connectS);
+    }
+    std::printf(
+        "%s: %zu restarts, %zu records, %zu undecodable, %zu from unknown ids, %zu restarts "
+        "with no record, reconnect worst %.3f s; log %s\n",
+        what, runs.size(), file->size(), undecodable, foreign, silent, worstConnectS,
+        report.summary().c_str());
+    EXPECT_TRUE(report.clean()) << report.summary();
+    EXPECT_EQ(undecodable, 0u);
+    EXPECT_EQ(foreign, 0u);
+    EXPECT_EQ(silent, 0u);
+    EXPECT_LT(worstConnectS, 1.0);
+}
+
+void recordRestarts(bool pty, int restarts) {
+    imu::test::TempDir dir;
+    Transport t;
+    t.pty = pty;
+    t.port = pty ? 0 : freeTcpPort();
+    t.ptyLink = dir.file("com2");
+    ASSERT_TRUE(pty || t.port > 0);
+    const std::string tlog = dir.file("restarts.tlog");
+    ChildProcess recorder;
+    const auto runs = recordAcrossRestarts(t, restarts, tlog, recorder);
+    ASSERT_TRUE(recorder.signal(SIGINT));
+    ASSERT_TRUE(recorder.waitFor(seconds(10)));
+    recorder.drainOutput();
+    std::printf("%s", recorder.output().c_str());
+    ASSERT_EQ(static_cast<int>(runs.size()), restarts);
+    checkLog(tlog, runs, pty ? "pty" : "tcp");
+}
+
+TEST(RecordReconnect, HundredRestartsOverTcpRecordOnlyFramesSent) {
+    recordRestarts(false, 100);
+}
+
+TEST(RecordReconnect, TwentyRestartsThroughAPtyRecordOnlyFramesSent) {
+    recordRestarts(true, 20);
+}
+
+}  // namespace
