@@ -1,6 +1,9 @@
 imu_add_test(test_firmware
   SOURCES test_drivers.cpp test_nmea.cpp test_param_storage.cpp test_host_port.cpp
+          test_nmea_captures.cpp
   LIBS imufirmware)
+target_compile_definitions(test_firmware PRIVATE
+  IMU_NMEA_CAPTURES="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The portable firmware headers must compile without exceptions and RTTI (the bare-metal build).
 add_library(firmware_portability_check STATIC portability_check.cpp)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -31,7 +32,8 @@ constexpr const char* kUsage =
     "  --motion NAME        static|ratetable|tumble|drive|oneaxis (default static)\n"
     "  --seed N             simulation seed (default 1)\n"
     "  --speed X            simulated time X times real time; 0 = as fast as the consumer reads\n"
-    "                       (with --no-pty: nothing runs until a TCP client connects)\n"
+    "                       (with --no-pty, at any speed: nothing runs until a TCP client\n"
+    "                       connects)\n"
     "  --duration S         stop after S simulated seconds (default: run until SIGINT/SIGTERM)\n"
     "  --gps-nmea FILE      feed a recorded NMEA stream to COM1 instead of the simulated GPS\n"
     "  --gps-rate HZ        simulated GPS fix rate, 1..5 (default 1)\n"
@@ -173,7 +175,11 @@ int main(int argc, char** argv) {
 
     board.boot();
     using Clock = std::chrono::steady_clock;
-    const auto realStart = Clock::now();
+    // With COM2 on TCP only, simulated time starts when the first client connects, at every
+    // speed: what the firmware sends before reaches nobody (the first epochs of a --gps-nmea file
+    // would be lost, more of them the higher the speed).
+    std::optional<Clock::time_point> realStart;
+    if (o.pty || o.tcpPort == 0) realStart = Clock::now();
     std::vector<std::uint8_t> input;
     constexpr std::uint64_t kChunkUs = 10000;
     while (!gStop && !board.finished()) {
@@ -183,10 +189,13 @@ int main(int argc, char** argv) {
         pty.receive(input);
         if (!input.empty()) board.com2Input(input.data(), input.size());
 
+        if (!realStart && tcp.connected()) realStart = Clock::now();
         std::uint64_t target;
-        if (o.speed > 0) {
+        if (o.speed > 0 && !realStart) {
+            target = board.nowUs();
+        } else if (o.speed > 0) {
             const double realUs =
-                std::chrono::duration<double, std::micro>(Clock::now() - realStart).count();
+                std::chrono::duration<double, std::micro>(Clock::now() - *realStart).count();
             target = static_cast<std::uint64_t>(realUs * o.speed);
             // Never more than 100 ms of simulated time per round, so input stays responsive.
             if (target > board.nowUs() + 100000) target = board.nowUs() + 100000;
