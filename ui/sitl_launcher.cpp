@@ -16,10 +16,10 @@ SitlLauncher::SitlLauncher(QObject* parent) : QObject(parent), process_(new QPro
     // without it an ended window leaves imu-sitl streaming, re-parented to init. getppid() closes
     // the race of a parent that died between fork() and prctl(). The death signal follows the
     // thread that forked: start() runs on the GUI thread, which lives as long as the process.
-    const pid_t parent = getpid();
-    process_->setChildProcessModifier([parent] {
+    const pid_t launcher = getpid();
+    process_->setChildProcessModifier([launcher] {
         prctl(PR_SET_PDEATHSIG, SIGTERM);
-        if (getppid() != parent) _exit(1);
+        if (getppid() != launcher) _exit(1);
     });
     connect(process_, &QProcess::readyReadStandardOutput, this, &SitlLauncher::readOutput);
     connect(process_, &QProcess::readyReadStandardError, this,

@@ -6,6 +6,7 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -194,8 +195,8 @@ TEST(RecordReconnect, HundredRestartsOverTcpRecordOnlyFramesSent) {
     recordRestarts(false, 100);
 }
 
-TEST(RecordReconnect, TwentyRestartsThroughAPtyRecordOnlyFramesSent) {
-    recordRestarts(true, 20);
+TEST(RecordReconnect, HundredRestartsThroughAPtyRecordOnlyFramesSent) {
+    recordRestarts(true, 100);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
@@ -92,8 +93,10 @@ void endDemoWith(const Case& c, const std::vector<std::string>& demoArgs = {}) {
     ::setrlimit(RLIMIT_CORE, &noCore);  // the SIGSEGV case leaves no core file
     TempHome home;
     ChildProcess gui;
+    std::vector<std::string> args{"--demo", "--demo-motion", "static"};
+    args.insert(args.end(), demoArgs.begin(), demoArgs.end());
     ASSERT_TRUE(gui.start(
-        IMU_GUI_PATH, {"--demo", "--demo-motion", "static"},
+        IMU_GUI_PATH, args,
         {"QT_QPA_PLATFORM=offscreen", "HOME=" + home.path(),
          "XDG_CONFIG_HOME=" + home.path() + "/config", "XDG_DATA_HOME=" + home.path() + "/data"},
         true));
@@ -129,7 +132,7 @@ void endDemoWith(const Case& c, const std::vector<std::string>& demoArgs = {}) {
         "%s: imu-sitl gone, log %zu records, %.2f s, last record %.3f s before the "
         "signal, %s\n",
         c.name, file->size(), file->durationS(),
-        (double(signalledUs) - double(file->endUs())) * 1e-6, file->report().summary().c_str());
+        (double(file->endUs()) - double(signalledUs)) * 1e-6, file->report().summary().c_str());
     EXPECT_GT(file->size(), 50u);
     if (c.handled) {
         // Closed, not cut: every byte is a whole record, up to the signal.
