@@ -111,6 +111,14 @@ int runRecord(const std::vector<std::string>& argv) {
         static_cast<unsigned long long>(ec ? 0 : size),
         static_cast<unsigned long long>(stats.recordsDropped),
         static_cast<unsigned long long>(stats.writeErrors));
+    const auto link = runner.counters();
+    std::printf("connections: %llu (%llu lost)\n", static_cast<unsigned long long>(link.connects),
+                static_cast<unsigned long long>(link.losses));
+    if (counts.unknownSkipped > 0)
+        std::printf(
+            "not recorded: %llu frames of unknown message ids after damaged bytes or at "
+            "a (re)connect (unverifiable, likely not sent)\n",
+            static_cast<unsigned long long>(counts.unknownSkipped));
     if (!stats.lastError.empty()) std::printf("error: %s\n", stats.lastError.c_str());
     if (runner.state() != imu::link::LinkState::Open && !runner.lastError().empty())
         std::printf("link: %s\n", runner.lastError().c_str());

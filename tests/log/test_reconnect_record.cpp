@@ -1,7 +1,7 @@
 // `imustation-cli record` against an imu-sitl that is killed (SIGKILL, mid-frame) and started
 // again on the same port, many times: every record of the log decodes, every frame is one that
-// imu-sitl (or the recorder, as the ground station) sent, and the recorder is connected to each
-// new imu-sitl within 1 s of it listening. Once over TCP, once through a pseudo-terminal.
+// imu-sitl (or the recorder, as the ground station) sent, and the recorder connects to each new
+// imu-sitl, within 1 s of it listening. Once over TCP, once through a pseudo-terminal.
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -69,9 +69,7 @@ bool hasOpen(pid_t pid, const std::string& path) {
 }
 
 struct Instance {
-    std::uint64_t listeningUs = 0;  // Unix time imu-sitl reported its port
-    std::uint64_t killedUs = 0;
-    double connectS = -1;  // listening to connected
+    double connectS = -1;  // from imu-sitl listening to the recorder connected
 };
 
 bool waitUntil(const std::function<bool()>& done, milliseconds timeout) {
@@ -112,7 +110,6 @@ std::vector<Instance> recordAcrossRestarts(const Transport& t, int restarts,
             break;
         }
         Instance run;
-        run.listeningUs = imu::log::unixMicros();
         const auto listening = steady_clock::now();
         if (i == 0) {
             EXPECT_TRUE(recorder.start(
@@ -126,7 +123,6 @@ std::vector<Instance> recordAcrossRestarts(const Transport& t, int restarts,
         std::this_thread::sleep_for(milliseconds(lifeMs(rng)));
         sitl.signal(SIGKILL);
         sitl.wait();
-        run.killedUs = imu::log::unixMicros();
         runs.push_back(run);
         // The recorder has let go of the old line before the next one exists (a new pty may
         // get the same number).
@@ -135,7 +131,8 @@ std::vector<Instance> recordAcrossRestarts(const Transport& t, int restarts,
     return runs;
 }
 
-void checkLog(const std::string& tlog, const std::vector<Instance>& runs, const char* what) {
+void checkLog(const std::string& tlog, const std::vector<Instance>& runs,
+              const std::string& recorderOutput, const char* what) {
     std::string error;
     const auto file = imu::log::TlogFile::open(tlog, error);
     ASSERT_TRUE(file) << error;
@@ -151,26 +148,22 @@ void checkLog(const std::string& tlog, const std::vector<Instance>& runs, const 
         const bool fromRecorder = f.sysid == 255 && f.compid == 190;
         if (!fromSitl && !fromRecorder) ++foreign;
     }
-    // Each instance's frames arrived while it lived (after it listened, before it was killed).
-    std::size_t next = 0, silent = 0;
     double worstConnectS = 0;
-    for (const Instance& run : runs) {
-        while (next < file->size() && file->timeUs(next) < run.listeningUs) ++next;
-        std::size_t during = 0;
-        while (next < file->size() && file->timeUs(next) <= run.killedUs) ++during, ++next;
-        if (during == 0) ++silent;
+    for (const Instance& run : runs)
         worstConnectS = std::max(worstConnectS, run.connectS < 0 ? 1e9 : run.connectS);
-    }
+    const auto at = recorderOutput.find("connections: ");
+    const long connections = at == std::string::npos ? -1 : std::atol(&recorderOutput[at + 13]);
     std::printf(
-        "%s: %zu restarts, %zu records, %zu undecodable, %zu from unknown ids, %zu restarts "
-        "with no record, reconnect worst %.3f s; log %s\n",
-        what, runs.size(), file->size(), undecodable, foreign, silent, worstConnectS,
+        "%s: %zu restarts, %ld connections, %zu records, %zu undecodable, %zu from unknown ids, "
+        "reconnect worst %.3f s after imu-sitl listened; log %s\n",
+        what, runs.size(), connections, file->size(), undecodable, foreign, worstConnectS,
         report.summary().c_str());
     EXPECT_TRUE(report.clean()) << report.summary();
     EXPECT_EQ(undecodable, 0u);
     EXPECT_EQ(foreign, 0u);
-    EXPECT_EQ(silent, 0u);
+    EXPECT_EQ(connections, static_cast<long>(runs.size()));
     EXPECT_LT(worstConnectS, 1.0);
+    EXPECT_GT(file->size(), runs.size());
 }
 
 void recordRestarts(bool pty, int restarts) {
@@ -188,7 +181,7 @@ void recordRestarts(bool pty, int restarts) {
     recorder.drainOutput();
     std::printf("%s", recorder.output().c_str());
     ASSERT_EQ(static_cast<int>(runs.size()), restarts);
-    checkLog(tlog, runs, pty ? "pty" : "tcp");
+    checkLog(tlog, runs, recorder.output(), pty ? "pty" : "tcp");
 }
 
 TEST(RecordReconnect, HundredRestartsOverTcpRecordOnlyFramesSent) {

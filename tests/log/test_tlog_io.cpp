@@ -156,4 +156,34 @@ TEST(TlogRecorder, SplitsBothDirectionsIntoFramesInArrivalOrder) {
     EXPECT_EQ(file->timeUs(1), t0 + 20);
 }
 
+// A reconnect between the two halves: the first half is dropped, only whole frames of the new
+// connection are recorded, and the log is clean.
+TEST(TlogRecorder, NewConnectionDropsThePartialFrameOfTheOldOne) {
+    imu::test::TempDir dir;
+    TlogWriter writer;
+    ASSERT_TRUE(writer.open(dir.file("r.tlog")));
+    TlogRecorder recorder(writer);
+    mav::Encoder vehicle(1, 1);
+    std::uint8_t a[mav::kMaxFrameLength];
+    mav::msg::RawImu raw;
+    std::vector<std::uint8_t> fresh;
+    for (int i = 0; i < 3; ++i) {
+        raw.xacc = static_cast<std::int16_t>(i);
+        const std::size_t n = vehicle.encode(raw, a);
+        if (i == 0) recorder.received({a, 6});  // the old connection ends after 6 bytes
+        if (i > 0) fresh.insert(fresh.end(), a, a + n);
+    }
+    recorder.newConnection();
+    recorder.received(fresh);
+    writer.close();
+    std::string error;
+    const auto file = TlogFile::open(dir.file("r.tlog"), error);
+    ASSERT_TRUE(file) << error;
+    EXPECT_EQ(file->size(), 2u);
+    EXPECT_TRUE(file->report().clean()) << file->report().summary();
+    mav::Frame f;
+    ASSERT_TRUE(file->frame(0, f));
+    EXPECT_EQ(f.as<mav::msg::RawImu>()->xacc, 1);
+}
+
 }  // namespace

@@ -352,3 +352,30 @@ TEST(Parser, SourceTableOverflowIsCountedNotFatal) {
     EXPECT_EQ(parser.stats().untrackedFrames, 20 - Parser::kMaxSources);
     EXPECT_EQ(parser.stats().framesOk, 20u);
 }
+
+// A device killed mid-frame and reconnected: the old stream's partial header must not join the
+// new stream's first bytes into a frame nobody sent, nor the old sequence count as loss.
+TEST(Parser, RestartDropsTheOldStreamsPartialFrameAndSequence) {
+    Parser parser;
+    const auto old = frameOf(msg::Attitude{.timeBootMs = 1}, {0x6b, 1, 1});
+    const std::vector<std::uint8_t> tail = {0xFD, 0x1C, 0x00, 0x00, 0x6C, 0x01};
+    std::vector<std::uint8_t> before = old;
+    append(before, tail);
+    EXPECT_EQ(feedAll(parser, before).verified.size(), 1u);
+    EXPECT_EQ(parser.pendingBytes(), tail.size());
+
+    parser.restart();
+    EXPECT_EQ(parser.pendingBytes(), 0u);
+    std::vector<std::uint8_t> after;
+    std::vector<std::vector<std::uint8_t>> sent;
+    for (std::uint8_t seq = 0; seq < 5; ++seq) {
+        sent.push_back(frameOf(msg::Attitude{.timeBootMs = 10u + seq}, {seq, 1, 1}));
+        append(after, sent.back());
+    }
+    const Collected got = feedAll(parser, after);
+    EXPECT_EQ(got.verified, sent);
+    EXPECT_TRUE(got.unknown.empty());
+    EXPECT_EQ(parser.stats().bytesDiscarded, tail.size());
+    EXPECT_EQ(parser.framesLost(), 0u);
+    expectBytesAccountedFor(parser);
+}

@@ -129,9 +129,9 @@ void endDemoWith(const Case& c, const std::vector<std::string>& demoArgs = {}) {
     const auto file = imu::log::TlogFile::open(logs[0], error);
     ASSERT_TRUE(file) << error;
     std::printf(
-        "%s: imu-sitl gone, log %zu records, %.2f s, last record %.3f s before the "
+        "%s: child gone (%zu processes), log %zu records, %.2f s, last record %+.3f s from the "
         "signal, %s\n",
-        c.name, file->size(), file->durationS(),
+        c.name, children.size(), file->size(), file->durationS(),
         (double(file->endUs()) - double(signalledUs)) * 1e-6, file->report().summary().c_str());
     EXPECT_GT(file->size(), 50u);
     if (c.handled) {
