@@ -241,7 +241,12 @@ bool MainWindow::connectTo(const QString& spec, QString* error) {
     }
     vehicle_.state().clear();
     vehicle_.series().clear();
+    // A live link is recorded from its first byte: a device that speaks at once is sent the
+    // parameter request within milliseconds of start(), so the tap is in place before.
+    auto* live = dynamic_cast<vehicle::MavlinkTelemetrySource*>(source.get());
+    if (live && !live->isReplay()) recording_->attach(live, spec);
     if (!source->start(why)) {
+        recording_->detach();
         if (error) *error = QString::fromStdString(why);
         toolbar_->setState(vehicle::LinkState::Disconnected, QString::fromStdString(why));
         return false;
@@ -265,9 +270,7 @@ void MainWindow::attachLogs() {
         replayDock_->raise();
         exportAction_->setEnabled(true);
         setWindowTitle(tr("imustation — %1").arg(QFileInfo(spec_.mid(7)).fileName()));
-    } else {
-        recording_->attach(mavlink, spec_);
-    }
+    }  // a live link's recording was attached before it started (connectTo)
 }
 
 void MainWindow::detachLogs() {
