@@ -94,6 +94,14 @@ int runRecord(const std::vector<std::string>& argv) {
         else
             early.insert(early.end(), bytes.begin(), bytes.end());
     });
+    runner.setStateCallback([&](imu::link::LinkState state, const std::string&) {
+        if (state != imu::link::LinkState::Open) return;
+        std::lock_guard lock(recorderMutex);
+        if (recorder)
+            recorder->newConnection();
+        else
+            early.clear();
+    });
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     runner.start();
@@ -181,6 +189,14 @@ int runRecord(const std::vector<std::string>& argv) {
                     static_cast<unsigned long long>(f.bytesOut),
                     static_cast<unsigned long long>(f.framesDropped),
                     static_cast<unsigned long long>(f.datagramsIn));
+    const auto link = runner.counters();
+    std::printf("connections: %llu (%llu lost)\n", static_cast<unsigned long long>(link.connects),
+                static_cast<unsigned long long>(link.losses));
+    if (counts.unknownSkipped > 0)
+        std::printf(
+            "not recorded: %llu frames of unknown message ids after damaged bytes or at "
+            "a (re)connect (unverifiable, likely not sent)\n",
+            static_cast<unsigned long long>(counts.unknownSkipped));
     if (!stats.lastError.empty()) std::printf("error: %s\n", stats.lastError.c_str());
     if (runner.state() != imu::link::LinkState::Open && !runner.lastError().empty())
         std::printf("link: %s\n", runner.lastError().c_str());

@@ -11,6 +11,7 @@
 #include "ui/main_window.hpp"
 #include "ui/screenshot.hpp"
 #include "ui/sitl_launcher.hpp"
+#include "ui/termination_signals.hpp"
 
 namespace {
 void addOptions(QCommandLineParser& parser) {
@@ -95,6 +96,18 @@ int main(int argc, char** argv) {
         }
     }
 
+    // A kill, Ctrl+C or a logout ends the window as closing it does (the recording complete);
+    // the exit status is the shell's 128 + signal number.
+    int endedBySignal = 0;
+    imu::ui::TerminationSignals termination;
+    QObject::connect(&termination, &imu::ui::TerminationSignals::received, &app, [&](int sig) {
+        if (endedBySignal) return;
+        endedBySignal = sig;
+        std::fprintf(stderr, "imustation: signal %d, closing\n", sig);
+        window.close();
+        app.exit(128 + sig);
+    });
+
     // Declared after the window: destroyed (and the child terminated) before it.
     imu::ui::SitlLauncher sitl;
     QString spec = parser.value(QStringLiteral("connect"));
@@ -118,6 +131,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         if (!sitl.waitReady(10000)) {
+            if (endedBySignal) return 128 + endedBySignal;
             std::fprintf(stderr, "imustation --demo: %s did not report its TCP port: %s\n",
                          qemu ? "firmware-qemu" : "imu-sitl", qPrintable(sitl.output()));
             return 1;
@@ -148,8 +162,8 @@ int main(int argc, char** argv) {
             app.quit();
         });
     }
-    const int code = app.exec();
+    const int code = endedBySignal ? 128 + endedBySignal : app.exec();
     window.disconnectSource();
     sitl.stop();
-    return code;
+    return endedBySignal ? 128 + endedBySignal : code;
 }
