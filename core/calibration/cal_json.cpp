@@ -4,10 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <sstream>
+
+#include "calibration/hmc5883l_scale.hpp"
 
 namespace imu::calibration {
 namespace {
@@ -432,11 +435,15 @@ class Reader {
         q.predictedHeadingErrorRmsRad = number(*m, p, "predicted_heading_error_rms_deg") / kDeg;
         return q;
     }
-    std::size_t count(const Json& obj, const std::string& path, const std::string& key) {
+    // A whole number in [0, max]; checked before the cast (1e300 is no size_t).
+    std::size_t count(const Json& obj, const std::string& path, const std::string& key,
+                      double max = kMaxExactCount) {
         const double v = number(obj, path, key);
-        if (ok() && !(v >= 0 && v == std::floor(v))) fail(path + "." + key, "expected a count");
+        if (ok() && !(v >= 0 && v <= max && v == std::floor(v)))
+            fail(path + "." + key, "expected a whole number from 0 to " + num(max));
         return ok() ? static_cast<std::size_t>(v) : 0;
     }
+    static constexpr double kMaxExactCount = 9007199254740992.0;  // 2^53: exact in a double
     void fail(const std::string& path, const std::string& what) {
         if (error.empty()) error = path + ": " + what;
     }
@@ -592,7 +599,7 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
     if (const Json* w = rd.member(root, "$", "wmm"); w && w->kind != Json::Kind::Null)
         f.wmm = ExpectedField{rd.number(*w, "$.wmm", "field_ut"),
                               rd.number(*w, "$.wmm", "inclination_deg") / kDeg};
-    f.magGain = static_cast<int>(rd.count(root, "$", "gain"));
+    f.magGain = static_cast<int>(rd.count(root, "$", "gain", kHmc5883lGainCount - 1));
     if (const Json* c = rd.member(root, "$", "chosen")) {
         const std::string source = rd.string(*c, "$.chosen", "source");
         if (rd.ok()) {
@@ -629,7 +636,8 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
         }
         if (const Json* c = rd.member(*r, p, "coverage")) {
             s.coverageFraction = rd.number(*c, p + ".coverage", "percent") / 100;
-            s.coverageCells = static_cast<int>(rd.count(*c, p + ".coverage", "cells"));
+            s.coverageCells = static_cast<int>(
+                rd.count(*c, p + ".coverage", "cells", std::numeric_limits<int>::max()));
             s.sampleThickness = rd.number(*c, p + ".coverage", "sample_thickness");
         }
         if (const Json* pp = rd.member(*r, p, "paper")) {

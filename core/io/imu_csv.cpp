@@ -5,6 +5,7 @@
 #include <iostream>
 #include <ostream>
 
+#include "io/text_format.hpp"
 #include "math/euler.hpp"
 
 namespace imu::io {
@@ -101,19 +102,19 @@ ImuCsvWriter::ImuCsvWriter(std::ostream& out, bool header) : out_(out) {
 }
 
 void ImuCsvWriter::write(const ImuSample<double>& s) {
-    char buf[320];
-    int n = std::snprintf(buf, sizeof buf, "%.6f", s.t);
+    std::string line;
+    appendFormatted(line, "%.6f", s.t);
     auto group = [&](bool valid, const quat::Vec3<double>& v) {
-        if (valid) {
-            n += std::snprintf(buf + n, sizeof buf - n, ",%.9g,%.9g,%.9g", v[0], v[1], v[2]);
-        } else {
-            n += std::snprintf(buf + n, sizeof buf - n, ",,,");
-        }
+        if (valid)
+            appendFormatted(line, ",%.9g,%.9g,%.9g", v[0], v[1], v[2]);
+        else
+            line += ",,,";
     };
     group(s.gyroValid, s.gyro);
     group(s.accelValid, s.accel);
     group(s.magValid, s.mag);
-    out_ << buf << '\n';
+    line += '\n';
+    out_ << line;
 }
 
 AttitudeCsvWriter::AttitudeCsvWriter(std::ostream& out, EarthFrame frame, bool header)
@@ -124,10 +125,10 @@ AttitudeCsvWriter::AttitudeCsvWriter(std::ostream& out, EarthFrame frame, bool h
 void AttitudeCsvWriter::write(double t, const quat::Quat<double>& qNed) {
     const quat::Quat<double> q = frames::toFrame(qNed, frame_);
     const Euler<double> e = quat::toEuler(q);
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f", t, q[0], q[1], q[2],
-                  q[3], e.roll, e.pitch, e.yaw);
-    out_ << buf << '\n';
+    std::string line;
+    appendFormatted(line, "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", t, q[0], q[1], q[2], q[3],
+                    e.roll, e.pitch, e.yaw);
+    out_ << line;
 }
 
 TruthCsvWriter::TruthCsvWriter(std::ostream& out, EarthFrame frame, bool header)
@@ -137,9 +138,9 @@ TruthCsvWriter::TruthCsvWriter(std::ostream& out, EarthFrame frame, bool header)
 
 void TruthCsvWriter::write(double t, const quat::Quat<double>& qNed) {
     const quat::Quat<double> q = frames::toFrame(qNed, frame_);
-    char buf[192];
-    std::snprintf(buf, sizeof buf, "%.6f,%.10f,%.10f,%.10f,%.10f", t, q[0], q[1], q[2], q[3]);
-    out_ << buf << '\n';
+    std::string line;
+    appendFormatted(line, "%.6f,%.10f,%.10f,%.10f,%.10f\n", t, q[0], q[1], q[2], q[3]);
+    out_ << line;
 }
 
 AttitudeCsvData readAttitudeCsv(std::istream& in) {

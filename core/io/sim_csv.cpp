@@ -1,7 +1,9 @@
 #include "io/sim_csv.hpp"
 
-#include <cstdio>
 #include <ostream>
+#include <string>
+
+#include "io/text_format.hpp"
 
 namespace imu::io {
 
@@ -12,11 +14,11 @@ CountsCsvWriter::CountsCsvWriter(std::ostream& out, bool header) : out_(out) {
 }
 
 void CountsCsvWriter::write(double t, const sim::RawCounts& c) {
-    char buf[192];
-    std::snprintf(buf, sizeof buf, "%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d", t, c.gyro[0], c.gyro[1],
-                  c.gyro[2], c.gyroTemperature, c.accel[0], c.accel[1], c.accel[2], c.mag[0],
-                  c.mag[1], c.mag[2], c.magNew ? 1 : 0);
-    out_ << buf << '\n';
+    std::string line;
+    appendFormatted(line, "%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d\n", t, c.gyro[0], c.gyro[1],
+                    c.gyro[2], c.gyroTemperature, c.accel[0], c.accel[1], c.accel[2], c.mag[0],
+                    c.mag[1], c.mag[2], c.magNew ? 1 : 0);
+    out_ << line;
 }
 
 GpsCsvWriter::GpsCsvWriter(std::ostream& out, bool header) : out_(out) {
@@ -24,15 +26,15 @@ GpsCsvWriter::GpsCsvWriter(std::ostream& out, bool header) : out_(out) {
 }
 
 void GpsCsvWriter::write(const sim::GpsFix& f) {
-    char buf[256];
+    std::string line;
     if (f.valid()) {
-        std::snprintf(buf, sizeof buf, "%.6f,%.9f,%.9f,%.3f,%.3f,%.3f,%d,%d,%.2f", f.t, f.latDeg,
-                      f.lonDeg, f.altM, f.speedMps, f.courseRad * 180.0 / 3.14159265358979323846,
-                      static_cast<int>(f.fixType), f.satellites, f.hdop);
+        appendFormatted(line, "%.6f,%.9f,%.9f,%.3f,%.3f,%.3f,%d,%d,%.2f\n", f.t, f.latDeg, f.lonDeg,
+                        f.altM, f.speedMps, f.courseRad * 180.0 / 3.14159265358979323846,
+                        static_cast<int>(f.fixType), f.satellites, f.hdop);
     } else {
-        std::snprintf(buf, sizeof buf, "%.6f,,,,,,0,%d,%.2f", f.t, f.satellites, f.hdop);
+        appendFormatted(line, "%.6f,,,,,,0,%d,%.2f\n", f.t, f.satellites, f.hdop);
     }
-    out_ << buf << '\n';
+    out_ << line;
 }
 
 }  // namespace imu::io

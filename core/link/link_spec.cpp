@@ -1,6 +1,7 @@
 #include "link/link_spec.hpp"
 
 #include <charconv>
+#include <limits>
 
 namespace imu::link {
 namespace {
@@ -63,7 +64,8 @@ bool splitHostPort(std::string_view text, std::string_view& host, std::string_vi
         }
         host = text.substr(1, close - 1);
         port = text.substr(close + 2);
-        return !host.empty();
+        // Brackets hold an IPv6 address (it has colons); anything else would not read back.
+        return host.find(':') != std::string_view::npos && host.find('[') == std::string_view::npos;
     }
     const auto colon = text.rfind(':');
     if (colon == std::string_view::npos) {
@@ -110,6 +112,9 @@ LinkSpecResult parseLossy(std::string_view spec, std::string_view rest) {
     unsigned seed = 1;
     const std::string_view next = rest.substr(0, rest.find(':'));
     if (const auto n = parseNumber(next); n && !next.empty()) {
+        if (*n < 0)
+            return failure(spec, "bad loss seed (expected lossy:PCT:0.." +
+                                     std::to_string(std::numeric_limits<int>::max()) + ":SPEC)");
         field();
         seed = unsigned(*n);
     }
@@ -118,7 +123,7 @@ LinkSpecResult parseLossy(std::string_view spec, std::string_view rest) {
     if (!inner) return {std::nullopt, inner.error};
     if (inner.spec->lossPercent > 0) return failure(spec, "lossy: inside lossy:");
     inner.spec->lossPercent = *percent;
-    inner.spec->lossSeed = seed;
+    inner.spec->lossSeed = *percent > 0 ? seed : 1;  // lossy:0 loses nothing: a plain link
     return inner;
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 
@@ -57,10 +58,12 @@ void appendNumber(std::string& out, const mavlink::FieldValue& v) {
         r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v.number));
     } else if (v.typeName == "double") {
         r = std::to_chars(buf, buf + sizeof buf, v.number);
-    } else if (v.number < 0) {
-        r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v.number));
+    } else if (v.isInteger && v.isSigned) {
+        r = std::to_chars(buf, buf + sizeof buf, v.integer);
+    } else if (v.isInteger) {
+        r = std::to_chars(buf, buf + sizeof buf, v.unsignedInteger);
     } else {
-        r = std::to_chars(buf, buf + sizeof buf, static_cast<unsigned long long>(v.number));
+        r = std::to_chars(buf, buf + sizeof buf, v.number);
     }
     out.append(buf, r.ptr);
 }
@@ -96,11 +99,19 @@ void appendHeader(std::string& out, const mavlink::Frame& frame) {
 }  // namespace
 
 std::pair<std::size_t, std::size_t> recordsInRange(const TlogFile& file, const ExportRange& range) {
-    const auto at = [&](double s) {
-        return file.startUs() + static_cast<std::uint64_t>(std::max(0.0, s) * 1e6 + 0.5);
+    // Log time in microseconds, saturated: a range of 1e300 s (or NaN) is not a valid integer.
+    constexpr std::uint64_t kLast = std::numeric_limits<std::uint64_t>::max();
+    const auto at = [&](double s) -> std::uint64_t {
+        const double us = std::max(0.0, s) * 1e6 + 0.5;
+        const std::uint64_t room = kLast - file.startUs();
+        if (!(us < 18446744073709551616.0) || static_cast<std::uint64_t>(us) >= room) return kLast;
+        return file.startUs() + static_cast<std::uint64_t>(us);
     };
     const std::size_t first = range.fromS ? file.lowerBound(at(*range.fromS)) : 0;
-    const std::size_t last = range.toS ? file.lowerBound(at(*range.toS) + 1) : file.size();
+    const auto afterTo = [&](std::uint64_t us) {
+        return us == kLast ? file.size() : file.lowerBound(us + 1);
+    };
+    const std::size_t last = range.toS ? afterTo(at(*range.toS)) : file.size();
     return {first, std::max(first, last)};
 }
 

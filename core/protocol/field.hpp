@@ -146,7 +146,8 @@ constexpr M decodeFields(std::span<const std::uint8_t> in) {
 
 // One field value as a message inspector shows it. Numeric arrays are visited element by
 // element (index >= 0); char arrays are one text value (up to the first NUL, or the whole
-// array when it is full). 64-bit integers beyond 2^53 lose precision in `number`.
+// array when it is full). 64-bit integers beyond 2^53 lose precision in `number`; integer
+// fields also carry their exact value in `integer` (signed types) or `unsignedInteger`.
 struct FieldValue {
     std::string_view name;
     std::string_view unit;
@@ -156,6 +157,23 @@ struct FieldValue {
     bool isText = false;
     double number = 0;
     std::string_view text;
+    bool isInteger = false;
+    bool isSigned = false;
+    std::int64_t integer = 0;
+    std::uint64_t unsignedInteger = 0;
+
+    template <typename T>
+    constexpr void setNumber(T value) {
+        number = static_cast<double>(value);
+        if constexpr (std::is_integral_v<T>) {
+            isInteger = true;
+            isSigned = std::is_signed_v<T>;
+            if constexpr (std::is_signed_v<T>)
+                integer = value;
+            else
+                unsignedInteger = value;
+        }
+    }
 };
 
 template <typename M, typename Visitor>
@@ -171,12 +189,12 @@ constexpr void visitFields(const M& msg, Visitor&& visitor) {
             v.text = std::string_view(value.data(), n);
             visitor(v);
         } else if constexpr (F::arrayLength == 0) {
-            v.number = static_cast<double>(value);
+            v.setNumber(value);
             visitor(v);
         } else {
             for (std::size_t i = 0; i < F::arrayLength; ++i) {
                 v.index = static_cast<int>(i);
-                v.number = static_cast<double>(value[i]);
+                v.setNumber(value[i]);
                 visitor(v);
             }
         }

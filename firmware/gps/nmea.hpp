@@ -208,6 +208,15 @@ class NmeaParser {
         return t[1] == 'P' || t[1] == 'N' || t[1] == 'L' || t[1] == 'A' || t[1] == 'B';
     }
     static bool okOrEmpty(FieldResult r) { return r != FieldResult::Bad; }
+    // Empty, or read and within [lo, hi]: a value no receiver sends makes the sentence malformed
+    // (a course of 1e10 deg once hung the loop that wrapped it; an altitude of 1e11 m overflows
+    // GPS_RAW_INT's millimetres).
+    static bool okInRange(FieldResult r, float value, float lo, float hi) {
+        return r == FieldResult::Empty || (r == FieldResult::Ok && value >= lo && value <= hi);
+    }
+    static constexpr float kMaxAltitudeM = 100000.0f;   // GPS_RAW_INT alt is int32 mm
+    static constexpr float kMaxDop = 99.99f;            // the largest DOP NMEA writes
+    static constexpr float kMaxSpeedKnots = 100000.0f;  // GPS_RAW_INT vel saturates at 655 m/s
 
     // Validates everything first, then commits: a malformed sentence changes nothing.
     bool parseGga(const Field* f, size_t count, uint64_t nowUs) {
@@ -225,8 +234,9 @@ class NmeaParser {
         const FieldResult rAlt = parseReal(f[9], altitude);
         const FieldResult rSep = parseReal(f[11], separation);
         if (!okOrEmpty(rTime) || !okOrEmpty(rLat) || !okOrEmpty(rLon) || !okOrEmpty(rQuality) ||
-            !okOrEmpty(rUsed) || !okOrEmpty(rHdop) || !okOrEmpty(rAlt) || !okOrEmpty(rSep) ||
-            quality > 8 || used > 99)
+            !okOrEmpty(rUsed) || !okInRange(rHdop, hdop, 0, kMaxDop) ||
+            !okInRange(rAlt, altitude, -kMaxAltitudeM, kMaxAltitudeM) ||
+            !okInRange(rSep, separation, -kMaxAltitudeM, kMaxAltitudeM) || quality > 8 || used > 99)
             return false;
         if (rTime == FieldResult::Ok) setTime(time);
         fix_.ggaQuality = static_cast<uint8_t>(quality);
@@ -258,8 +268,8 @@ class NmeaParser {
         const FieldResult rCourse = parseReal(f[8], courseDeg);
         const FieldResult rDate = parseDate(f[9], date);
         if (!okOrEmpty(rTime) || (status != 'A' && status != 'V') || !okOrEmpty(rLat) ||
-            !okOrEmpty(rLon) || !okOrEmpty(rSpeed) || !okOrEmpty(rCourse) || !okOrEmpty(rDate) ||
-            knots < 0)
+            !okOrEmpty(rLon) || !okInRange(rSpeed, knots, 0, kMaxSpeedKnots) ||
+            !okInRange(rCourse, courseDeg, 0, 360) || !okOrEmpty(rDate))
             return false;
         const char mode = count > 12 ? f[12].first() : '\0';
         if (rTime == FieldResult::Ok) setTime(time);
@@ -290,8 +300,9 @@ class NmeaParser {
         const FieldResult rV = parseReal(f[17], vdop);
         const FieldResult rSystem =
             count > 18 ? parseUnsigned(f[18], systemId) : FieldResult::Empty;
-        if (rMode != FieldResult::Ok || navMode < 1 || navMode > 3 || !okOrEmpty(rP) ||
-            !okOrEmpty(rH) || !okOrEmpty(rV) || !okOrEmpty(rSystem))
+        if (rMode != FieldResult::Ok || navMode < 1 || navMode > 3 ||
+            !okInRange(rP, pdop, 0, kMaxDop) || !okInRange(rH, hdop, 0, kMaxDop) ||
+            !okInRange(rV, vdop, 0, kMaxDop) || !okOrEmpty(rSystem))
             return false;
         gsaNavMode_ = static_cast<uint8_t>(navMode);
         fix_.pdopValid = rP == FieldResult::Ok && navMode > 1;
@@ -312,7 +323,10 @@ class NmeaParser {
         const FieldResult rCourse = parseReal(f[1], courseDeg);
         const FieldResult rKnots = parseReal(f[5], knots);
         const FieldResult rKph = parseReal(f[7], kph);
-        if (!okOrEmpty(rCourse) || !okOrEmpty(rKnots) || !okOrEmpty(rKph)) return false;
+        if (!okInRange(rCourse, courseDeg, 0, 360) ||
+            !okInRange(rKnots, knots, 0, kMaxSpeedKnots) ||
+            !okInRange(rKph, kph, 0, kMaxSpeedKnots * 1.852f))
+            return false;
         const char mode = count > 9 ? f[9].first() : '\0';
         const bool valid = mode != 'N';
         const bool haveSpeed = rKph == FieldResult::Ok || rKnots == FieldResult::Ok;
@@ -380,10 +394,8 @@ class NmeaParser {
         fix_.courseValid = valid && haveCourse && haveSpeed;
         if (fix_.courseValid) {
             constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
-            float course = courseDeg;
-            while (course >= 360.0f) course -= 360.0f;
-            while (course < 0.0f) course += 360.0f;
-            fix_.courseRad = course * kDegToRad;
+            // The parsers accept [0, 360] only: 360 is north.
+            fix_.courseRad = (courseDeg >= 360.0f ? 0.0f : courseDeg) * kDegToRad;
         }
     }
 

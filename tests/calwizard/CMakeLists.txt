@@ -1,6 +1,7 @@
 # The guided magnetometer calibration's Qt-free core: live session, JSON, verified write-back.
 imu_add_test(test_calwizard
-  SOURCES test_live_session.cpp test_cal_json.cpp test_writeback.cpp test_lossy_link.cpp
+  SOURCES test_live_session.cpp test_cal_json.cpp test_cal_json_counts.cpp test_writeback.cpp
+          test_lossy_link.cpp
   LIBS imucore)
 
 imu_add_test(test_calwizard_cli SOURCES test_cli_json.cpp LIBS imucore)

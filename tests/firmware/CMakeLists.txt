@@ -1,6 +1,10 @@
 imu_add_test(test_firmware
-  SOURCES test_drivers.cpp test_nmea.cpp test_param_storage.cpp test_host_port.cpp
+  SOURCES test_drivers.cpp test_nmea.cpp test_nmea_out_of_range.cpp test_param_storage.cpp
+    test_host_port.cpp test_attitude_recovery_fuzz.cpp
   LIBS imufirmware)
+# The EKF regression test replays fuzz/known/ inputs with the fuzz target's own decoder.
+target_include_directories(test_firmware PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
+target_compile_definitions(test_firmware PRIVATE IMU_FUZZ_KNOWN_DIR="${CMAKE_SOURCE_DIR}/fuzz/known")
 
 # The portable firmware headers must compile without exceptions and RTTI (the bare-metal build).
 add_library(firmware_portability_check STATIC portability_check.cpp)

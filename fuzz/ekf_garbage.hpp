@@ -1,0 +1,85 @@
+#pragma once
+// Arbitrary bytes as samples for the firmware's attitude filter, then clean data at rest: shared
+// by fuzz_ekf.cpp and the normal suite's regression test of its findings.
+// Input: byte 0 picks the magnetic setup (bit 0: MAG_F/MAG_INC configured, else learned), then
+// records of 1 flag byte + 9 values in 4-byte slots: bits 0-2 gyro/accel/mag ok, bit 3 the
+// values are raw float bits (any float: NaN, inf, 1e38) instead of int16 sensor counts (the full
+// range of the GY-85's chips), bits 4-7 stretch the 10 ms cycle (a late cycle, up to 160 ms).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "app/attitude_filter.hpp"
+#include "app/params.hpp"
+
+namespace imu::fuzz {
+
+inline constexpr std::size_t kMaxGarbageCycles = 500;  // 5 s at 100 Hz
+inline constexpr std::size_t kGarbageRecord = 1 + 9 * 4;
+
+struct GarbageRun {
+    fw::app::AttitudeFilter filter;
+    std::uint64_t nowUs = 1000000;
+};
+
+// Configures `run.filter` from byte 0 and feeds the records; calls check(filter) after each.
+template <typename Check>
+void feedGarbage(GarbageRun& run, const std::uint8_t* data, std::size_t size, Check&& check) {
+    constexpr float kGyroRadPerCount = 1.0f / 14.375f * 3.14159265f / 180.0f;  // ITG-3205
+    constexpr float kAccelMs2PerCount = 0.0039f * 9.80665f;                    // ADXL345
+    constexpr float kMagUtPerCount = 100.0f / 1090.0f;                         // HMC5883L GN1
+    fw::app::Parameters params;
+    if (size > 0 && (data[0] & 1)) {
+        params.set(fw::app::Param::MagF, 49.2f);    // |(20, 0, 45)| uT
+        params.set(fw::app::Param::MagInc, 66.0f);  // atan2(45, 20)
+    }
+    run.filter.configure(params);
+    std::size_t pos = 1;
+    for (std::size_t cycle = 0; cycle < kMaxGarbageCycles && pos + kGarbageRecord <= size;
+         ++cycle, pos += kGarbageRecord) {
+        const std::uint8_t flags = data[pos];
+        float v[9];
+        for (int k = 0; k < 9; ++k) {
+            const std::uint8_t* p = data + pos + 1 + 4 * k;
+            if (flags & 8) {
+                std::memcpy(&v[k], p, 4);
+            } else {
+                std::int16_t counts;
+                std::memcpy(&counts, p, 2);
+                v[k] = float(counts) * (k < 3   ? kGyroRadPerCount
+                                        : k < 6 ? kAccelMs2PerCount
+                                                : kMagUtPerCount);
+            }
+        }
+        fw::app::BodySample s;
+        s.gyroOk = flags & 1;
+        s.accelOk = flags & 2;
+        s.magOk = flags & 4;
+        s.gyro = quat::Vec3<float>(v[0], v[1], v[2]);
+        s.accel = quat::Vec3<float>(v[3], v[4], v[5]);
+        s.mag = quat::Vec3<float>(v[6], v[7], v[8]);
+        run.nowUs += 10000 * (1 + (flags >> 4));
+        run.filter.update(s, run.nowUs);
+        check(run.filter);
+    }
+}
+
+// One cycle at rest, level, heading north: gravity's specific force is up (-z in FRD), the field
+// the configured one (20 uT north, 45 uT down).
+inline fw::app::BodySample restSample() {
+    fw::app::BodySample rest;
+    rest.gyroOk = rest.accelOk = rest.magOk = true;
+    rest.accel = quat::Vec3<float>(0, 0, -9.80665f);
+    rest.mag = quat::Vec3<float>(20, 0, 45);
+    return rest;
+}
+
+// Angle between the body's down axis and the earth's down axis, degrees.
+inline double tiltDeg(const quat::Quat<float>& q) {
+    const quat::Vec3<float> down = quat::rotateBodyToEarth(q, quat::Vec3<float>(0, 0, 1));
+    return std::acos(std::clamp(double(down[2]), -1.0, 1.0)) * 180.0 / 3.141592653589793;
+}
+
+}  // namespace imu::fuzz

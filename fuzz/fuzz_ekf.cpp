@@ -1,0 +1,61 @@
+// The firmware's attitude filter (AttitudeFilter: the core's CycleEstimator with the default
+// parameters) fed arbitrary samples (ekf_garbage.hpp says how bytes become samples), then clean
+// data at rest.
+// Invariants: after every cycle the attitude is finite and a unit quaternion (target ekf); and
+// (target ekf_recovery, built with IMU_FUZZ_EKF_RECOVERY) after the garbage, kRecoverySeconds of
+// clean data at rest bring the tilt within kTiltBoundDeg of level. ekf_recovery is a known
+// failure (issue #15: one bad sample can cost the attitude): its first finding, a 36.8 deg tilt
+// that is still 1.6 deg after 120 s at rest, is in fuzz/known/ekf_recovery/; scripts/fuzz runs
+// it only when asked by name.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+#include "ekf_garbage.hpp"
+#include "fuzz_check.hpp"
+
+using namespace imu;
+
+namespace {
+
+constexpr double kRecoverySeconds = 10;
+constexpr double kTiltBoundDeg = 2;
+
+void checkAttitude(const fw::app::AttitudeFilter& filter) {
+    const quat::Quat<float> q = filter.attitude();
+    FUZZ_CHECK(q.allFinite());
+    FUZZ_CHECK(std::fabs(q.norm() - 1.0f) < 1e-3f);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    fuzz::GarbageRun run;
+    fuzz::feedGarbage(run, data, size, checkAttitude);
+    // IMU_FUZZ_EKF_TRACE=SECONDS (running one input): print the tilt each second for longer.
+    static const char* trace = std::getenv("IMU_FUZZ_EKF_TRACE");
+    const int cycles = int((trace ? std::atof(trace) : kRecoverySeconds) * 100);
+    const fw::app::BodySample rest = fuzz::restSample();
+    for (int i = 0; i < cycles; ++i) {
+        run.nowUs += 10000;
+        run.filter.update(rest, run.nowUs);
+        checkAttitude(run.filter);
+        if (trace && i % 100 == 99)
+            std::fprintf(stderr, "t %3d s tilt %.3f deg\n", (i + 1) / 100,
+                         fuzz::tiltDeg(run.filter.attitude()));
+    }
+    if (trace) return 0;
+    FUZZ_CHECK(run.filter.initialised());
+#ifdef IMU_FUZZ_EKF_RECOVERY
+    const double tilt = fuzz::tiltDeg(run.filter.attitude());
+    if (!(tilt <= kTiltBoundDeg)) {
+        std::fprintf(stderr, "tilt %.3f deg after %.0f s at rest\n", tilt, kRecoverySeconds);
+        FUZZ_CHECK(tilt <= kTiltBoundDeg);
+    }
+#else
+    (void)kTiltBoundDeg;
+#endif
+    return 0;
+}
