@@ -18,7 +18,7 @@ set(IMU_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 set(IMU_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-add_compile_options(-Wall -Wextra -Werror -g -O1 ${IMU_SANITIZE} -fsanitize=fuzzer-no-link)
+add_compile_options(-Wall -Wextra -Werror -g -O2 ${IMU_SANITIZE} -fsanitize=fuzzer-no-link)
 add_link_options(${IMU_SANITIZE})
 
 # The parts of imucore the harnesses reach (the rest needs GeographicLib, libserialport, threads).

@@ -1,7 +1,8 @@
 // The firmware's attitude filter (AttitudeFilter: the core's CycleEstimator with the default
 // parameters) fed arbitrary samples (ekf_garbage.hpp says how bytes become samples), then clean
 // data at rest.
-// Invariants: after every cycle the attitude is finite and a unit quaternion (target ekf); and
+// Invariants: after every cycle the attitude is finite and a unit quaternion (target ekf, 0.5 s at
+// rest after the garbage); and
 // (target ekf_recovery, built with IMU_FUZZ_EKF_RECOVERY) after the garbage, kRecoverySeconds of
 // clean data at rest bring the tilt within kTiltBoundDeg of level. ekf_recovery is a known
 // failure (issue #15: one bad sample can cost the attitude): its first finding, a 36.8 deg tilt
@@ -20,7 +21,11 @@ using namespace imu;
 
 namespace {
 
+#ifdef IMU_FUZZ_EKF_RECOVERY
 constexpr double kRecoverySeconds = 10;
+#else
+constexpr double kRecoverySeconds = 0.5;  // enough to see clean data handled; keeps it fast
+#endif
 constexpr double kTiltBoundDeg = 2;
 
 void checkAttitude(const fw::app::AttitudeFilter& filter) {

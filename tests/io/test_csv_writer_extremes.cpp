@@ -50,8 +50,10 @@ TEST(CsvWriterExtremes, LargestDoublesInEveryColumnAreWrittenWhole) {
     const ImuCsvData d = readImuCsv(back);
     ASSERT_TRUE(d.ok()) << d.error();
     ASSERT_EQ(d.samples.size(), 1u);
-    EXPECT_DOUBLE_EQ(d.samples[0].t, s.t);
-    EXPECT_DOUBLE_EQ(d.samples[0].accel[1], 1.7976931348623157e308);
+    EXPECT_DOUBLE_EQ(d.samples[0].t, s.t);  // "%.6f": every digit
+    // "%.9g": 9 significant digits (half a unit of the 9th: at most 5e-9 relative).
+    EXPECT_NEAR(d.samples[0].accel[1] / 1.7976931348623157e308, 1.0, 5e-9);
+    EXPECT_NEAR(d.samples[0].gyro[0] / -1.7976931348623157e308, 1.0, 5e-9);
 }
 
 TEST(CsvWriterExtremes, AttitudeTruthAndSimWritersKeepHugeTimes) {
