@@ -8,12 +8,14 @@
 // only (one scalar update about the earth vertical); the accelerometer is low-passed in a
 // strapdown frame first (see EkfParams). After each sensor the quaternion is
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
-// along the (meaningless) norm direction.
+// along the (meaningless) norm direction. The covariance arithmetic uses P's symmetry and the
+// models' sparsity (ekf_covariance.hpp).
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
 #include "estimation/attitude_init.hpp"
+#include "estimation/ekf_covariance.hpp"
 #include "estimation/ekf_jacobians.hpp"
 #include "estimation/ekf_params.hpp"
 #include "estimation/ekf_state.hpp"
@@ -101,8 +103,7 @@ class Ekf {
         state_.x.template segment<3>(ekf::kB) = gyroBias;
         state_.P.setZero();
         const T sq = params_.initialAttitudeSigma;
-        state_.P.template block<4, 4>(ekf::kQ, ekf::kQ) =
-            sq * sq * (Eigen::Matrix<T, 4, 4>::Identity() - qn * qn.transpose());
+        ekf::addTangentNoise(state_.P, qn, sq * sq);
         const T sw = params_.initialRateSigma, sb = params_.initialBiasSigma;
         state_.P.template block<3, 3>(ekf::kW, ekf::kW).diagonal().setConstant(sw * sw);
         state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().setConstant(sb * sb);
@@ -137,27 +138,17 @@ class Ekf {
 
         x.template segment<4>(ekf::kQ) = phi.dqdq * q;
 
-        // P = Phi P Phi^T using Phi = [[A B 0], [0 I 0], [0 0 I]]: only the q rows and columns
-        // change.
-        const Eigen::Matrix<T, 4, ekf::kStateSize> rows =
-            phi.dqdq * P.template topRows<4>() + phi.dqdw * P.template middleRows<3>(ekf::kW);
-        P.template topRows<4>() = rows;
-        const Eigen::Matrix<T, ekf::kStateSize, 4> cols =
-            P.template leftCols<4>() * phi.dqdq.transpose() +
-            P.template middleCols<3>(ekf::kW) * phi.dqdw.transpose();
-        P.template leftCols<4>() = cols;
+        ekf::propagateCovariance(P, phi.dqdq, phi.dqdw);
 
         const Quat qn = x.template segment<4>(ekf::kQ);
         const T qa = params_.attitudeRandomWalk * params_.attitudeRandomWalk * dt / T(4);
-        P.template block<4, 4>(ekf::kQ, ekf::kQ) +=
-            qa * (Eigen::Matrix<T, 4, 4>::Identity() - qn * qn.transpose());
+        ekf::addTangentNoise(P, qn, qa);
         const T qw = params_.rateRandomWalk * params_.rateRandomWalk * dt;
         const T qb = params_.biasRandomWalk * params_.biasRandomWalk * dt;
         for (int i = 0; i < 3; ++i) {
             P(ekf::kW + i, ekf::kW + i) += qw;
             P(ekf::kB + i, ekf::kB + i) += qb;
         }
-        symmetrise();
         state_.strapdownDt += dt;
         return true;
     }
@@ -176,16 +167,16 @@ class Ekf {
         status_.gyroInnovation = y;
         const T r = params_.gyroNoise * params_.gyroNoise;
         StateMatrix& P = state_.P;
+        ekf::ScalarUpdateSequence<T, 3> updates;
         for (int i = 0; i < 3; ++i) {
             const int w = ekf::kW + i, b = ekf::kB + i;
             const T innov =
                 y[i] - ((state_.x[w] - x0[w]) + (state_.x[b] - x0[b]));  // relinearised at x0
-            const StateVector pht = P.col(w) + P.col(b);
-            const T s = pht[w] + pht[b] + r;
-            const StateVector k = pht / s;
-            state_.x += k * innov;
-            josephUpdate(pht, k);
+            updates.add(
+                state_.x, StateVector(P.col(w) + P.col(b)),
+                [w, b](const auto& v) { return v[w] + v[b]; }, r, innov);
         }
+        updates.apply(P);
         finishUpdate();
         advanceStrapdown(z - state_.x.template segment<3>(ekf::kB));
         return verdict(status_.gyro, SensorVerdict::Used);
@@ -290,13 +281,14 @@ class Ekf {
         if (state_.restTime < params_.restTimeS) return false;
         const T r = params_.restRateNoise * params_.restRateNoise;
         StateMatrix& P = state_.P;
+        ekf::ScalarUpdateSequence<T, 3> updates;
         for (int i = 0; i < 3; ++i) {
             const int w = ekf::kW + i;
-            const StateVector pht = P.col(w);
-            const StateVector k = pht / (pht[w] + r);
-            state_.x -= k * state_.x[w];
-            josephUpdate(pht, k);
+            updates.add(
+                state_.x, StateVector(P.col(w)), [w](const auto& v) { return v[w]; }, r,
+                -state_.x[w]);
         }
+        updates.apply(P);
         finishUpdate();
         ++status_.counters.restUpdates;
         status_.atRest = true;
@@ -319,7 +311,6 @@ class Ekf {
             return;
         }
         const StateVector before = state_.x;
-        deferSymmetrise_ = true;  // once per step, below
         if (!std::isfinite(s.t)) {
             ++status_.counters.badTime;
         } else if (!state_.hasTime) {
@@ -350,9 +341,7 @@ class Ekf {
             status_.mag = SensorVerdict::NotPresent;
         }
         updateRest();
-        deferSymmetrise_ = false;
-        symmetrise();
-        if (!state_.x.allFinite() || !state_.P.allFinite()) {
+        if (!ekf::stateFinite(state_.x, state_.P)) {
             // Numerical failure: back to the last good attitude and bias, initial uncertainty.
             const Quat q = before.template segment<4>(ekf::kQ);
             initialise(q, before.template segment<3>(ekf::kB));
@@ -403,8 +392,7 @@ class Ekf {
         StateMatrix& P = state_.P;
         const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
         const T sq = params_.initialAttitudeSigma, sb = params_.initialBiasSigma;
-        P.template block<4, 4>(ekf::kQ, ekf::kQ) +=
-            sq * sq * (Eigen::Matrix<T, 4, 4>::Identity() - u * u.transpose());
+        ekf::addTangentNoise(P, u, sq * sq);
         for (int i = 0; i < 3; ++i) P(ekf::kB + i, ekf::kB + i) += sb * sb;
     }
 
@@ -420,7 +408,7 @@ class Ekf {
         ++status_.counters.recoveries;
         const Vec4 g = verticalTurn(state_.x.template segment<4>(ekf::kQ).normalized());
         const T sq = params_.initialAttitudeSigma;
-        state_.P.template block<4, 4>(ekf::kQ, ekf::kQ) += sq * sq * (g * g.transpose());
+        ekf::addQuaternionRankOne(state_.P, g, sq * sq);
     }
 
     // First-order low-pass gain for the last step's dt and time constant tau, s (0: no filter).
@@ -475,13 +463,13 @@ class Ekf {
         const T refHorizontal = std::sqrt(ref[0] * ref[0] + ref[1] * ref[1]);
         status_.magInnovationWeight = T(1);
         if (!(horizontal > T(0.1) * refHorizontal) || !(refHorizontal > T(0))) return false;
-        T y = std::atan2(ref[1], ref[0]) - std::atan2(m[1], m[0]);
-        y = std::atan2(std::sin(y), std::cos(y));
+        // The angle from m's horizontal direction to the reference's, in (-pi, pi].
+        const T y = std::atan2(m[0] * ref[1] - m[1] * ref[0], m[0] * ref[0] + m[1] * ref[1]);
         status_.magInnovation = Vec3(T(0), T(0), y);
         T r = params_.magNoise * params_.magNoise / (horizontal * horizontal);
         const Vec4 h = T(2) * verticalTurn(q);  // d(heading)/dq: 1 per radian turned
         StateMatrix& P = state_.P;
-        const StateVector pht = P.template leftCols<4>() * h;
+        const StateVector pht = ekf::covarianceTimesQuaternionRow(P, h);
         T s = h.dot(pht.template head<4>()) + r;
         const T softThreshold = params_.magInnovationThreshold / T(3);  // one degree of freedom
         if (softThreshold > T(0) && y * y / s > softThreshold) {
@@ -489,9 +477,9 @@ class Ekf {
             r /= status_.magInnovationWeight;
             s = h.dot(pht.template head<4>()) + r;
         }
-        const StateVector k = pht / s;
-        state_.x += k * y;
-        josephUpdate(pht, k);
+        ekf::ScalarUpdateSequence<T, 1> update;
+        update.add(state_.x, pht, s, y);
+        update.apply(P);
         finishUpdate();
         return true;
     }
@@ -509,9 +497,12 @@ class Ekf {
         innovationOut = y;
         weightOut = T(1);
         StateMatrix& P = state_.P;
+        // P H^T (only the quaternion columns of P meet H); its quaternion rows give H P H^T.
+        const Eigen::Matrix<T, ekf::kStateSize, 3> pht =
+            P.template leftCols<4>().lazyProduct(h.transpose());
         if (softThreshold > T(0) || params_.innovationGate > T(0)) {
-            const quat::Mat3<T> s = h * P.template block<4, 4>(ekf::kQ, ekf::kQ) * h.transpose() +
-                                    r * quat::Mat3<T>::Identity();
+            const quat::Mat3<T> s =
+                h.lazyProduct(pht.template topRows<4>()) + r * quat::Mat3<T>::Identity();
             const T d2 = y.dot(s.inverse() * y);
             if (params_.innovationGate > T(0) && d2 > params_.innovationGate) return false;
             if (softThreshold > T(0) && d2 > softThreshold) {
@@ -519,50 +510,29 @@ class Ekf {
                 r /= weightOut;
             }
         }
+        ekf::ScalarUpdateSequence<T, 3> updates;
         for (int i = 0; i < 3; ++i) {
             const Vec4 hi = h.row(i).transpose();
             const Vec4 dq = state_.x.template segment<4>(ekf::kQ) - q0;
             const T innov = y[i] - hi.dot(dq);
-            const StateVector pht = P.template leftCols<4>() * hi;
-            const T s = hi.dot(pht.template head<4>()) + r;
-            const StateVector k = pht / s;
-            state_.x += k * innov;
-            josephUpdate(pht, k);
+            updates.add(
+                state_.x, StateVector(pht.col(i)),
+                [&hi](const auto& v) { return hi.dot(v.template head<4>()); }, r, innov);
         }
+        updates.apply(P);
         finishUpdate();
         return true;
     }
 
     // Renormalises q and projects P through d(q/|q|)/dq = (I - u u^T) / |q|.
     void finishUpdate() {
-        StateMatrix& P = state_.P;
         const Quat q = state_.x.template segment<4>(ekf::kQ);
         const T n = q.norm();
         if (!(n > T(0))) return;  // caught by the divergence guard in step()
-        const Quat u = q / n;
-        state_.x.template segment<4>(ekf::kQ) = u;
-        // J P J^T with J = (I - u u^T) / n, applied as rank-1 corrections of the q rows and
-        // columns.
         const T inv = T(1) / n;
-        const Eigen::Matrix<T, 1, ekf::kStateSize> uRows = u.transpose() * P.template topRows<4>();
-        P.template topRows<4>() = (P.template topRows<4>() - u * uRows) * inv;
-        const Eigen::Matrix<T, ekf::kStateSize, 1> colsU = P.template leftCols<4>() * u;
-        P.template leftCols<4>() = (P.template leftCols<4>() - colsU * u.transpose()) * inv;
-        symmetrise();
-    }
-
-    // Covariance update of one scalar measurement with the optimal gain k = P h / s. The Joseph
-    // form (I - k h^T) P (I - k h^T)^T + k r k^T equals P - (P h)(P h)^T / s for that gain;
-    // this symmetric rank-1 form is what is computed (P stays symmetric by construction, and
-    // the projection after each sensor removes the drift along the norm direction).
-    void josephUpdate(const StateVector& pht, const StateVector& k) {
-        state_.P.noalias() -= k * pht.transpose();
-    }
-
-    void symmetrise() {
-        if (deferSymmetrise_) return;
-        const StateMatrix transposed = state_.P.transpose();
-        state_.P = (state_.P + transposed) * T(0.5);
+        const Quat u = q * inv;
+        state_.x.template segment<4>(ekf::kQ) = u;
+        ekf::projectNormalisation(state_.P, u, inv);
     }
 
     static bool zNormPositive(const Vec3& z) { return z.norm() > T(0); }
@@ -611,7 +581,6 @@ class Ekf {
     EkfParams<T> params_;
     EkfState<T> state_;
     EkfStatus<T> status_;
-    bool deferSymmetrise_{false};
 };
 
 }  // namespace imu

@@ -1,5 +1,5 @@
 imu_add_test(test_estimation
-  SOURCES test_ekf_jacobians.cpp test_ekf.cpp test_baselines.cpp
+  SOURCES test_ekf_jacobians.cpp test_ekf.cpp test_ekf_structured.cpp test_baselines.cpp
   LIBS imucore)
 # The simulator's hard profiles through the EKF (bounds on the max error; some fail until the
 # estimator handles them). Own executable so they do not hide the unit tests' verdict.

@@ -1,0 +1,150 @@
+#pragma once
+// The EKF's covariance arithmetic, written for its structure (tested against the dense
+// matrix forms in tests/estimation/test_ekf_structured.cpp):
+// - P is symmetric: every function computes the lower triangle and mirrors it, so P stays
+//   exactly symmetric and no symmetrisation is needed;
+// - the transition Phi = [[A B 0], [0 I 0], [0 0 I]] changes only the quaternion rows and
+//   columns;
+// - a scalar measurement with gain k = P h / s updates P by the symmetric rank-1 term
+//   (P h)(P h)^T / s, which equals the Joseph form for that gain.
+// Plain loops over the fixed-size matrix: no heap, no exceptions, no temporaries the size of P.
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+#include "estimation/ekf_jacobians.hpp"
+
+namespace imu::ekf {
+
+// f(std::integral_constant<int, j>) for every column j of P, so column-dependent block sizes
+// are compile-time (unrolled, vectorised fixed-size code).
+template <typename F, int... J>
+void forEachColumn(F&& f, std::integer_sequence<int, J...>) {
+    (f(std::integral_constant<int, J>{}), ...);
+}
+template <typename F>
+void forEachColumn(F&& f) {
+    forEachColumn(f, std::make_integer_sequence<int, kStateSize>{});
+}
+
+// P(q, q) = M's lower triangle, mirrored (M computed in full, symmetric up to rounding).
+template <typename T>
+void setQuaternionBlock(StateMatrix<T>& P, const Mat4<T>& M) {
+    P.template topLeftCorner<4, 4>() = M;
+    P(0, 1) = M(1, 0);
+    P(0, 2) = M(2, 0);
+    P(0, 3) = M(3, 0);
+    P(1, 2) = M(2, 1);
+    P(1, 3) = M(3, 1);
+    P(2, 3) = M(3, 2);
+}
+
+// P = Phi P Phi^T with Phi = [[A B 0], [0 I 0], [0 0 I]] (A = dq/dq 4x4, B = dq/dw 4x3).
+template <typename T>
+void propagateCovariance(StateMatrix<T>& P, const Mat4<T>& A, const Mat43<T>& B) {
+    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :).
+    const Eigen::Matrix<T, 4, kStateSize> R =
+        A.lazyProduct(P.template topRows<4>()) + B.lazyProduct(P.template middleRows<3>(kW));
+    // Rate and bias columns of the quaternion rows: R as it is (Phi^T leaves them alone).
+    P.template topRightCorner<4, kStateSize - 4>() = R.template rightCols<kStateSize - 4>();
+    P.template bottomLeftCorner<kStateSize - 4, 4>() =
+        R.template rightCols<kStateSize - 4>().transpose();
+    // Quaternion block: R(:, q) A^T + R(:, w) B^T.
+    setQuaternionBlock<T>(P, R.template leftCols<4>().lazyProduct(A.transpose()) +
+                                 R.template middleCols<3>(kW).lazyProduct(B.transpose()));
+}
+
+// P(q, q) += scale * (I - u u^T): noise or uncertainty on the quaternion's tangent space.
+template <typename T>
+void addTangentNoise(StateMatrix<T>& P, const quat::Quat<T>& u, T scale) {
+    P.template topLeftCorner<4, 4>() +=
+        scale * (Mat4<T>::Identity() - u.lazyProduct(u.transpose()));
+}
+
+// P(q, q) += scale * g g^T.
+template <typename T>
+void addQuaternionRankOne(StateMatrix<T>& P, const Eigen::Matrix<T, 4, 1>& g, T scale) {
+    P.template topLeftCorner<4, 4>() += scale * g.lazyProduct(g.transpose());
+}
+
+// P h for a measurement row h that is non-zero on the quaternion only.
+template <typename T>
+StateVector<T> covarianceTimesQuaternionRow(const StateMatrix<T>& P,
+                                            const Eigen::Matrix<T, 4, 1>& h) {
+    return P.template leftCols<4>().lazyProduct(h);
+}
+
+// Scalar measurements applied one after the other (each seeing the covariance the previous
+// ones left), with one pass over P at the end. Measurement l with row h_l needs
+// P_{l-1} h_l = P h_l - sum_{m<l} k_m (p_m . h_l), where p_m = P_{m-1} h_m and k_m = p_m / s_m,
+// so only the rows' products with the earlier p_m are needed; the final
+// P -= sum_m k_m p_m^T equals the sequence of rank-1 updates.
+template <typename T, int N>
+class ScalarUpdateSequence {
+  public:
+    // ph = P h (P as before the sequence), hDot(v) = h . v, r the noise variance, innovation
+    // relinearised by the caller. Returns false (nothing changed) when the sequence is full.
+    template <typename HDot>
+    bool add(StateVector<T>& x, StateVector<T> ph, HDot hDot, T r, T innovation) {
+        if (count_ == N) return false;
+        for (int m = 0; m < count_; ++m) ph -= p_.col(m) * (hDot(p_.col(m)) * inv_[m]);
+        add(x, ph, hDot(ph) + r, innovation);
+        return true;
+    }
+
+    // A measurement whose P_{l-1} h (ph) and s are known (the first one, or the only one).
+    void add(StateVector<T>& x, const StateVector<T>& ph, T s, T innovation) {
+        const T inv = T(1) / s;
+        p_.col(count_) = ph;
+        x += ph * (inv * innovation);
+        inv_[count_] = inv;
+        ++count_;
+    }
+
+    // P -= sum_m k_m p_m^T (lower triangle, mirrored). Unused slots are zero.
+    void apply(StateMatrix<T>& P) const {
+        const Eigen::Matrix<T, kStateSize, N> K = p_ * inv_.asDiagonal();
+        forEachColumn([&](auto column) {
+            constexpr int j = decltype(column)::value;
+            constexpr int rows = kStateSize - j;  // j..9: the diagonal and below
+            P.col(j).template tail<rows>().noalias() -=
+                K.template bottomRows<rows>().lazyProduct(p_.row(j).transpose());
+            if constexpr (rows > 1)
+                P.row(j).template tail<rows - 1>() = P.col(j).template tail<rows - 1>().transpose();
+        });
+    }
+
+  private:
+    Eigen::Matrix<T, kStateSize, N> p_{Eigen::Matrix<T, kStateSize, N>::Zero()};
+    Eigen::Matrix<T, N, 1> inv_{Eigen::Matrix<T, N, 1>::Zero()};
+    int count_{0};
+};
+
+// P = J P J^T with J = (I - u u^T) / n on the quaternion block (d(q/|q|)/dq at |q| = n,
+// inv = 1 / n).
+template <typename T>
+void projectNormalisation(StateMatrix<T>& P, const quat::Quat<T>& u, T inv) {
+    constexpr int kOther = kStateSize - 4;
+    // Rate and bias columns: J P(q, j).
+    const Eigen::Matrix<T, 1, kOther> c =
+        u.transpose().lazyProduct(P.template topRightCorner<4, kOther>());
+    const Eigen::Matrix<T, 4, kOther> rows =
+        (P.template topRightCorner<4, kOther>() - u.lazyProduct(c)) * inv;
+    P.template topRightCorner<4, kOther>() = rows;
+    P.template bottomLeftCorner<kOther, 4>() = rows.transpose();
+    // Quaternion block: (Pqq - u v^T - w u^T) / n^2 with v = Pqq u, w = v - (u^T v) u.
+    const Eigen::Matrix<T, 4, 1> v = P.template topLeftCorner<4, 4>().lazyProduct(u);
+    const Eigen::Matrix<T, 4, 1> w = v - u.dot(v) * u;
+    setQuaternionBlock<T>(P, (P.template topLeftCorner<4, 4>() - u.lazyProduct(v.transpose()) -
+                              w.lazyProduct(u.transpose())) *
+                                 (inv * inv));
+}
+
+// x and P finite: v * 0 is 0 for every finite v and NaN for inf or NaN, so the sum is 0
+// exactly when all are finite (no overflow possible; vectorised, unlike isfinite per element).
+template <typename T>
+bool stateFinite(const StateVector<T>& x, const StateMatrix<T>& P) {
+    return (x.array() * T(0)).sum() + (P.array() * T(0)).sum() == T(0);
+}
+
+}  // namespace imu::ekf
