@@ -10,22 +10,10 @@
 // Plain loops over the fixed-size matrix: no heap, no exceptions, no temporaries the size of P.
 #include <cstdint>
 #include <type_traits>
-#include <utility>
 
 #include "estimation/ekf_jacobians.hpp"
 
 namespace imu::ekf {
-
-// f(std::integral_constant<int, j>) for every column j of P, so column-dependent block sizes
-// are compile-time (unrolled, vectorised fixed-size code).
-template <typename F, int... J>
-void forEachColumn(F&& f, std::integer_sequence<int, J...>) {
-    (f(std::integral_constant<int, J>{}), ...);
-}
-template <typename F>
-void forEachColumn(F&& f) {
-    forEachColumn(f, std::make_integer_sequence<int, kStateSize>{});
-}
 
 // P(q, q) = M's lower triangle, mirrored (M computed in full, symmetric up to rounding).
 template <typename T>
@@ -101,17 +89,22 @@ class ScalarUpdateSequence {
         ++count_;
     }
 
-    // P -= sum_m k_m p_m^T (lower triangle, mirrored). Unused slots are zero.
+    // P -= sum_m k_m p_m^T (lower triangle, mirrored). Unused slots are zero. Plain loops:
+    // unrolling this per column costs about 6 KB of flash on the Cortex-M3.
     void apply(StateMatrix<T>& P) const {
-        const Eigen::Matrix<T, kStateSize, N> K = p_ * inv_.asDiagonal();
-        forEachColumn([&](auto column) {
-            constexpr int j = decltype(column)::value;
-            constexpr int rows = kStateSize - j;  // j..9: the diagonal and below
-            P.col(j).template tail<rows>().noalias() -=
-                K.template bottomRows<rows>().lazyProduct(p_.row(j).transpose());
-            if constexpr (rows > 1)
-                P.row(j).template tail<rows - 1>() = P.col(j).template tail<rows - 1>().transpose();
-        });
+        T k[N][kStateSize];
+        for (int m = 0; m < N; ++m)
+            for (int i = 0; i < kStateSize; ++i) k[m][i] = p_(i, m) * inv_[m];
+        for (int j = 0; j < kStateSize; ++j) {
+            T pj[N];
+            for (int m = 0; m < N; ++m) pj[m] = p_(j, m);
+            for (int i = j; i < kStateSize; ++i) {
+                T v = P(i, j);
+                for (int m = 0; m < N; ++m) v -= k[m][i] * pj[m];
+                P(i, j) = v;
+                P(j, i) = v;
+            }
+        }
     }
 
   private:
