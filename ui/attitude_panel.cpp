@@ -136,8 +136,11 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
         valueColor);
     horizon_->setAttitude(a.euler.roll, a.euler.pitch);
     heading_->setHeading(trueHeading, declinationRad);
-    if (std::abs(now - detailsAt_) < kDetailIntervalS) return;
+    // Throttled, but a change between live and stale shows at once.
+    if (std::abs(now - detailsAt_) < kDetailIntervalS && status.freshness == detailsFreshness_)
+        return;
     detailsAt_ = now;
+    detailsFreshness_ = status.freshness;
     declination_->setText(knownDeclination
                               ? tr("Declination %1° (%2)")
                                     .arg(declinationRad * kDeg, 0, 'f', 2)

@@ -61,6 +61,7 @@ class AttitudePanel : public QWidget {
     DisplayedAttitude displayed_;
     AttitudeStatus status_;
     double detailsAt_ = -1e9;  // when rates, quaternion and age were last written
+    AttitudeFreshness detailsFreshness_ = AttitudeFreshness::None;  // and in which state
 };
 
 }  // namespace imu::ui

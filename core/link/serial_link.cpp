@@ -84,7 +84,8 @@ bool SerialLink::open() {
     }
     if (!ok) {
         // Checked only now: opening a real port just to look would pulse its DTR once more.
-        if (const std::string why = notASerialPort(path); !why.empty()) setError(path + ": " + why);
+        if (const std::string why = notASerialPort(path); !why.empty())
+            setError(path + ": " + why, LinkFailure::NotSerial);
         setState(LinkState::Closed);
         return false;
     }
