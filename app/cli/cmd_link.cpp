@@ -86,13 +86,15 @@ int runLink(const std::vector<std::string>& argv) {
         const double t = std::chrono::duration<double>(Clock::now() - start).count();
         char hb[32] = "none";
         if (s.heartbeatAgeSeconds) std::snprintf(hb, sizeof hb, "%.1fs", *s.heartbeatAgeSeconds);
-        std::printf("%5.1fs %-10s %7.0f B/s %6.0f frames/s crc_err %llu loss %.2f%% hb %s%s%s\n", t,
-                    imu::link::toString(source->linkState()), s.bytesInPerSecond, s.framesPerSecond,
+        // The state as the GUI shows it: connecting / connected / no data / communication lost /
+        // failed / reconnecting.
+        const imu::vehicle::LinkHealth health = vehicle.linkHealth();
+        std::printf("%5.1fs %-18s %7.0f B/s %6.0f frames/s crc_err %llu loss %.2f%% hb %s%s%s\n", t,
+                    imu::vehicle::toString(health.state), s.bytesInPerSecond, s.framesPerSecond,
                     static_cast<unsigned long long>(s.checksumErrors), s.lossPercent, hb,
                     rc.baud ? (" baud " + std::to_string(rc.baud)).c_str() : "",
                     perMessage(s).c_str());
-        if (source->linkState() != imu::link::LinkState::Open && !source->lastError().empty())
-            std::printf("       %s\n", source->lastError().c_str());
+        if (!health.error.empty()) std::printf("       %s\n", health.error.c_str());
         std::fflush(stdout);
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -101,14 +103,7 @@ int runLink(const std::vector<std::string>& argv) {
     const auto progress = vehicle.parameterProgress();
     source->stop();
     for (const auto& f : source->forwardCounters())
-        std::printf(
-            "forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams (%llu "
-            "bytes) in\n",
-            f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
-            static_cast<unsigned long long>(f.bytesOut),
-            static_cast<unsigned long long>(f.framesDropped),
-            static_cast<unsigned long long>(f.datagramsIn),
-            static_cast<unsigned long long>(f.bytesIn));
+        std::printf("forward %s\n", imu::link::describe(f).c_str());
 
     const double lost = s.framesLost + s.frames > 0
                             ? 100.0 * double(s.framesLost) / double(s.framesLost + s.frames)

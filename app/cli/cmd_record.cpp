@@ -184,11 +184,7 @@ int runRecord(const std::vector<std::string>& argv) {
         static_cast<unsigned long long>(stats.recordsDropped),
         static_cast<unsigned long long>(stats.writeErrors));
     for (const auto& f : forwarder.counters())
-        std::printf("forward %s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams in\n",
-                    f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
-                    static_cast<unsigned long long>(f.bytesOut),
-                    static_cast<unsigned long long>(f.framesDropped),
-                    static_cast<unsigned long long>(f.datagramsIn));
+        std::printf("forward %s\n", imu::link::describe(f).c_str());
     const auto link = runner.counters();
     std::printf("connections: %llu (%llu lost)\n", static_cast<unsigned long long>(link.connects),
                 static_cast<unsigned long long>(link.losses));

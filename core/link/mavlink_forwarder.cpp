@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "io/thread_name.hpp"
@@ -19,7 +20,7 @@ struct MavlinkForwarder::Peer {
     ForwardTarget target;
     int fd{-1};
     std::atomic<std::uint64_t> framesOut{0}, bytesOut{0}, framesDropped{0}, datagramsIn{0},
-        bytesIn{0};
+        bytesIn{0}, refusals{0};
     ~Peer() {
         if (fd >= 0) ::close(fd);
     }
@@ -138,6 +139,7 @@ void MavlinkForwarder::receiveLoop() {
                 const ssize_t n = ::recv(peer.fd, buffer.data(), buffer.size(), MSG_DONTWAIT);
                 // n < 0: drained (EAGAIN), or the ICMP "refused" of a peer not listening yet.
                 if (n < 0 && errno != ECONNREFUSED) break;
+                if (n < 0) ++peer.refusals;
                 if (n <= 0) continue;
                 ++peer.datagramsIn;
                 peer.bytesIn += static_cast<std::uint64_t>(n);
@@ -151,7 +153,21 @@ std::vector<ForwardPeerCounters> MavlinkForwarder::counters() const {
     std::vector<ForwardPeerCounters> out;
     for (const auto& p : peers_)
         out.push_back({toString(p->target), p->framesOut, p->bytesOut, p->framesDropped,
-                       p->datagramsIn, p->bytesIn});
+                       p->datagramsIn, p->bytesIn, p->refusals});
+    return out;
+}
+
+std::string describe(const ForwardPeerCounters& f) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%s: %llu frames (%llu bytes) out, %llu dropped, %llu datagrams (%llu bytes) in",
+                  f.target.c_str(), static_cast<unsigned long long>(f.framesOut),
+                  static_cast<unsigned long long>(f.bytesOut),
+                  static_cast<unsigned long long>(f.framesDropped),
+                  static_cast<unsigned long long>(f.datagramsIn),
+                  static_cast<unsigned long long>(f.bytesIn));
+    std::string out = text;
+    if (f.refusals > 0) out += ", not listening (" + std::to_string(f.refusals) + " refusals)";
     return out;
 }
 

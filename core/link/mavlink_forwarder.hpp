@@ -41,7 +41,14 @@ struct ForwardPeerCounters {
     std::uint64_t framesDropped{0};  // socket buffer full, or the peer refused (not listening)
     std::uint64_t datagramsIn{0};    // datagrams from the peer, handed to the IMU
     std::uint64_t bytesIn{0};
+    // ICMP "port unreachable" reports: nothing listens on the peer's port. UDP cannot tell a
+    // frame that reached a listener from one that did not, so framesOut counts what was sent.
+    std::uint64_t refusals{0};
 };
+
+// "udp:127.0.0.1:14550: 120 frames (4,100 bytes) out, 0 dropped, 2 datagrams (40 bytes) in"
+// plus ", not listening (3 refusals)" when the peer refused.
+std::string describe(const ForwardPeerCounters& counters);
 
 class MavlinkForwarder {
   public:
