@@ -19,7 +19,7 @@
 #include "protocol/msg_param.hpp"
 #include "protocol/parser.hpp"
 #include "protocol/text.hpp"
-#include "sitl_child.hpp"
+#include "../support/sitl_child.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/mavlink_telemetry_source.hpp"
 

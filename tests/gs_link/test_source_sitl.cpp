@@ -8,7 +8,7 @@
 #include <cmath>
 #include <thread>
 
-#include "sitl_child.hpp"
+#include "../support/sitl_child.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/mavlink_telemetry_source.hpp"
 

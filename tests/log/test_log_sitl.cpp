@@ -12,6 +12,7 @@
 #include <map>
 #include <thread>
 
+#include "../support/sitl_child.hpp"
 #include "link/link_factory.hpp"
 #include "link/link_runner.hpp"
 #include "link/link_spec.hpp"
@@ -31,52 +32,17 @@ namespace {
 using namespace imu::log;
 namespace mav = imu::mavlink;
 
-// imu-sitl as a child process, ready once it printed its TCP port.
-class Sitl {
-  public:
-    explicit Sitl(std::vector<std::string> args) {
-        args.insert(args.begin(), {"--tcp", "auto", "--no-pty"});
-        int out[2];
-        if (::pipe(out) != 0) return;
-        pid_ = ::fork();
-        if (pid_ == 0) {
-            ::dup2(out[1], STDOUT_FILENO);
-            ::close(out[0]);
-            ::close(out[1]);
-            std::vector<char*> argv{const_cast<char*>(IMU_SITL_PATH)};
-            for (auto& a : args) argv.push_back(a.data());
-            argv.push_back(nullptr);
-            ::execv(IMU_SITL_PATH, argv.data());
-            ::_exit(127);
-        }
-        ::close(out[1]);
-        std::string text;
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-        while (port_ == 0 && std::chrono::steady_clock::now() < deadline) {
-            pollfd p{out[0], POLLIN, 0};
-            if (::poll(&p, 1, 50) <= 0) continue;
-            char buf[256];
-            const ssize_t n = ::read(out[0], buf, sizeof buf);
-            if (n <= 0) break;
-            text.append(buf, std::size_t(n));
-            const auto at = text.find("COM2 tcp ");
-            const auto nl = at == std::string::npos ? at : text.find('\n', at);
-            if (nl != std::string::npos) port_ = std::atoi(text.c_str() + text.rfind(':', nl) + 1);
-        }
-        ::close(out[0]);
-    }
-    ~Sitl() {
-        if (pid_ > 0) {
-            ::kill(pid_, SIGTERM);
-            int status;
-            ::waitpid(pid_, &status, 0);
-        }
-    }
-    int port() const { return port_; }
+std::vector<std::string> onTcp(std::vector<std::string> args) {
+    args.insert(args.begin(), {"--tcp", "auto", "--no-pty"});
+    return args;
+}
 
-  private:
-    pid_t pid_ = -1;
-    int port_ = 0;
+// imu-sitl as a child process, ready once it printed its TCP port.
+class Sitl : public imu::test::SitlChild {
+  public:
+    explicit Sitl(std::vector<std::string> args)
+        : SitlChild(IMU_SITL_PATH, onTcp(std::move(args))) {}
+    int port() const { return tcpPort(); }
 };
 
 struct Recording {
@@ -185,7 +151,8 @@ TEST(LogSitl, RecordedLogHoldsWhatArrivedAndExports) {
 imu::quat::Vec3<double> simulatedField(const imu::test::TempDir& dir) {
     const std::string truth = dir.file("truth.json");
     const std::string cmd = std::string(IMU_SITL_PATH) +
-                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth + " > /dev/null";
+                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth +
+                            " > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     const std::string json = imu::test::readText(truth);
     const auto at = json.find('[', json.find("\"earth_field_ned_ut\""));

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "../support/child_process.hpp"
+#include "../support/sitl_child.hpp"
 #include "log/tlog_reader.hpp"
 #include "log/tlog_writer.hpp"
 #include "log_test_util.hpp"
@@ -27,20 +28,7 @@ namespace {
 using namespace std::chrono;
 using imu::testing_support::ChildProcess;
 
-// A port nothing listens on now (the kernel's choice for an ephemeral bind).
-int freeTcpPort() {
-    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof a;
-    int port = 0;
-    if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-        ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0)
-        port = ntohs(a.sin_port);
-    ::close(s);
-    return port;
-}
+using imu::test::freeTcpPort;
 
 // An established TCP connection to 127.0.0.1:port (the server's end) in /proc/net/tcp.
 bool tcpEstablished(int port) {

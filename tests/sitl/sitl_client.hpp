@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/sitl_child.hpp"
 #include "protocol/mavlink.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_command.hpp"
@@ -17,23 +18,10 @@
 
 namespace imu::test {
 
-class SitlProcess {
+// imu-sitl (IMU_SITL_PATH: in test_mcu_qemu the QEMU launcher) with `args`.
+class SitlProcess : public SitlChild {
   public:
-    explicit SitlProcess(std::vector<std::string> args);
-    ~SitlProcess();
-    SitlProcess(const SitlProcess&) = delete;
-    SitlProcess& operator=(const SitlProcess&) = delete;
-
-    bool started() const { return tcpPort_ != 0 || !ptyPath_.empty(); }
-    int tcpPort() const { return tcpPort_; }
-    const std::string& ptyPath() const { return ptyPath_; }
-    // SIGTERM and wait; returns the exit status (-1 if it had to be killed).
-    int stop();
-
-  private:
-    pid_t pid_ = -1;
-    int tcpPort_ = 0;
-    std::string ptyPath_;
+    explicit SitlProcess(const std::vector<std::string>& args) : SitlChild(IMU_SITL_PATH, args) {}
 };
 
 class MavClient {
