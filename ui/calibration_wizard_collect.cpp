@@ -17,7 +17,6 @@
 namespace imu::ui {
 
 namespace {
-constexpr double kStaleS = 1.0;  // no new RAW_IMU for this long: the link dropped, pause
 constexpr double kRateWindowS = 1.0;
 const char* const kPlaneNames[3] = {"XY", "YZ", "ZX"};
 const int kPlaneAxes[3][2] = {{0, 1}, {1, 2}, {2, 0}};
@@ -85,10 +84,8 @@ void CollectPage::initializePage() {
     settings.expected = ctx_.wmm;
     ctx_.session = std::make_unique<calibration::LiveCalibrationSession>(settings);
     ctx_.report.reset();
-    cursor_ = ctx_.vehicle->rawImuTap().cursorAtEnd();
-    lost_ = 0;
-    lastArrival_ = vehicle::monotonicSeconds();
-    rateWindowStart_ = lastArrival_;
+    rateWindowStart_ = vehicle::monotonicSeconds();
+    feed_.start(ctx_.vehicle->rawImuTap(), rateWindowStart_);
     rateWindowCount_ = 0;
     arrivalRateHz_ = 0;
     plotted_ = 0;
@@ -112,18 +109,8 @@ double CollectPage::progress() const {
 void CollectPage::poll() {
     if (!ctx_.session) return;
     const double now = vehicle::monotonicSeconds();
-    batch_.clear();
-    lost_ += ctx_.vehicle->rawImuTap().readSince(cursor_, batch_);
     const bool wasComplete = isComplete();
-    if (!batch_.empty()) {
-        if (ctx_.session->paused()) ctx_.session->resume();
-        for (const auto& r : batch_)
-            ctx_.session->addRawImu(r.value.timeS, r.value.mag, r.value.accel);
-        lastArrival_ = batch_.back().now;
-        rateWindowCount_ += batch_.size();
-    } else if (now - lastArrival_ > kStaleS && !ctx_.session->paused()) {
-        ctx_.session->pause();
-    }
+    rateWindowCount_ += feed_.pump(ctx_.vehicle->rawImuTap(), *ctx_.session, now);
     if (now - rateWindowStart_ >= kRateWindowS) {
         arrivalRateHz_ = double(rateWindowCount_) / (now - rateWindowStart_);
         rateWindowStart_ = now;
@@ -191,7 +178,7 @@ void CollectPage::refresh() {
                                 .arg(st.coveredFraction * 100, 0, 'f', 0));
     hint_->setText(st.paused ? tr("<b>Link lost \u2014 paused.</b> No RAW_IMU for over %1 s; "
                                   "collection resumes on reconnect, nothing collected is lost.")
-                                   .arg(kStaleS, 0, 'f', 0)
+                                   .arg(vehicle::CalibrationFeed::kStaleAfterS, 0, 'f', 0)
                              : tr("<b>Next:</b> ") + QString::fromStdString(st.hint));
     hint_->setToolTip(QString::fromStdString(st.hintDetail));
     counts_->setText(tr("Samples: %1 received, %2 accepted, %3 spikes, %4 overflow, %5 lost; "
@@ -200,10 +187,10 @@ void CollectPage::refresh() {
                          .arg(st.accepted)
                          .arg(st.spikes)
                          .arg(st.overflow)
-                         .arg(lost_)
+                         .arg(feed_.lost())
                          .arg(arrivalRateHz_, 0, 'f', 1)
                          .arg(st.rateHz, 0, 'f', 1));
-    counts_->setStyleSheet(lost_ > 0 ? QStringLiteral("color:#b05000") : QString());
+    counts_->setStyleSheet(feed_.lost() > 0 ? QStringLiteral("color:#b05000") : QString());
     blocker_->setText(st.progress >= 100 ? QString() : tr("Not complete yet: ") + blockerText(st));
     QStringList w;
     for (const auto& x : st.warnings) w << QString::fromStdString(x.text);

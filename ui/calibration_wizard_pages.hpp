@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ui/calibration_wizard.hpp"
+#include "vehicle/calibration_feed.hpp"
 #include "vehicle/mavlink_calibration_transport.hpp"
 
 class QButtonGroup;
@@ -61,7 +62,7 @@ class CollectPage : public QWizardPage {
     double progress() const;
     void stopCollecting();
     // Samples the tap overwrote before this page read them (0 unless the GUI stalled).
-    std::uint64_t lostSamples() const { return lost_; }
+    std::uint64_t lostSamples() const { return feed_.lost(); }
     // RAW_IMU per second of wall time, as they arrive (the session's rate is device time).
     double arrivalRateHz() const { return arrivalRateHz_; }
     bool linkPaused() const;
@@ -85,10 +86,7 @@ class CollectPage : public QWizardPage {
     QLabel* warnings_;
     QProgressBar* progress_;
     QTimer* timer_;
-    std::uint64_t cursor_ = 0;
-    std::uint64_t lost_ = 0;
-    std::vector<vehicle::Received<vehicle::RawImuInput>> batch_;
-    double lastArrival_ = 0;
+    vehicle::CalibrationFeed feed_;
     double rateWindowStart_ = 0;
     std::size_t rateWindowCount_ = 0;
     double arrivalRateHz_ = 0;

@@ -19,6 +19,7 @@
 #include "geo/wmm.hpp"
 #include "live_link.hpp"
 #include "magcal_text.hpp"
+#include "vehicle/calibration_feed.hpp"
 #include "vehicle/calibration_writeback.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/mavlink_calibration_transport.hpp"
@@ -29,7 +30,6 @@ using namespace imu::cli;
 namespace cal = imu::calibration;
 namespace veh = imu::vehicle;
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
-constexpr double kStaleS = 1.0;  // no RAW_IMU for this long: the link dropped, pause (as the GUI)
 
 const char* kUsage =
     "usage: imustation-cli calibrate SPEC --out CAL.json [--write [--force]] [--duration S]\n"
@@ -82,7 +82,7 @@ void printProgress(double t, const cal::LiveCalibrationSession& session, std::ui
         std::printf(
             "       link lost - paused: no RAW_IMU for over %.0f s; nothing collected is "
             "lost\n",
-            kStaleS);
+            veh::CalibrationFeed::kStaleAfterS);
     } else {
         const cal::LiveBlocker b = session.blocker(st);
         if (b.verdict)
@@ -190,29 +190,20 @@ int runCalibrate(const std::vector<std::string>& argv) {
     std::signal(SIGTERM, onSignal);
     cal::LiveCalibrationSession session(settings);
     const auto& tap = link.vehicle().rawImuTap();
-    std::uint64_t cursor = tap.cursorAtEnd(), lost = 0;
-    std::vector<veh::Received<veh::RawImuInput>> batch;
     const double start = veh::monotonicSeconds();
-    double lastArrival = start, nextPrint = start + 1;
+    veh::CalibrationFeed feed;
+    feed.start(tap, start);
+    double nextPrint = start + 1;
     while (!gStop && session.progress() < 100 && veh::monotonicSeconds() - start < duration) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         const double now = veh::monotonicSeconds();
-        batch.clear();
-        lost += tap.readSince(cursor, batch);
-        if (!batch.empty()) {
-            if (session.paused()) session.resume();
-            for (const auto& r : batch)
-                session.addRawImu(r.value.timeS, r.value.mag, r.value.accel);
-            lastArrival = batch.back().now;
-        } else if (now - lastArrival > kStaleS && !session.paused()) {
-            session.pause();
-        }
+        feed.pump(tap, session, now);
         if (now >= nextPrint) {
             nextPrint += 1;
-            printProgress(now - start, session, lost);
+            printProgress(now - start, session, feed.lost());
         }
     }
-    printProgress(veh::monotonicSeconds() - start, session, lost);
+    printProgress(veh::monotonicSeconds() - start, session, feed.lost());
     if (session.samples().mag.empty())
         return fail(kExitNoLink, "no RAW_IMU arrived from " + link.description());
     std::printf("collection %s after %.1f s\n\n",

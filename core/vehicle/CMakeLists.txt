@@ -1,4 +1,5 @@
 target_sources(imucore PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/calibration_feed.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/calibration_writeback.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_adapter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_calibration_transport.cpp
