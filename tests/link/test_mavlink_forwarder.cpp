@@ -52,7 +52,7 @@ struct UdpSocket {
 
 std::vector<std::uint8_t> heartbeatFrame(mavlink::Encoder& encoder) {
     std::array<std::uint8_t, mavlink::kMaxFrameLength> frame{};
-    const std::size_t n = encoder.encode(mavlink::Heartbeat{}, frame);
+    const std::size_t n = encoder.encode(mavlink::msg::Heartbeat{}, frame);
     return {frame.begin(), frame.begin() + n};
 }
 
