@@ -46,8 +46,9 @@ TEST(EllipsoidFit, RecoversFullSoftIronWithOnePercentNoiseAndSeventyPercentCover
         raw.size(), fit.diagnostics.residualRmsMicroTesla,
         100 * fit.diagnostics.residualRmsRelative, fit.diagnostics.conditioning);
     const Errors e = compare(fit.model, d.truthModel(kField), "70 % coverage, 1 % noise");
-    EXPECT_LT(e.softIron, 0.005);
-    EXPECT_LT(e.offset, 0.005);
+    // The README's figures, at the precision printed: W within 0.12 %, b within 0.17 % of F.
+    EXPECT_LT(e.softIron, 0.00125);
+    EXPECT_LT(e.offset, 0.00175);
     EXPECT_LT(e.field, 0.005);
     EXPECT_TRUE(fit.model.softIron.isApprox(fit.model.softIron.transpose(), 1e-12));
     EXPECT_NEAR(fit.model.softIron.determinant(), 1.0, 1e-9);
@@ -120,9 +121,12 @@ TEST(EllipsoidFit, HeadingErrorAfterCalibrationOverALevelTurn) {
         sumSqRaw += eRaw * eRaw;
     }
     const double rms = std::sqrt(sumSq / steps) * kDeg;
-    std::printf("level turn heading error: %.3f deg RMS calibrated, %.2f deg RMS raw\n", rms,
-                std::sqrt(sumSqRaw / steps) * kDeg);
-    EXPECT_LT(rms, 0.5);
+    const double rmsRaw = std::sqrt(sumSqRaw / steps) * kDeg;
+    std::printf("level turn heading error: %.4f deg RMS calibrated, %.4f deg RMS raw\n", rms,
+                rmsRaw);
+    // The README: 0.30 deg RMS after calibration, 18.2 deg uncalibrated.
+    EXPECT_NEAR(rms, 0.30, 0.005);
+    EXPECT_NEAR(rmsRaw, 18.2, 0.05);
 }
 
 TEST(DiagonalFit, RecoversADiagonalDistortionInEquationOneForm) {
@@ -154,6 +158,9 @@ TEST(DiagonalFit, CostOfDroppingTheOffDiagonalTerms) {
     ASSERT_TRUE(full.diagnostics.ok());
     const auto diag = fitDiagonal(raw, {}, &full.model);
     ASSERT_TRUE(diag.diagnostics.ok());
+    // The README: 2.4, 2.9 and 5.2 deg RMS at dips of 0, 31.9 and 60 deg.
+    const double readmeDeg[] = {2.4, 2.9, 5.2};
+    int k = 0;
     for (double dipDeg : {0.0, 31.9, 60.0}) {
         const auto fullErr = levelTurnHeadingError(
             full.model, [&](const Vector3d& m) { return full.model.apply(m); }, dipDeg / kDeg);
@@ -166,6 +173,7 @@ TEST(DiagonalFit, CostOfDroppingTheOffDiagonalTerms) {
             100 * diag.diagnostics.residualRmsRelative, 100 * full.diagnostics.residualRmsRelative);
         EXPECT_LT(fullErr.rmsRad * kDeg, 1e-6);
         EXPECT_GT(diagErr.rmsRad * kDeg, 0.5);  // 6 % off-diagonal soft iron costs degrees
+        EXPECT_NEAR(diagErr.rmsRad * kDeg, readmeDeg[k++], 0.05) << "dip " << dipDeg;
     }
 }
 

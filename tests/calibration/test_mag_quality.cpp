@@ -150,7 +150,7 @@ TEST(MagQuality, SpikesDoNotSpoilTheRun) {
     print("5 % spikes", r);
     std::printf("spikes injected %zu, screened %zu, fit outliers %zu\n", injected, r.spikeSamples,
                 r.ellipsoid.diagnostics.outliers);
-    EXPECT_GE(double(r.spikeSamples), 0.95 * double(injected));
+    EXPECT_EQ(r.spikeSamples, injected) << "the README: all rejected";
     EXPECT_TRUE(r.good());
 }
 

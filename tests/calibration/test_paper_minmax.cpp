@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "calibration/hmc5883l_scale.hpp"
 #include "calibration/paper_minmax.hpp"
@@ -56,12 +57,14 @@ TEST(PaperTableOne, EquationsAsPrintedAgainstPrintedValues) {
     // S_x is not reproduced as printed (1 vs 1.119); the symmetric form comes within 0.6 %.
     EXPECT_GT(std::abs(s[0] - kTableOneScale[0]), 0.1);
     EXPECT_NEAR(sSym[0], kTableOneScale[0], 0.007);
-    // No printed B is reproduced in nT; the magnitudes are a tenth of |eq. 3| (within 5 %)
-    // for the symmetric S, and B_x has the opposite sign.
+    EXPECT_NEAR(sSym[0], 1.113, 0.0005);  // the README's table
+    EXPECT_NEAR(bSym[0], 33.4, 0.05);
+    // No printed B is reproduced in nT; the magnitudes are a tenth of |eq. 3| (within 4 %, the
+    // README) for the symmetric S, and B_x has the opposite sign.
     for (int i = 0; i < 3; ++i) EXPECT_GT(std::abs(b[i] - kTableOneOffset[i]), 20.0);
     for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(std::abs(bSym[i]) / 10, std::abs(kTableOneOffset[i]),
-                    0.05 * std::abs(kTableOneOffset[i]));
+                    0.04 * std::abs(kTableOneOffset[i]));
     EXPECT_LT(bSym[0] * kTableOneOffset[0], 0.0);
     EXPECT_GT(bSym[1] * kTableOneOffset[1], 0.0);
     EXPECT_GT(bSym[2] * kTableOneOffset[2], 0.0);
@@ -96,8 +99,9 @@ Expected paperTruth(const Distortion& d) {
     return e;
 }
 
-void expectRecovered(const PaperCalibration<double>& c, const Expected& truth, double fieldUt,
-                     const char* label) {
+// Returns the largest S error (relative) and B error (relative to F).
+std::pair<double, double> expectRecovered(const PaperCalibration<double>& c, const Expected& truth,
+                                          double fieldUt, const char* label) {
     const Vec3 sErr = (c.scale - truth.scale).cwiseQuotient(truth.scale);
     const Vec3 bErr = (c.offset - truth.offset) / (fieldUt * truth.scale.maxCoeff());
     std::printf("%s: S = (%.4f %.4f %.4f) truth (%.4f %.4f %.4f), max S error %.3f %%\n", label,
@@ -108,6 +112,7 @@ void expectRecovered(const PaperCalibration<double>& c, const Expected& truth, d
                 truth.offset[2], 100 * bErr.cwiseAbs().maxCoeff());
     EXPECT_LT(sErr.cwiseAbs().maxCoeff(), 0.01) << label;
     EXPECT_LT(bErr.cwiseAbs().maxCoeff(), 0.01) << label;
+    return {sErr.cwiseAbs().maxCoeff(), bErr.cwiseAbs().maxCoeff()};
 }
 
 constexpr double kField = 45.7;  // uT, Hanoi
@@ -127,8 +132,11 @@ TEST(PaperMinMax, RecoversDiagonalScaleAndOffsetAtFullCoverage) {
     const auto raw = testing::distort(testing::spiralDirections(6000), kField, d, kNoise);
     const auto mm = collect(raw);
     EXPECT_EQ(mm.rejectedSpikes(), 0u);
-    expectRecovered(mm.calibration(PaperScaleForm::AsPrinted), paperTruth(d), kField,
-                    "eq.2 as printed, y largest");
+    const auto [sErr, bErr] = expectRecovered(mm.calibration(PaperScaleForm::AsPrinted),
+                                              paperTruth(d), kField, "eq.2 as printed, y largest");
+    // The README's figures, at the precision printed: S within 0.26 %, B within 0.15 % of F.
+    EXPECT_LT(sErr, 0.00265);
+    EXPECT_LT(bErr, 0.00155);
     expectRecovered(mm.calibration(PaperScaleForm::Symmetric), paperTruth(d), kField,
                     "eq.2 symmetric, y largest");
 }
@@ -169,8 +177,7 @@ TEST(PaperMinMax, FivePercentSpikesAreRejected) {
     const auto mm = collect(raw);
     std::printf("spikes injected %zu, rejected %zu (%.1f %%)\n", injected, mm.rejectedSpikes(),
                 100.0 * double(mm.rejectedSpikes()) / double(injected));
-    EXPECT_GE(double(mm.rejectedSpikes()), 0.95 * double(injected));
-    EXPECT_LE(double(mm.rejectedSpikes()), 1.01 * double(injected));
+    EXPECT_EQ(mm.rejectedSpikes(), injected) << "the README: all rejected";
     expectRecovered(mm.calibration(PaperScaleForm::AsPrinted), paperTruth(d), kField,
                     "with 5 % spikes");
     // Without any screening the same data ruins plain min/max.

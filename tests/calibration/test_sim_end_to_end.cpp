@@ -44,9 +44,11 @@ TEST(SimEndToEnd, TumbleCalibratesAgainstTheSimulatorsTruth) {
         heading.rmsRad * kDeg);
     for (const auto& i : r.issues)
         std::printf("    %s: %s\n", toString(i.verdict), i.reason.c_str());
-    EXPECT_LT(softErr, 0.005);
-    EXPECT_LT(offErr, 0.005);
-    EXPECT_LT(heading.rmsRad * kDeg, 0.5);
+    // The README's figures, at the precision printed: W within 0.018 %, b within 0.013 %,
+    // heading 0.009 deg RMS.
+    EXPECT_LT(softErr, 0.000185);
+    EXPECT_LT(offErr, 0.000135);
+    EXPECT_LT(heading.rmsRad * kDeg, 0.0095);
 }
 
 TEST(SimEndToEnd, OneAxisProfileIsNotGood) {

@@ -1,10 +1,25 @@
 // The EKF (and the baselines) never touch the heap: global operator new/delete are replaced in
-// this executable and any call while the guard is armed fails the test.
+// this executable and any call while the guard is armed fails the test. Eigen's own heap path
+// (dynamic-size matrices, temporaries too large for the stack) calls malloc, not operator new:
+// it is guarded with EIGEN_RUNTIME_NO_MALLOC, which asks Eigen to check
+// set_is_malloc_allowed(false) before each allocation, and Eigen's assertion is counted here (it
+// must work with NDEBUG too, so eigen_assert is this file's own, defined before any Eigen
+// header; any other Eigen assertion while armed counts as well).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
+
+namespace {
+std::atomic<long> g_eigenRefusals{0};
+}  // namespace
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x)              \
+    do {                             \
+        if (!(x)) ++g_eigenRefusals; \
+    } while (false)
+#include <Eigen/Core>
 
 #include "estimation/ekf.hpp"
 #include "estimation/madgwick.hpp"
@@ -64,10 +79,22 @@ imu::ImuSample<T> sampleAt(int k) {
     return s;
 }
 
+// Arms both guards: operator new/delete counted, Eigen's malloc path refused and counted.
+void arm() {
+    g_allocations = 0;
+    g_eigenRefusals = 0;
+    g_armed = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+}
+long disarm() {
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_armed = false;
+    return g_allocations.load() + g_eigenRefusals.load();
+}
+
 template <typename T>
 long allocationsDuringRun() {
-    g_allocations = 0;
-    g_armed = true;
+    arm();
     {
         imu::Ekf<T> ekf;
         ekf.setMagneticReference(imu::quat::Vec3<T>(T(38.77), T(-1.18), T(24.15)));
@@ -88,17 +115,27 @@ long allocationsDuringRun() {
         volatile T sink = ekf.euler().yaw + madgwick.euler().yaw + mahony.euler().yaw;
         (void)sink;
     }
-    g_armed = false;
-    return g_allocations.load();
+    return disarm();
 }
 
 TEST(NoAllocation, GuardDetectsAnAllocation) {
-    g_allocations = 0;
-    g_armed = true;
+    arm();
     int* p = new int(3);
     delete p;
-    g_armed = false;
-    EXPECT_EQ(g_allocations.load(), 2);
+    EXPECT_EQ(disarm(), 2);
+}
+
+TEST(NoAllocation, GuardDetectsEigensMallocPath) {
+    arm();
+    {
+        Eigen::MatrixXd m(12, 12);  // dynamic size: Eigen's aligned_malloc, not operator new
+        m.setIdentity();
+        volatile double sink = m(3, 3);
+        (void)sink;
+    }
+    const long allocations = g_allocations.load();
+    EXPECT_EQ(disarm(), 1);
+    EXPECT_EQ(allocations, 0) << "Eigen went through malloc, which operator new never sees";
 }
 
 TEST(NoAllocation, EkfAndBaselinesDouble) {

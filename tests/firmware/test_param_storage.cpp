@@ -162,6 +162,13 @@ void interruptEveryByte(bool flash, bool withPreviousSet) {
                 flash ? "flash" : "ram", withPreviousSet ? "previous set" : "first save", total + 1,
                 sawOld, sawNew, sawNone);
     EXPECT_GT(sawNew, 0);
+    if (flash && withPreviousSet) {
+        // The README's figure: the CRC is written last, so only the complete save (the last of
+        // the total + 1 cut points) yields the new set; every earlier cut the old one.
+        EXPECT_EQ(total + 1, 174u);
+        EXPECT_EQ(sawNew, 1);
+        EXPECT_EQ(sawOld, int(total));
+    }
 }
 
 TEST(ParamStorage, InterruptedAtEveryByteKeepsOldOrNew) {

@@ -51,10 +51,12 @@ TEST(WmmNoaa, AllHundredTestPointsMatch) {
                                     {field->totalNt, p.f}};
         const auto where = ::testing::Message() << "at " << p.year << " " << p.heightKm << " km "
                                                 << p.latDeg << ", " << p.lonDeg;
-        EXPECT_LE(dErr, 0.01) << where;
-        EXPECT_LE(iErr, 0.01) << where;
+        // The README: within 0.005 deg (NOAA prints angles to 2 decimals, so half of their last
+        // digit is all the rounding allows) and 0.001 nT (NOAA prints 6 decimals).
+        EXPECT_LE(dErr, 0.005) << where;
+        EXPECT_LE(iErr, 0.005) << where;
         for (const auto& c : comps) {
-            EXPECT_NEAR(c[0], c[1], 1.0) << where;
+            EXPECT_NEAR(c[0], c[1], 0.001) << where;
             maxComponent = std::max(maxComponent, std::abs(c[0] - c[1]));
         }
         maxD = std::max(maxD, dErr);
@@ -62,13 +64,13 @@ TEST(WmmNoaa, AllHundredTestPointsMatch) {
 
         // The NED vector in uT is the same field.
         const Eigen::Vector3d ned = field->nedUt();
-        EXPECT_NEAR(ned.x(), p.x * 1e-3, 1e-3) << where;
-        EXPECT_NEAR(ned.y(), p.y * 1e-3, 1e-3) << where;
-        EXPECT_NEAR(ned.z(), p.z * 1e-3, 1e-3) << where;
+        EXPECT_NEAR(ned.x(), p.x * 1e-3, 1e-6) << where;  // 0.001 nT in uT
+        EXPECT_NEAR(ned.y(), p.y * 1e-3, 1e-6) << where;
+        EXPECT_NEAR(ned.z(), p.z * 1e-3, 1e-6) << where;
     }
     std::printf(
-        "NOAA WMM2025 test points: %zu; max |error| declination %.4f deg, inclination %.4f deg "
-        "(NOAA prints 2 decimals), X/Y/Z/H/F %.4f nT\n",
+        "NOAA WMM2025 test points: %zu; max |error| declination %.6f deg, inclination %.6f deg "
+        "(NOAA prints 2 decimals), X/Y/Z/H/F %.6f nT\n",
         points.size(), maxD, maxI, maxComponent);
 }
 
