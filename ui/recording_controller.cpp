@@ -7,9 +7,8 @@
 #include <QTimer>
 #include <QWidget>
 
-#include "log/tlog_recorder.hpp"
-#include "log/tlog_writer.hpp"
 #include "vehicle/mavlink_telemetry_source.hpp"
+#include "vehicle/recording_session.hpp"
 
 namespace imu::ui {
 
@@ -20,13 +19,6 @@ log::TlogWriterOptions deferredCreation() {
     return options;
 }
 }  // namespace
-
-// The writer and the recorder live as long as the last tap call that uses them.
-struct RecordingController::Session {
-    // The file appears with the first frame: a link that never comes up leaves none.
-    log::TlogWriter writer{deferredCreation()};
-    log::TlogRecorder recorder{writer};
-};
 
 namespace {
 
@@ -98,36 +90,30 @@ void RecordingController::begin() {
         report(tr("cannot create the log folder %1").arg(settings_.folder));
         return;
     }
-    auto session = std::make_shared<Session>();
+    // The file appears with the first frame: a link that never comes up leaves none.
+    auto session = std::make_shared<vehicle::RecordingSession>(deferredCreation());
     const QString path = freePath(settings_.folder, name);
     failedPath_ = path;
-    if (!session->writer.open(path.toStdString())) {
+    if (!session->writer().open(path.toStdString())) {
         report(tr("cannot record to %1: %2")
-                   .arg(path, QString::fromStdString(session->writer.lastError())));
+                   .arg(path, QString::fromStdString(session->writer().lastError())));
         return;
     }
     session_ = session;
-    source_->setByteTap([session](std::span<const std::uint8_t> bytes, bool sent) {
-        if (sent)
-            session->recorder.sent(bytes);
-        else if (bytes.empty())
-            session->recorder.newConnection();  // a reconnect (see ByteTap)
-        else
-            session->recorder.received(bytes);
-    });
+    source_->setByteTap(vehicle::RecordingSession::tap(session));
 }
 
 void RecordingController::end() {
     if (!session_) return;
     if (source_) source_->setByteTap({});
     // A tap call still running holds its own reference; what it writes after close() is dropped.
-    session_->writer.close();
-    const auto stats = session_->writer.stats();
+    session_->writer().close();
+    const auto stats = session_->writer().stats();
     if (stats.writeErrors > 0 && !reported_)
         report(tr("recording %1 failed: %2")
-                   .arg(QString::fromStdString(session_->writer.path()),
+                   .arg(QString::fromStdString(session_->writer().path()),
                         QString::fromStdString(stats.lastError)));
-    failedPath_ = QString::fromStdString(session_->writer.path());
+    failedPath_ = QString::fromStdString(session_->writer().path());
     // A link that never came up recorded nothing: no empty file is left behind.
     if (stats.records == 0 && stats.writeErrors == 0 && QFile::remove(failedPath_))
         failedPath_.clear();
@@ -139,11 +125,11 @@ RecordingStatus RecordingController::status() const {
     s.error = error_;
     s.path = failedPath_;
     if (session_) {
-        const auto w = session_->writer.stats();
-        const auto c = session_->recorder.counts();
-        s.active = session_->writer.isOpen();
-        s.created = session_->writer.created();
-        s.path = QString::fromStdString(session_->writer.path());
+        const auto w = session_->writer().stats();
+        const auto c = session_->recorder().counts();
+        s.active = session_->writer().isOpen();
+        s.created = session_->writer().created();
+        s.path = QString::fromStdString(session_->writer().path());
         s.bytes = w.bytesWritten;
         s.frames = c.framesReceived + c.framesSent;
         s.dropped = w.recordsDropped;
@@ -153,10 +139,10 @@ RecordingStatus RecordingController::status() const {
 
 void RecordingController::poll() {
     if (session_) {
-        const auto stats = session_->writer.stats();
+        const auto stats = session_->writer().stats();
         if (stats.writeErrors > 0 && error_.isEmpty())
             report(tr("recording %1 failed: %2")
-                       .arg(QString::fromStdString(session_->writer.path()),
+                       .arg(QString::fromStdString(session_->writer().path()),
                             QString::fromStdString(stats.lastError)));
     }
     emit statusChanged(status());

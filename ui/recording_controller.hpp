@@ -17,7 +17,8 @@ class QWidget;
 
 namespace imu::vehicle {
 class MavlinkTelemetrySource;
-}
+class RecordingSession;
+}  // namespace imu::vehicle
 
 namespace imu::ui {
 
@@ -57,7 +58,6 @@ class RecordingController : public QObject {
     void statusChanged(const imu::ui::RecordingStatus& status);
 
   private:
-    struct Session;
     void begin();
     void end();
     void poll();
@@ -68,7 +68,7 @@ class RecordingController : public QObject {
     bool enabled_;
     vehicle::MavlinkTelemetrySource* source_ = nullptr;
     QString spec_;
-    std::shared_ptr<Session> session_;
+    std::shared_ptr<vehicle::RecordingSession> session_;
     QString failedPath_;
     QString error_;
     bool reported_ = false;

@@ -15,6 +15,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/resident_memory.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot_panel.hpp"
@@ -33,13 +34,6 @@ double cpuSeconds() {
     getrusage(RUSAGE_SELF, &u);
     return u.ru_utime.tv_sec + u.ru_utime.tv_usec * 1e-6 + u.ru_stime.tv_sec +
            u.ru_stime.tv_usec * 1e-6;
-}
-
-double residentMb() {
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
 // CPU seconds per thread name (from /proc/self/task), numbered threads ("llvmpipe-3") pooled.
@@ -139,7 +133,7 @@ Queues measureQueues(vehicle::Vehicle& vehicle, const vehicle::MavlinkTelemetryS
         q.linkDropped = link->runnerCounters().inboundDropped;
         q.parserDiscarded = link->parserStats().bytesDiscarded;
     }
-    q.rssMb = residentMb();
+    q.rssMb = io::residentMegabytes();
     return q;
 }
 

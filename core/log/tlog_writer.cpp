@@ -134,7 +134,9 @@ void TlogWriter::close() {
 
 TlogWriterStats TlogWriter::stats() const {
     std::lock_guard lock(mutex_);
-    return stats_;
+    TlogWriterStats s = stats_;
+    s.bufferedBytes = buffer_.size();
+    return s;
 }
 
 std::string TlogWriter::lastError() const {

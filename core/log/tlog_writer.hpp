@@ -30,6 +30,7 @@ struct TlogWriterStats {
     std::uint64_t recordsDropped = 0;  // buffer full, closed, or lost to a write error
     std::uint64_t writeErrors = 0;
     std::uint64_t flushes = 0;
+    std::uint64_t bufferedBytes = 0;  // accepted, not yet handed to the writer thread
     std::string lastError;  // empty when none
 };
 

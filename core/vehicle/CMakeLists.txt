@@ -7,9 +7,11 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/message_stats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_compare.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/recording_session.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameter_client.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/series_buffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/series_store.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/soak.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/synthetic_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_state.cpp)

@@ -4,3 +4,10 @@ imu_add_test(test_vehicle
           test_mavlink_source.cpp test_sample_tap.cpp test_host_estimator.cpp
           test_link_health.cpp
   LIBS imucore)
+# The test-sized soak against imu-sitl --speed 0 (scripts/soak is the long one).
+if(TARGET imu-sitl)
+  imu_add_test(test_soak SOURCES test_soak_sitl.cpp ${CMAKE_SOURCE_DIR}/tests/sitl/sitl_client.cpp
+    LIBS imucore)
+  target_include_directories(test_soak PRIVATE ${CMAKE_SOURCE_DIR}/tests/sitl)
+  imu_test_uses_sitl(test_soak)
+endif()
