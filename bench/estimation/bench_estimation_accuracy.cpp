@@ -1,6 +1,8 @@
 // Accuracy table: EKF, Madgwick and Mahony on the same simulated GY-85 data, per profile.
 // Magnetometer: the simulator's calibrated stream (true iron removed); magnetic reference: the
-// simulator's earth field (what the WMM gives at the site). Scored after a 10 s settling time.
+// simulator's earth field (what the WMM gives at the site). Scored after a 10 s settling time
+// (sim/simulated_accuracy.hpp; tests/estimation/test_accuracy_table.cpp holds the README's
+// table).
 // The last four profiles (translation, fastrotation, magdisturbance, vibration) are the hard ones
 // of issue 12; tests/estimation/test_sim_profiles.cpp bounds their max error.
 #include <cstdio>
@@ -9,8 +11,7 @@
 #include <vector>
 
 #include "estimation/accuracy.hpp"
-#include "estimation/filter_runner.hpp"
-#include "sim/simulator.hpp"
+#include "sim/simulated_accuracy.hpp"
 
 namespace {
 
@@ -36,30 +37,10 @@ int main(int argc, char** argv) {
         "(errors in deg)\n\n",
         static_cast<unsigned long long>(seed), settleS);
     for (const auto& p : profiles) {
-        sim::SimConfig config;
-        config.durationS = p.durationS;
-        sim::Simulator simulator(p.kind, config, seed);
-        std::vector<ImuSample<double>> samples;
-        std::vector<estimation::AttitudeRecord> truth;
-        sim::SimStep step;
-        while (simulator.next(step)) {
-            samples.push_back(step.imuMagCalibrated);
-            truth.push_back({step.truth.t, step.truth.attitude});
-        }
-        std::vector<estimation::AccuracyRow> rows;
-        for (auto kind : {estimation::FilterKind::Ekf, estimation::FilterKind::Madgwick,
-                          estimation::FilterKind::Mahony}) {
-            estimation::RunOptions options;
-            options.kind = kind;
-            options.magneticReference = config.earthFieldNedUt;
-            const auto run = estimation::runFilter(samples, options);
-            rows.push_back(
-                {std::string(sim::profileName(p.kind)) + " " + estimation::filterName(kind),
-                 estimation::compareAttitudes(truth, run.records, settleS)});
-        }
-        std::printf("%s", estimation::formatAccuracyTable(rows).c_str());
+        const sim::SimulatedAccuracy a = sim::simulatedAccuracy(p.kind, p.durationS, seed, settleS);
+        std::printf("%s", estimation::formatAccuracyTable(a.rows).c_str());
         std::printf("(%zu samples, %.0f s; roll/yaw skipped near +-90 deg pitch: %zu)\n\n",
-                    samples.size(), p.durationS, rows.front().report.nearGimbalLock);
+                    a.samples, p.durationS, a.rows.front().report.nearGimbalLock);
     }
     std::printf(
         "targets: static <= 0.1 deg (aim 0.03 roll/pitch RMS, 0.3 yaw RMS); "

@@ -7,4 +7,5 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/gy85_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gps_fix.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulator.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simulated_accuracy.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/truth_json.cpp)

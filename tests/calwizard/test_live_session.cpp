@@ -70,6 +70,7 @@ TEST(LiveSession, TumbleReachesHundredAndMatchesTheSimulatorsTruth) {
         "rate %.1f Hz, hint '%s'\n",
         run.firstFullAtS, s.received, 100 * s.coveredFraction, s.rateHz, s.hint.c_str());
     ASSERT_GT(run.firstFullAtS, 0) << s.hint;
+    EXPECT_NEAR(run.firstFullAtS, 27, 0.5) << "the README: progress reaches 100 at 27 s";
     EXPECT_TRUE(run.monotonic);
     EXPECT_LE(run.maxProgressBeforeGood, 95.0);
     EXPECT_NEAR(s.rateHz, 100.0, 1.0);

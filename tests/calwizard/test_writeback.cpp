@@ -112,7 +112,10 @@ TEST(Writeback, TwentyPercentLossBothWaysCompletesOrRestoresNeverAMix) {
         kSeeds, completed, restored, unchanged, mixed, sumS / kSeeds, worstS,
         double(requests) / kSeeds);
     EXPECT_EQ(mixed, 0);
-    EXPECT_GE(completed, kSeeds * 95 / 100);
+    // The README: 300 completed (2.8 s mean, 6.4 s worst; simulated time, so exact per seed).
+    EXPECT_EQ(completed, kSeeds);
+    EXPECT_NEAR(sumS / kSeeds, 2.8, 0.05);
+    EXPECT_NEAR(worstS, 6.4, 0.05);
 }
 
 TEST(Writeback, StaleEchoDoesNotCompleteANewAttempt) {

@@ -87,8 +87,10 @@ TEST(WritebackSitl, TumbleCalibrationWrittenStoredAndSurvivesARestart) {
             std::printf(
                 "  axis %d: S %.4f (truth %.4f, %.2f %%), B %.3f uT (truth %.3f, %.2f %% of F)\n",
                 i, chosen.scale[i], trueS, 100 * sErr, chosen.offset[i], trueB, 100 * bErr);
-            EXPECT_LT(sErr, 0.02);
-            EXPECT_LT(bErr, 0.02);
+            // The README: S within 0.13-0.48 %, B within 0.02-0.15 % of F (at --speed 0 from
+            // boot the stream, and so the fit, is the same on every run).
+            EXPECT_LT(sErr, 0.00485);
+            EXPECT_LT(bErr, 0.00155);
         }
 
         TcpTransport transport(c);

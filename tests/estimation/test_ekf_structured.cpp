@@ -182,8 +182,9 @@ TEST(EkfStructured, OneStepEqualsDenseReferenceOnRandomStates) {
     }
     std::printf("structured vs dense step: state %.2e, covariance %.2e (relative)\n", worstX,
                 worstP);
-    EXPECT_LT(worstX, 1e-9);
-    EXPECT_LT(worstP, 1e-9);
+    // The README: within 3e-15 on the state, 2e-12 relative on P (rounding only).
+    EXPECT_LT(worstX, 3e-15);
+    EXPECT_LT(worstP, 2e-12);
 }
 
 TEST(EkfStructured, TumblingRunEqualsDenseReference) {
@@ -217,8 +218,8 @@ TEST(EkfStructured, TumblingRunEqualsDenseReference) {
     }
     std::printf("structured vs dense over 2000 steps: state %.2e, covariance %.2e (relative)\n",
                 worstX, worstP);
-    EXPECT_LT(worstX, 1e-9);
-    EXPECT_LT(worstP, 1e-9);
+    EXPECT_LT(worstX, 3e-15);
+    EXPECT_LT(worstP, 2e-12);
 }
 
 }  // namespace

@@ -59,8 +59,9 @@ Figures runEkf(sim::ProfileKind kind, double durationS, std::uint64_t seed) {
 // Runs every seed, prints and records the figures, checks the bounds on each seed.
 // knownFailure: the bound is the goal and the filter does not meet it yet (issue #12 open); the
 // figures are printed and the test is reported as skipped with the reason instead of passing.
+// todayMaxDeg: the README's "Today" figure, the worst max over the seeds at one decimal.
 void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, double rmsBoundDeg,
-                  const char* knownFailure = nullptr) {
+                  const char* knownFailure = nullptr, double todayMaxDeg = -1) {
     Figures worst;
     for (std::uint64_t seed : kSeeds) {
         const Figures f = runEkf(kind, durationS, seed);
@@ -77,6 +78,9 @@ void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, d
     }
     ::testing::Test::RecordProperty("max_total_error_deg", std::to_string(worst.maxDeg));
     ::testing::Test::RecordProperty("rms_total_error_deg", std::to_string(worst.rmsDeg));
+    if (todayMaxDeg >= 0) {
+        EXPECT_NEAR(worst.maxDeg, todayMaxDeg, 0.05) << "the README's figure for today";
+    }
     if (knownFailure && (worst.maxDeg >= maxBoundDeg || worst.rmsDeg >= rmsBoundDeg))
         GTEST_SKIP() << "KNOWN FAILURE (issue #12): " << knownFailure;
     if (knownFailure) ADD_FAILURE() << "known failure now passes: remove the known-failure mark";
@@ -88,7 +92,7 @@ void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, d
 // the rest) and drifts well under 1 deg per burst. 5 deg max leaves room for the partial trust
 // that is needed to recover; 1.5 deg RMS: most of the run is spent in or near bursts.
 TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5);
+    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, nullptr, 2.0);
 }
 
 // Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). 2 deg of
@@ -96,7 +100,7 @@ TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
 // acceleration during strokes of a third of a second; 1.5 deg RMS because half of the run is
 // fast motion. Two cycles (60 s) so the second starts with whatever the first left.
 TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5);
+    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5, nullptr, 2.2);
 }
 
 // Gentle rotations (below 15 deg/s) while the field is distorted by 20-60 % and 10-40 deg for
@@ -105,7 +109,7 @@ TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
 // up to the distortion (10-40 deg). 5 deg max allows the ramps' first second to leak in a little;
 // 1 deg RMS because most of the time the field is clean or clearly wrong.
 TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0);
+    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, nullptr, 1.4);
 }
 
 // A level-ish, nearly still board on a support vibrating at 20-45 Hz and 0.5-2 g (zero mean),
