@@ -61,8 +61,11 @@ int runSoak(const std::vector<std::string>& argv) {
     if (!soak.start(error)) return fail(kExitFailure, error);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    std::printf("soak %s for %s, a line every %.0f s\n", options.spec.c_str(),
-                seconds > 0 ? (std::to_string(seconds) + " s").c_str() : "ever", interval);
+    if (seconds > 0)
+        std::printf("soak %s for %.0f s, a line every %.0f s\n", options.spec.c_str(), seconds,
+                    interval);
+    else
+        std::printf("soak %s until stopped, a line every %.0f s\n", options.spec.c_str(), interval);
     std::fflush(stdout);
 
     using Clock = std::chrono::steady_clock;

@@ -185,7 +185,8 @@ TEST(LogSitl, RecordedLogHoldsWhatArrivedAndExports) {
 imu::quat::Vec3<double> simulatedField(const imu::test::TempDir& dir) {
     const std::string truth = dir.file("truth.json");
     const std::string cmd = std::string(IMU_SITL_PATH) +
-                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth + " > /dev/null";
+                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth +
+                            " > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     const std::string json = imu::test::readText(truth);
     const auto at = json.find('[', json.find("\"earth_field_ned_ut\""));
@@ -238,7 +239,9 @@ TEST(LogSitl, HostEkfAgreesWithTheFirmwareOnTheDemoMotions) {
         EXPECT_EQ(r.gaps, 0u) << motion;
         EXPECT_GE(r.parameterChanges, 2u) << motion;
         EXPECT_GT(r.settled.compared, 1000u) << motion;
-        EXPECT_LT(r.settled.rmsDeg, 0.5) << motion;
+        // The README: within 0.05 deg once MAG_F is set, RMS below 0.012 deg.
+        EXPECT_LT(r.settled.maxDeg, 0.05) << motion;
+        EXPECT_LT(r.settled.rmsDeg, 0.012) << motion;
     }
 }
 

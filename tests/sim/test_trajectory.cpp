@@ -155,6 +155,9 @@ TEST(TumbleProfile, CoversTheSphereOfDirectionsWithin60s) {
         100 * g, 100 * m, 100 * m30);
     EXPECT_GE(g, 0.9);
     EXPECT_GE(m, 0.9);
+    // The README: 100 % of gravity directions and 96 % of field directions in 60 s.
+    EXPECT_NEAR(g, 1.00, 0.005);
+    EXPECT_NEAR(m, 0.96, 0.005);
 }
 
 TEST(OneAxisProfile, CoversOnlyABand) {

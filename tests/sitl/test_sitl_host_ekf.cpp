@@ -19,6 +19,7 @@ namespace {
 
 struct Agreement {
     std::uint64_t compared = 0;
+    std::uint64_t unequal = 0;  // cycles where a quaternion component differs in any bit
     double maxDeg = 0;
     std::uint64_t gaps = 0;
     std::uint64_t relearns = 0;
@@ -46,6 +47,12 @@ Agreement compare(sim::ProfileKind motion, double seconds) {
                 const auto it = firmwareByMs.find(static_cast<std::uint32_t>(r->timeUsec / 1000));
                 if (!e || it == firmwareByMs.end()) continue;
                 a.maxDeg = std::max(a.maxDeg, quat::angleBetween(e->q, it->second) * 180 / M_PI);
+                // Both ran the same float arithmetic: the wire's floats are the host's, bit for
+                // bit.
+                bool same = true;
+                for (int i = 0; i < 4; ++i)
+                    same = same && static_cast<float>(e->q[i]) == static_cast<float>(it->second[i]);
+                a.unequal += same ? 0 : 1;
                 ++a.compared;
                 firmwareByMs.erase(it);
             }
@@ -63,12 +70,15 @@ TEST(SitlHostEkf, EqualsTheFirmwareAttitudeOnTheDemoMotionsFromBoot) {
                               sim::ProfileKind::Tumble, sim::ProfileKind::Drive}) {
         const Agreement a = compare(motion, 60.0);
         std::printf(
-            "%-9s 60 s from boot: %llu compared, host vs firmware max %.5f deg, %llu gaps, "
-            "%llu reference relearns\n",
-            sim::profileName(motion), static_cast<unsigned long long>(a.compared), a.maxDeg,
+            "%-9s 60 s from boot: %llu compared, %llu unequal, host vs firmware max %.5f deg, "
+            "%llu gaps, %llu reference relearns\n",
+            sim::profileName(motion), static_cast<unsigned long long>(a.compared),
+            static_cast<unsigned long long>(a.unequal), a.maxDeg,
             static_cast<unsigned long long>(a.gaps), static_cast<unsigned long long>(a.relearns));
-        EXPECT_GT(a.compared, 5900u);
+        // The README: 5998 cycles compared per demo motion, equal to the firmware's exactly.
+        EXPECT_EQ(a.compared, 5998u);
+        EXPECT_EQ(a.unequal, 0u);
         EXPECT_EQ(a.gaps, 0u);
-        EXPECT_LT(a.maxDeg, 0.01);
+        EXPECT_LT(a.maxDeg, 1e-4);
     }
 }

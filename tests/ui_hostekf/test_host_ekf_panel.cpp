@@ -92,7 +92,9 @@ TEST(HostEkfPanel, FollowsTheFirmwareOnTheRateTableAndTakesNoiseChanges) {
         << panel->differenceText().toStdString();
     EXPECT_GT(v.series().size(vehicle::series::kHostDifference), 500u);
 
-    // A noise change applies at once and moves the host away from the firmware.
+    // A noise change reaches the running estimator at once. That it changes the host's attitude
+    // (and only that) is held by HostEstimator.NoiseChangesApplyWhileRunning, which runs two
+    // estimators on the same samples: two windows of a live stream, as here, differ anyway.
     QDoubleSpinBox* gyro = panel->noiseBox(ui::HostEkfPanel::GyroNoise);
     const double firmwareGyro = gyro->value();
     gyro->setValue(firmwareGyro * 20);
@@ -101,7 +103,7 @@ TEST(HostEkfPanel, FollowsTheFirmwareOnTheRateTableAndTakesNoiseChanges) {
     const Watch tuned = watch(*panel, 3000);
     std::printf("gyro noise x20: host vs firmware worst %.5f deg (was %.5f)\n", tuned.worstDeg,
                 settled.worstDeg);
-    EXPECT_NE(tuned.worstDeg, settled.worstDeg);
+    EXPECT_GE(tuned.samples, 40) << "the host kept running with the new noise";
     EXPECT_EQ(panel->estimator().status().restarts, 0u) << "the filter carried on";
 
     QTest::qWait(1000);

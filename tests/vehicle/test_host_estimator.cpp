@@ -96,6 +96,7 @@ TEST(HostEstimator, NoiseChangesApplyWhileRunning) {
     n.gyroNoise *= 10;
     double divergedDeg = 0;
     bool changed = false;
+    bool sameBefore = true;  // until the change the two step the same samples identically
     std::uint64_t filterStartsBefore = 0;
     play(records, v, [&](double t) {
         reference.update();
@@ -106,13 +107,18 @@ TEST(HostEstimator, NoiseChangesApplyWhileRunning) {
             changed = true;
         }
         tuned.update();
-        if (reference.status().attitude && tuned.status().attitude)
-            divergedDeg = std::max(
-                divergedDeg, angleDeg(*reference.status().attitude, *tuned.status().attitude));
+        if (reference.status().attitude && tuned.status().attitude) {
+            const double deg = angleDeg(*reference.status().attitude, *tuned.status().attitude);
+            if (changed)
+                divergedDeg = std::max(divergedDeg, deg);
+            else
+                sameBefore = sameBefore && *reference.status().attitude == *tuned.status().attitude;
+        }
     });
     std::printf("noise x100 on the magnetometer, x10 on the gyro: attitudes apart by %.5f deg\n",
                 divergedDeg);
-    EXPECT_GT(divergedDeg, 1e-4);
+    EXPECT_TRUE(sameBefore) << "the two estimators differed before the noise change";
+    EXPECT_GT(divergedDeg, 1e-4) << "the noise change did not move the attitude";
     EXPECT_TRUE(tuned.status().noiseOverridden);
     EXPECT_DOUBLE_EQ(tuned.noise().magNoise, n.magNoise);
     EXPECT_EQ(tuned.status().restarts, 0u) << "a noise change does not restart the filter";
