@@ -52,8 +52,8 @@ struct SoakSample {
     std::uint64_t recordsDropped = 0;
     std::uint64_t writeErrors = 0;
     // The host EKF is stepped at display rate from the vehicle's RAW_IMU tap (4096 samples), as
-    // in the GUI. When the stream outruns it (--speed 0 on a loaded machine: 26,000 RAW_IMU/s)
-    // the tap overwrites samples it has not read; they are counted here, and the filter
+    // in the GUI. When the stream outruns it (--speed 0 on a loaded machine: 11,000-26,000
+    // RAW_IMU/s) the tap overwrites samples it has not read; they are counted here, and the filter
     // restarts at the gap. The link, the vehicle and the recorder lose nothing then: TCP paces
     // the stream to the link thread.
     std::uint64_t hostLost = 0;
