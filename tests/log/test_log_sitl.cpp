@@ -205,7 +205,9 @@ TEST(LogSitl, HostEkfAgreesWithTheFirmwareOnTheDemoMotions) {
         EXPECT_EQ(r.gaps, 0u) << motion;
         EXPECT_GE(r.parameterChanges, 2u) << motion;
         EXPECT_GT(r.settled.compared, 1000u) << motion;
-        EXPECT_LT(r.settled.rmsDeg, 0.5) << motion;
+        // The README: within 0.05 deg once MAG_F is set, RMS below 0.012 deg.
+        EXPECT_LT(r.settled.maxDeg, 0.05) << motion;
+        EXPECT_LT(r.settled.rmsDeg, 0.012) << motion;
     }
 }
 
