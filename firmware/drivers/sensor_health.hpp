@@ -1,11 +1,12 @@
 #pragma once
 // Health bookkeeping shared by the sensor drivers: what the application reports in SYS_STATUS
-// (flags, error counter) and STATUSTEXT (the latest message, with a sequence number that changes
-// whenever a new message is posted, so each event is sent once).
+// (flags, error counter) and STATUSTEXT (the latest message and its severity, with a sequence
+// number that changes whenever a new message is posted, so each event is sent once).
 #include <cstdint>
 
 #include "drivers/fixed_text.hpp"
 #include "hal/i2c.hpp"
+#include "protocol/enums.hpp"
 
 namespace imu::fw::drivers {
 
@@ -36,9 +37,12 @@ struct SensorHealth {
     uint16_t consecutiveFailures{0};
     uint32_t messageSequence{0};  // incremented with every new message
     FixedText<50> message;
+    // MAV_SEVERITY of the message: INFO for good news (found, recovered), WARNING for a fault.
+    uint8_t messageSeverity{mavlink::MAV_SEVERITY_WARNING};
 
-    void post(const FixedText<50>& text) {
+    void post(const FixedText<50>& text, uint8_t severity) {
         message = text;
+        messageSeverity = severity;
         ++messageSequence;
     }
 };

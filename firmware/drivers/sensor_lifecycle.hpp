@@ -58,7 +58,7 @@ class SensorLifecycle {
             text.append(" ok");
         }
         everConfigured_ = true;
-        health_.post(text);
+        health_.post(text, mavlink::MAV_SEVERITY_INFO);
         return true;
     }
 
@@ -68,14 +68,14 @@ class SensorLifecycle {
         if (health_.consecutiveFailures == 1) {
             FixedText<50> text;
             text.append(name_).append(" read failed (").append(describe(status)).append(")");
-            health_.post(text);
+            health_.post(text, mavlink::MAV_SEVERITY_WARNING);
         }
         if (health_.consecutiveFailures >= policy_.reinitAfterFailures) {
             health_.configured = false;
             initCountdown_ = 0;  // re-init on the next read()
             FixedText<50> text;
             text.append(name_).append(" lost, re-init");
-            health_.post(text);
+            health_.post(text, mavlink::MAV_SEVERITY_WARNING);
             health_.consecutiveFailures = 0;
         }
         return ReadStatus::Failed;
@@ -95,7 +95,7 @@ class SensorLifecycle {
         if (!lastInvalid_) {
             FixedText<50> text;
             text.append(name_).append(" ").append(invalidReason);
-            health_.post(text);
+            health_.post(text, mavlink::MAV_SEVERITY_WARNING);
         }
         lastInvalid_ = true;
         return ReadStatus::Invalid;
@@ -106,7 +106,8 @@ class SensorLifecycle {
         const char* a = text.c_str();
         const char* b = health_.message.c_str();
         while (*a != '\0' && *a == *b) ++a, ++b;
-        if (*a != *b || health_.messageSequence == 0) health_.post(text);
+        if (*a != *b || health_.messageSequence == 0)
+            health_.post(text, mavlink::MAV_SEVERITY_WARNING);
     }
 
     const char* name_;

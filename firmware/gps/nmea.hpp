@@ -12,6 +12,9 @@ namespace imu::fw::gps {
 
 enum class FixType : uint8_t { NoGps = 0, NoFix = 1, Fix2D = 2, Fix3D = 3 };
 
+// The sentence types the parser reads (Other: well-formed, nothing we need: GLL, TXT, ZDA).
+enum class SentenceType : uint8_t { None, Gga, Rmc, Gsa, Vtg, Gsv, Other };
+
 struct GpsFix {
     UtcTime time{};
     UtcDate date{};
@@ -105,6 +108,9 @@ class NmeaParser {
 
     const GpsFix& fix() const { return fix_; }
     const NmeaCounters& counters() const { return counters_; }
+    // The type of the latest good sentence (None before the first): after feed() returned true,
+    // the one it completed. A GGA closes a receiver's epoch.
+    SentenceType lastSentence() const { return lastSentence_; }
 
     // The fix type a consumer should report at `nowUs`: NoGps when nothing good was heard for
     // `timeoutUs` (receiver unplugged or silent).
@@ -174,19 +180,25 @@ class NmeaParser {
         }
         const char* type = address.text + 2;
         bool ok = false;
-        if (same(type, "GGA"))
+        SentenceType kind = SentenceType::Other;
+        if (same(type, "GGA")) {
+            kind = SentenceType::Gga;
             ok = parseGga(fields, count, nowUs);
-        else if (same(type, "RMC"))
+        } else if (same(type, "RMC")) {
+            kind = SentenceType::Rmc;
             ok = parseRmc(fields, count, nowUs);
-        else if (same(type, "GSA"))
+        } else if (same(type, "GSA")) {
+            kind = SentenceType::Gsa;
             ok = parseGsa(fields, count);
-        else if (same(type, "VTG"))
+        } else if (same(type, "VTG")) {
+            kind = SentenceType::Vtg;
             ok = parseVtg(fields, count);
-        else if (same(type, "GSV"))
+        } else if (same(type, "GSV")) {
+            kind = SentenceType::Gsv;
             ok = parseGsv(address.text, fields, count);
-        else if (same(type, "GLL") || same(type, "TXT") || same(type, "ZDA"))
+        } else if (same(type, "GLL") || same(type, "TXT") || same(type, "ZDA")) {
             ok = true;  // well-formed, nothing we need
-        else {
+        } else {
             ++counters_.unknown;
             return false;
         }
@@ -195,6 +207,7 @@ class NmeaParser {
             return false;
         }
         ++counters_.good;
+        lastSentence_ = kind;
         fix_.sentenceTimeUs = nowUs;
         updateFixType();
         return true;
@@ -421,6 +434,7 @@ class NmeaParser {
     State state_{State::Idle};
     GpsFix fix_{};
     NmeaCounters counters_{};
+    SentenceType lastSentence_{SentenceType::None};
     bool haveGga_{false};
     bool haveRmc_{false};
     uint8_t gsaNavMode_{0};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <string>
 
 #include "gps/nmea.hpp"
@@ -92,6 +93,27 @@ TEST(NmeaParser, UbloxEpochFillsTheFix) {
     EXPECT_EQ(fix.modeIndicator, 'A');
     EXPECT_EQ(fix.positionUpdates, 1u);  // RMC and GGA of one epoch: one update
     EXPECT_NEAR(parser.positionAgeSeconds(1250000), 0.25f, 1e-6);
+}
+
+// The type of the sentence feed() just completed (the firmware closes an epoch on GGA); a
+// rejected sentence leaves the last good one's type.
+TEST(NmeaParser, LastSentenceTellsTheType) {
+    using imu::fw::gps::SentenceType;
+    NmeaParser parser;
+    EXPECT_EQ(parser.lastSentence(), SentenceType::None);
+    const SentenceType types[] = {SentenceType::Rmc, SentenceType::Vtg,  SentenceType::Gga,
+                                  SentenceType::Gsa, SentenceType::Gsv,  SentenceType::Gsv,
+                                  SentenceType::Gsv, SentenceType::Other};
+    for (std::size_t i = 0; i < std::size(kEpoch); ++i) {
+        EXPECT_EQ(feedLine(parser, kEpoch[i]), 1);
+        EXPECT_EQ(parser.lastSentence(), types[i]) << kEpoch[i];
+    }
+    EXPECT_EQ(feedLine(parser, withChecksum("GNGGA,092725.00,,,,,0,00,99.99,,,,,,")), 1);
+    EXPECT_EQ(parser.lastSentence(), SentenceType::Gga);
+    EXPECT_EQ(feedLine(parser, "$GPRMC,bad*00"), 0);            // bad checksum
+    EXPECT_EQ(feedLine(parser, withChecksum("GPXYZ,1,2")), 0);  // unknown type
+    EXPECT_EQ(feedLine(parser, withChecksum("GPGGA,1")), 0);    // malformed
+    EXPECT_EQ(parser.lastSentence(), SentenceType::Gga);
 }
 
 TEST(NmeaParser, ClassicNmea20RmcAndSouthWestHemispheres) {

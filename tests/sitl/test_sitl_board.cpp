@@ -3,6 +3,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "app/mounting.hpp"
 #include "board_calibration.hpp"
@@ -11,6 +15,7 @@
 #include "protocol/mavlink.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_sensor.hpp"
+#include "protocol/msg_system.hpp"
 
 using namespace imu;
 namespace msg = imu::mavlink::msg;
@@ -31,6 +36,42 @@ TEST(SitlBoard, MountingRoundTripsAndLevelReadsMinusG) {
     ASSERT_TRUE(s.accelOk);
     EXPECT_NEAR(s.accel[2], -9.81f, 0.2f);
     EXPECT_NEAR(s.accel[0], 0.0f, 0.2f);
+}
+
+// The drivers' events go out as STATUSTEXT with the severity the driver posted: a chip found is
+// INFO, a chip lost is WARNING, and so is every 5 s repeat while it is missing.
+TEST(SitlBoard, SensorEventsCarryTheDriversSeverity) {
+    fw::host::SitlOptions o;
+    o.failMagAtS = 2.0;
+    fw::host::SitlBoard board(o);
+    board.boot();
+    board.runUntil(13000000);
+    mavlink::Parser parser;
+    std::vector<std::pair<std::string, int>> texts;  // text, severity
+    for (auto b : board.takeCom2Output())
+        if (const auto* f = parser.feed(b))
+            if (auto t = f->as<msg::Statustext>())
+                texts.emplace_back(std::string(t->text.data(), strnlen(t->text.data(), 50)),
+                                   t->severity);
+    auto severities = [&](const std::string& text) {
+        std::vector<int> out;
+        for (const auto& [s, severity] : texts)
+            if (s == text) out.push_back(severity);
+        return out;
+    };
+    for (const char* chip : {"ITG3205 ok", "ADXL345 ok", "HMC5883L ok"})
+        EXPECT_EQ(severities(chip), std::vector<int>{mavlink::MAV_SEVERITY_INFO}) << chip;
+    // Lost at 2 s: the read failure, then the failed re-inits (the last one repeated).
+    bool lostSeen = false;
+    for (const auto& [s, severity] : texts) {
+        if (s.rfind("HMC5883L", 0) != 0 || s == "HMC5883L ok") continue;
+        lostSeen = true;
+        EXPECT_EQ(severity, mavlink::MAV_SEVERITY_WARNING) << s;
+    }
+    EXPECT_TRUE(lostSeen);
+    int repeats = 0;
+    for (const auto& [s, severity] : texts) repeats += s == texts.back().first ? 1 : 0;
+    EXPECT_GE(repeats, 2) << texts.back().first;  // repeated every 5 s while missing
 }
 
 TEST(SitlBoard, SlowLinkNeverOverfilledAndDropsAreCounted) {
