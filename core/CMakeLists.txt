@@ -5,7 +5,9 @@ target_link_libraries(imucore_headers INTERFACE Eigen3::Eigen)
 
 # imucore: the host-side library (simulator, calibration fits, WMM, logs, links).
 add_library(imucore STATIC)
-target_link_libraries(imucore PUBLIC imucore_headers ${GeographicLib_LIBRARIES} Threads::Threads)
+# imufirmware for the firmware's parameter table (firmware/app/param_table.hpp).
+target_link_libraries(imucore PUBLIC imucore_headers imufirmware ${GeographicLib_LIBRARIES}
+                                     Threads::Threads)
 target_include_directories(imucore PUBLIC ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(imucore PUBLIC
   IMU_RESOURCE_BUILD_DIR="${CMAKE_BINARY_DIR}/resources"

@@ -37,7 +37,7 @@ void loadAndApply(hal::Nvm& nvm) {
     for (std::size_t i = 0; i < app::kParamCount; ++i) {
         const float v = params.get(static_cast<app::Param>(i));
         FUZZ_CHECK(std::isfinite(v));
-        FUZZ_CHECK(v >= app::kParamInfo[i].min && v <= app::kParamInfo[i].max);
+        FUZZ_CHECK(v >= app::kParamTable[i].min && v <= app::kParamTable[i].max);
     }
 }
 

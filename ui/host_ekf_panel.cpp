@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/param_table.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/plot_panel.hpp"
 
@@ -50,19 +51,23 @@ class ScaleSpinBox : public QDoubleSpinBox {
 struct NoiseDef {
     const char* label;
     const char* unit;
-    const char* parameter;
-    double lo, hi;  // the firmware's parameter limits
+    fw::app::Param parameter;  // its limits are the firmware's
 };
 
-// Same order as HostEkfPanel::Noise; limits as the firmware's parameter table.
+// Same order as HostEkfPanel::Noise.
 const NoiseDef kNoiseDefs[] = {
-    {"Gyro noise", "rad/s", "EKF_GYR_NSE", 1e-4, 1.0},
-    {"Accel noise", "m/s²", "EKF_ACC_NSE", 1e-3, 10.0},
-    {"Mag noise", "µT", "EKF_MAG_NSE", 1e-2, 20.0},
-    {"Rate random walk", "rad/s/√s", "EKF_RATE_RW", 1e-3, 100.0},
-    {"Gyro bias walk", "rad/s/√s", "EKF_BIAS_RW", 0.0, 1e-2},
-    {"Accel reject above", "m/s²", "EKF_ACC_REJ", 0.1, 20.0},
+    {"Gyro noise", "rad/s", fw::app::Param::EkfGyrNse},
+    {"Accel noise", "m/s²", fw::app::Param::EkfAccNse},
+    {"Mag noise", "µT", fw::app::Param::EkfMagNse},
+    {"Rate random walk", "rad/s/√s", fw::app::Param::EkfRateRw},
+    {"Gyro bias walk", "rad/s/√s", fw::app::Param::EkfBiasRw},
+    {"Accel reject above", "m/s²", fw::app::Param::EkfAccRej},
 };
+
+// The float limit as the decimal it was written as (1e-2f reads 0.01, not 0.0099999998).
+double decimal(float v) {
+    return QString::number(double(v), 'g', 7).toDouble();
+}
 
 QString degText(double rad) {
     return QStringLiteral("%1°").arg(rad * kDeg, 0, 'f', 1);
@@ -105,9 +110,10 @@ HostEkfPanel::HostEkfPanel(vehicle::Vehicle& vehicle, AttitudeView3D* view, QWid
     auto* form = new QFormLayout(noiseGroup);
     for (int i = 0; i < kNoiseCount; ++i) {
         const NoiseDef& d = kNoiseDefs[i];
-        auto* box = new ScaleSpinBox(d.lo, d.hi, noiseGroup);
+        const fw::app::ParamDef& limits = fw::app::paramDef(d.parameter);
+        auto* box = new ScaleSpinBox(decimal(limits.min), decimal(limits.max), noiseGroup);
         box->setSuffix(QStringLiteral(" ") + QString::fromUtf8(d.unit));
-        box->setToolTip(tr("Firmware parameter %1").arg(QLatin1String(d.parameter)));
+        box->setToolTip(tr("Firmware parameter %1").arg(QLatin1String(limits.name)));
         noise_[i] = box;
         form->addRow(tr(d.label), box);
         connect(box, &QDoubleSpinBox::valueChanged, this, [this] { applyNoise(); });

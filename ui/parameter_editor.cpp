@@ -9,6 +9,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "app/param_table.hpp"
+#include "protocol/enums.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/param_compare.hpp"
 #include "vehicle/param_file.hpp"
@@ -16,23 +18,24 @@
 namespace imu::ui {
 namespace {
 
-enum Column { kName, kValue, kType, kStatus };
+enum Column { kName, kValue, kUnit, kRange, kType, kStatus, kColumns };
 
 QString typeName(uint8_t type) {
+    using namespace mavlink;
     switch (type) {
-        case 1:
+        case MAV_PARAM_TYPE_UINT8:
             return QStringLiteral("UINT8");
-        case 2:
+        case MAV_PARAM_TYPE_INT8:
             return QStringLiteral("INT8");
-        case 3:
+        case MAV_PARAM_TYPE_UINT16:
             return QStringLiteral("UINT16");
-        case 4:
+        case MAV_PARAM_TYPE_INT16:
             return QStringLiteral("INT16");
-        case 5:
+        case MAV_PARAM_TYPE_UINT32:
             return QStringLiteral("UINT32");
-        case 6:
+        case MAV_PARAM_TYPE_INT32:
             return QStringLiteral("INT32");
-        case 9:
+        case MAV_PARAM_TYPE_REAL32:
             return QStringLiteral("REAL32");
         default:
             return QStringLiteral("type %1").arg(type);
@@ -40,15 +43,27 @@ QString typeName(uint8_t type) {
 }
 
 QString valueText(float v, uint8_t type) {
-    return type == 9 ? QString::number(double(v), 'g', 7) : QString::number(qint64(v));
+    return type == mavlink::MAV_PARAM_TYPE_REAL32 ? QString::number(double(v), 'g', 7)
+                                                  : QString::number(qint64(v));
+}
+
+QString number(float v) {
+    return QString::number(double(v), 'g', 6);
+}
+
+QTableWidgetItem* readOnlyItem(const QString& text) {
+    auto* item = new QTableWidgetItem(text);
+    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+    return item;
 }
 
 }  // namespace
 
 ParameterEditor::ParameterEditor(vehicle::Vehicle& vehicle, QWidget* parent)
     : QWidget(parent), vehicle_(vehicle) {
-    table_ = new QTableWidget(0, 4, this);
-    table_->setHorizontalHeaderLabels({tr("Name"), tr("Value"), tr("Type"), tr("Status")});
+    table_ = new QTableWidget(0, kColumns, this);
+    table_->setHorizontalHeaderLabels(
+        {tr("Name"), tr("Value"), tr("Unit"), tr("Range"), tr("Type"), tr("Status")});
     table_->horizontalHeader()->setSectionResizeMode(kStatus, QHeaderView::Stretch);
     table_->verticalHeader()->setVisible(false);
     table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
@@ -102,20 +117,31 @@ void ParameterEditor::rebuild(const vehicle::VehicleSnapshot& s) {
         const auto old = shown_.find(name);
         const bool changed = old == shown_.end() || old->second.value != p.value;
         rows_[name] = row;
-        auto* n = new QTableWidgetItem(QString::fromStdString(name));
-        n->setFlags(n->flags() & ~Qt::ItemIsEditable);
+        auto* n = readOnlyItem(QString::fromStdString(name));
         auto* v = new QTableWidgetItem(valueText(p.value, p.type));
-        auto* t = new QTableWidgetItem(typeName(p.type));
-        t->setFlags(t->flags() & ~Qt::ItemIsEditable);
+        // What the firmware's table says about it (nothing for a name it does not have).
+        const fw::app::ParamDef* def = fw::app::findParamDef(name);
+        auto* unit = readOnlyItem(def ? QString::fromUtf8(def->unit) : QString());
+        auto* range = readOnlyItem(
+            def ? number(def->min) + QStringLiteral(" .. ") + number(def->max) : QString());
+        if (def) {
+            n->setToolTip(tr("%1 (default %2)")
+                              .arg(QString::fromUtf8(def->description), number(def->defaultValue)));
+            v->setToolTip(n->toolTip());
+        }
         if (changed && !shown_.empty()) v->setBackground(QColor(255, 245, 190));
         table_->setItem(row, kName, n);
         table_->setItem(row, kValue, v);
-        table_->setItem(row, kType, t);
+        table_->setItem(row, kUnit, unit);
+        table_->setItem(row, kRange, range);
+        table_->setItem(row, kType, readOnlyItem(typeName(p.type)));
         if (!table_->item(row, kStatus)) table_->setItem(row, kStatus, new QTableWidgetItem());
         ++row;
     }
     shown_ = s.parameters;
     table_->resizeColumnToContents(kName);
+    table_->resizeColumnToContents(kUnit);
+    table_->resizeColumnToContents(kRange);
     updating_ = false;
 }
 
@@ -153,6 +179,14 @@ void ParameterEditor::onEdited(int row, int column) {
     const float value = table_->item(row, kValue)->text().trimmed().toFloat(&ok);
     if (!ok || !std::isfinite(value)) {
         setStatus(QString::fromStdString(name), tr("not a number: nothing written"), Qt::red);
+        return;
+    }
+    if (const fw::app::ParamDef* def = fw::app::findParamDef(name);
+        def && !(value >= def->min && value <= def->max)) {
+        setStatus(QString::fromStdString(name),
+                  tr("outside the firmware's range %1 .. %2: nothing written")
+                      .arg(number(def->min), number(def->max)),
+                  Qt::red);
         return;
     }
     vehicle_.setParameter(name, value, it->second.type, vehicle::monotonicSeconds());

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/param_table.hpp"
 #include "args.hpp"
 #include "command.hpp"
 #include "live_link.hpp"
@@ -33,6 +34,7 @@ const char* kUsage =
     "       imustation-cli param save SPEC FILE\n"
     "       imustation-cli param load SPEC FILE [--store]\n"
     "       imustation-cli param diff SPEC FILE\n"
+    "       imustation-cli param info [NAME|PATTERN...]\n"
     "Reads and writes the parameters of a MAVLink device on a live link. The whole set is\n"
     "fetched first (PARAM_REQUEST_LIST, missing indices re-read); each PARAM_SET counts only\n"
     "when the device's PARAM_VALUE echo carries the new value.\n"
@@ -44,6 +46,8 @@ const char* kUsage =
     "  load FILE   writes the values of FILE that differ from the device's (a file with a bad\n"
     "              line or a name the device does not have writes nothing)\n"
     "  diff FILE   the parameters whose device value differs from FILE's\n"
+    "  info        the firmware's parameter table, no link needed: NAME TYPE UNIT MIN..MAX\n"
+    "              DEFAULT and what it does, for all or the named ones\n"
     "  --store     then MAV_CMD_PREFLIGHT_STORAGE (write), confirmed by its COMMAND_ACK\n"
     "  --timeout S wait at most S seconds for the link and the parameter set (default 10)\n"
     "Exit codes: 0 done (diff: no difference); 1 the device refused a value (out of range or\n"
@@ -135,11 +139,38 @@ int writeAll(LiveLink& link, const std::vector<veh::ParameterDifference>& writes
     return code;
 }
 
+// The firmware's table (firmware/app/param_table.hpp), the rows matching any of `patterns`.
+int info(const std::vector<std::string>& patterns) {
+    int code = kExitOk;
+    for (const auto& pattern : patterns) {
+        bool any = false;
+        for (const auto& d : imu::fw::app::kParamTable) {
+            if (fnmatch(pattern.c_str(), d.name, 0) != 0) continue;
+            // %.7g: the table's values as written (200, not 2e+02).
+            std::printf("%-16s %-6s %-14s %.7g..%.7g default %.7g: %s\n", d.name,
+                        d.type == imu::mavlink::MAV_PARAM_TYPE_REAL32 ? "REAL32" : "?",
+                        *d.unit != '\0' ? d.unit : "-", double(d.min), double(d.max),
+                        double(d.defaultValue), d.description);
+            any = true;
+        }
+        if (!any) {
+            fail(kExitUnknownParam, "the firmware has no parameter '" + pattern + "'");
+            code = kExitUnknownParam;
+        }
+    }
+    return code;
+}
+
 int runParam(const std::vector<std::string>& argv) {
     Args args(argv, {"timeout"}, {"store"});
     const double timeout = args.number("timeout", 10);
     if (!args.ok()) return fail(kExitUsage, args.error());
     const auto& pos = args.positional();
+    if (!pos.empty() && pos[0] == "info") {
+        if (args.has("store")) return fail(kExitUsage, "--store goes with set or load");
+        const std::vector<std::string> names(pos.begin() + 1, pos.end());
+        return info(names.empty() ? std::vector<std::string>{"*"} : names);
+    }
     if (pos.size() < 2) return fail(kExitUsage, "expected ACTION SPEC ... (see --help)");
     const std::string action = pos[0];
     const std::vector<std::string> rest(pos.begin() + 2, pos.end());
@@ -176,7 +207,8 @@ int runParam(const std::vector<std::string>& argv) {
             wanted = file.entries;
         }
     } else {
-        return fail(kExitUsage, "unknown action '" + action + "' (list get set save load diff)");
+        return fail(kExitUsage,
+                    "unknown action '" + action + "' (list get set save load diff info)");
     }
 
     LiveLink link;

@@ -22,6 +22,7 @@
 #include "link/mavlink_monitor.hpp"
 #include "link/replay_link.hpp"
 #include "protocol/encoder.hpp"
+#include "protocol/enums.hpp"
 #include "vehicle/mavlink_adapter.hpp"
 #include "vehicle/parameter_client.hpp"
 #include "vehicle/telemetry_source.hpp"
@@ -31,8 +32,8 @@ namespace imu::vehicle {
 
 struct MavlinkSourceOptions {
     uint8_t gcsSystemId = 255;
-    uint8_t gcsComponentId = 190;  // MAV_COMP_ID_MISSIONPLANNER
-    double tickIntervalS = 0.05;   // parameter timeouts and health publishing
+    uint8_t gcsComponentId = mavlink::MAV_COMP_ID_MISSIONPLANNER;
+    double tickIntervalS = 0.05;  // parameter timeouts and health publishing
     double refetchAfterFailureS = 5;
     std::chrono::milliseconds reconnectInterval{200};
     // Peers that get every frame from the IMU and may talk to it (README "Forwarding").

@@ -15,7 +15,7 @@ struct ParameterDifference {
     std::string name;
     float device = 0;
     float file = 0;
-    uint8_t type = 9;  // the device's MAV_PARAM_TYPE (what a PARAM_SET must carry)
+    uint8_t type = mavlink::MAV_PARAM_TYPE_REAL32;  // the device's (what a PARAM_SET carries)
 };
 
 struct ParameterComparison {

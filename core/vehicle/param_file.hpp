@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "protocol/enums.hpp"
+
 namespace imu::vehicle {
 
 struct ParameterFileEntry {
     std::string name;
     float value = 0;
-    uint8_t type = 9;  // MAV_PARAM_TYPE
+    uint8_t type = mavlink::MAV_PARAM_TYPE_REAL32;
 };
 
 struct ParameterFileResult {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "app/param_table.hpp"
 #include "io/thread_name.hpp"
 #include "math/euler.hpp"
 #include "vehicle/clock.hpp"
@@ -35,28 +36,32 @@ int16_t clampCount(double v) {
 
 SyntheticSource::SyntheticSource(Vehicle& vehicle, SyntheticSettings settings)
     : vehicle_(vehicle), settings_(settings), rng_(settings.seed) {
-    const auto add = [this](const char* name, float value, uint8_t type) {
+    const auto add = [this](fw::app::Param param, float value) {
         ParamValueInput p;
-        p.name = name;
+        p.name = fw::app::paramDef(param).name;
         p.value = value;
-        p.type = type;
-        params_[name] = p;
+        p.type = fw::app::paramDef(param).type;
+        params_[p.name] = p;
     };
-    // The firmware's names and units (MAG_DEC in degrees, east positive).
-    add("MAG_DEC", float(kDeclinationDeg), 9);
-    add("MAG_BX", 12.0f, 9);
-    add("MAG_BY", -7.0f, 9);
-    add("MAG_BZ", 4.0f, 9);
-    add("MAG_SX", 1.0f, 9);
-    add("MAG_SY", 1.0f, 9);
-    add("MAG_SZ", 1.0f, 9);
-    add("EKF_GYR_NSE", 0.0035f, 9);
-    add("EKF_BIAS_RW", 2e-5f, 9);
-    add("EKF_ACC_NSE", 0.05f, 9);
-    add("EKF_MAG_NSE", 0.4f, 9);
-    add("SR_ATTQ", float(settings.rateHz), 9);
-    add("SR_SCALED_IMU", float(settings.rateHz), 9);
-    add("SR_GPS", 1.0f, 9);
+    const auto addDefault = [&](fw::app::Param param) {
+        add(param, fw::app::paramDef(param).defaultValue);
+    };
+    // A subset of the firmware's table (MAG_DEC in degrees, east positive), with a demo iron.
+    using fw::app::Param;
+    add(Param::MagDec, float(kDeclinationDeg));
+    add(Param::MagBx, 12.0f);
+    add(Param::MagBy, -7.0f);
+    add(Param::MagBz, 4.0f);
+    addDefault(Param::MagSx);
+    addDefault(Param::MagSy);
+    addDefault(Param::MagSz);
+    addDefault(Param::EkfGyrNse);
+    addDefault(Param::EkfBiasRw);
+    addDefault(Param::EkfAccNse);
+    addDefault(Param::EkfMagNse);
+    add(Param::SrAttQ, float(settings.rateHz));
+    add(Param::SrScaledImu, float(settings.rateHz));
+    addDefault(Param::SrGps);
     uint16_t index = 0;
     for (auto& [name, p] : params_) p.index = index++;
     for (auto& [name, p] : params_) p.count = index;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "math/quaternion.hpp"
+#include "protocol/enums.hpp"
 
 namespace imu::vehicle {
 
@@ -83,7 +84,7 @@ struct StatusTextInput {
 struct ParamValueInput {
     std::string name;  // up to 16 characters
     float value = 0;
-    uint8_t type = 9;  // MAV_PARAM_TYPE, 9 = REAL32
+    uint8_t type = mavlink::MAV_PARAM_TYPE_REAL32;
     uint16_t count = 0;
     uint16_t index = 0;
 };

@@ -31,7 +31,7 @@ struct AttitudeData {
 
 struct ParameterEntry {
     float value = 0;
-    uint8_t type = 9;
+    uint8_t type = mavlink::MAV_PARAM_TYPE_REAL32;
     uint16_t index = 0;
     double updatedAt = -1;
 };

@@ -18,7 +18,7 @@ namespace imu::fw::app {
 
 class CommandService {
   public:
-    CommandService(ParamService& params, Telemetry& telemetry, MavlinkTx& tx,
+    CommandService(ParamService& params, TelemetryMessages& telemetry, MavlinkTx& tx,
                    const hal::Clock& clock, AppCounters& counters)
         : params_(params), telemetry_(telemetry), tx_(tx), clock_(clock), counters_(counters) {}
 
@@ -105,16 +105,16 @@ class CommandService {
         if (intervalUs < 0.0f)
             hz = 0.0f;
         else if (intervalUs == 0.0f)
-            hz = kParamInfo[i].defaultValue;
+            hz = kParamTable[i].defaultValue;
         else
             hz = 1e6f / intervalUs;
         if (i == static_cast<size_t>(Param::SrGps)) hz = hz > 0.0f ? 1.0f : 0.0f;
-        if (hz > kParamInfo[i].max) hz = kParamInfo[i].max;
+        if (hz > kParamTable[i].max) hz = kParamTable[i].max;
         return params_.set(i, hz) ? MAV_RESULT_ACCEPTED : MAV_RESULT_DENIED;
     }
 
     ParamService& params_;
-    Telemetry& telemetry_;
+    TelemetryMessages& telemetry_;
     MavlinkTx& tx_;
     const hal::Clock& clock_;
     AppCounters& counters_;

@@ -123,7 +123,7 @@ class FirmwareApp {
     void estimate(uint64_t cycleUs) { filter_.update(sample_, cycleUs); }
     void sendTelemetry(uint64_t nowUs) {
         events_.report(sensors_, tx_, nowUs, booted_);
-        Telemetry& t = telemetry_;
+        TelemetryMessages& t = telemetry_;
         if (schedule_.due(Stream::Heartbeat, nowUs)) tx_.send(t.heartbeat(), Priority::Stream);
         if (schedule_.due(Stream::SysStatus, nowUs)) tx_.send(t.sysStatus(nowUs), Priority::Stream);
         if (schedule_.due(Stream::AttitudeQuaternion, nowUs))
@@ -162,7 +162,7 @@ class FirmwareApp {
     const AppCounters& counters() const { return counters_; }
     const CycleCost& cost() const { return cost_; }
     const mavlink::ParserStats& rxStats() const { return parser_.stats(); }
-    Telemetry& telemetry() { return telemetry_; }
+    TelemetryMessages& telemetry() { return telemetry_; }
     bool booted() const { return booted_; }
 
     // Feeds MAVLink bytes as if received on COM2 (the benchmark and unit tests).
@@ -220,7 +220,7 @@ class FirmwareApp {
     mavlink::Parser parser_{};
     gps::NmeaParser gps_{};
     AppCounters counters_{};
-    Telemetry telemetry_;
+    TelemetryMessages telemetry_;
     ParamService params_;
     CommandService commands_;
     SensorEvents events_{};

@@ -75,8 +75,8 @@ class ParamService {
             FixedText<50> t;
             t.append(Parameters::name(i)).append(" ");
             appendFloat(t, m.paramValue).append(" rejected: ");
-            appendFloat(t, kParamInfo[i].min, 4).append("..");
-            appendFloat(t, kParamInfo[i].max, 4);
+            appendFloat(t, kParamTable[i].min, 4).append("..");
+            appendFloat(t, kParamTable[i].max, 4);
             sendStatusText(tx_, mavlink::MAV_SEVERITY_WARNING, t.c_str());
         } else {
             ++counters_.paramSets;

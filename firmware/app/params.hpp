@@ -1,5 +1,5 @@
 #pragma once
-// The firmware's parameter table: name (MAVLink param_id, at most 16 chars), default, range.
+// The firmware's parameter values (the table of names, ranges and defaults: param_table.hpp).
 // Values are float (MAV_PARAM_TYPE_REAL32). Stored as (name, value) records so a firmware with
 // a longer table still reads an older blob: unknown names are skipped, missing ones keep their
 // default, out-of-range ones are counted and keep their default.
@@ -7,67 +7,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "app/param_table.hpp"
+
 namespace imu::fw::app {
-
-enum class Param : uint8_t {
-    MagSx,
-    MagSy,
-    MagSz,  // S of paper eq. 1, dimensionless
-    MagBx,
-    MagBy,
-    MagBz,        // B of paper eq. 1, uT
-    MagDec,       // declination, deg (east positive): true heading = magnetic + MAG_DEC
-    MagInc,       // inclination, deg (down positive), used when MAG_F > 0
-    MagF,         // total field, uT; 0 = take dip and strength from the data at start
-    EkfGyrNse,    // gyro noise, rad/s per sample
-    EkfAccNse,    // accelerometer noise, m/s^2 per sample
-    EkfMagNse,    // magnetometer noise, uT per sample
-    EkfRateRw,    // body rate random walk, rad/s/sqrt(s)
-    EkfBiasRw,    // gyro bias random walk, rad/s/sqrt(s)
-    EkfAccRej,    // | |a| - g | above which the accelerometer is skipped, m/s^2
-    SrAtt,        // ATTITUDE, Hz (0 off)
-    SrAttQ,       // ATTITUDE_QUATERNION, Hz
-    SrRawImu,     // RAW_IMU, Hz
-    SrScaledImu,  // SCALED_IMU, Hz
-    SrSysStat,    // SYS_STATUS, Hz
-    SrGps,        // GPS_RAW_INT: 1 on each fix, 0 off
-    Count
-};
-
-inline constexpr size_t kParamCount = static_cast<size_t>(Param::Count);
-inline constexpr size_t kParamIdLength = 16;
-
-struct ParamInfo {
-    const char* name;
-    float defaultValue;
-    float min;
-    float max;
-};
-
-// Order = Param order = MAVLink param_index.
-inline constexpr ParamInfo kParamInfo[kParamCount] = {
-    {"MAG_SX", 1.0f, 0.5f, 2.0f},
-    {"MAG_SY", 1.0f, 0.5f, 2.0f},
-    {"MAG_SZ", 1.0f, 0.5f, 2.0f},
-    {"MAG_BX", 0.0f, -200.0f, 200.0f},
-    {"MAG_BY", 0.0f, -200.0f, 200.0f},
-    {"MAG_BZ", 0.0f, -200.0f, 200.0f},
-    {"MAG_DEC", 0.0f, -180.0f, 180.0f},
-    {"MAG_INC", 0.0f, -90.0f, 90.0f},
-    {"MAG_F", 0.0f, 0.0f, 100.0f},
-    {"EKF_GYR_NSE", 0.0035f, 1e-4f, 1.0f},
-    {"EKF_ACC_NSE", 0.05f, 1e-3f, 10.0f},
-    {"EKF_MAG_NSE", 0.4f, 1e-2f, 20.0f},
-    {"EKF_RATE_RW", 2.0f, 1e-3f, 100.0f},
-    {"EKF_BIAS_RW", 2e-5f, 0.0f, 1e-2f},
-    {"EKF_ACC_REJ", 4.0f, 0.1f, 20.0f},
-    {"SR_ATT", 100.0f, 0.0f, 100.0f},
-    {"SR_ATTQ", 100.0f, 0.0f, 100.0f},
-    {"SR_RAW_IMU", 100.0f, 0.0f, 100.0f},
-    {"SR_SCALED_IMU", 100.0f, 0.0f, 100.0f},
-    {"SR_SYS_STATUS", 1.0f, 0.0f, 10.0f},
-    {"SR_GPS", 1.0f, 0.0f, 1.0f},
-};
 
 enum class SetResult : uint8_t { Ok, UnknownName, OutOfRange };
 
@@ -86,16 +28,16 @@ class Parameters {
     Parameters() { resetDefaults(); }
 
     void resetDefaults() {
-        for (size_t i = 0; i < kParamCount; ++i) values_[i] = kParamInfo[i].defaultValue;
+        for (size_t i = 0; i < kParamCount; ++i) values_[i] = kParamTable[i].defaultValue;
     }
 
     float get(Param p) const { return values_[static_cast<size_t>(p)]; }
     float at(size_t index) const { return values_[index]; }
-    static const char* name(size_t index) { return kParamInfo[index].name; }
+    static const char* name(size_t index) { return kParamTable[index].name; }
 
     static bool inRange(size_t index, float value) {
-        return std::isfinite(value) && value >= kParamInfo[index].min &&
-               value <= kParamInfo[index].max;
+        return std::isfinite(value) && value >= kParamTable[index].min &&
+               value <= kParamTable[index].max;
     }
 
     SetResult set(size_t index, float value) {
@@ -110,7 +52,7 @@ class Parameters {
     // when shorter), or -1.
     static int find(const char* id, size_t length = kParamIdLength) {
         for (size_t i = 0; i < kParamCount; ++i)
-            if (sameId(kParamInfo[i].name, id, length)) return static_cast<int>(i);
+            if (sameId(kParamTable[i].name, id, length)) return static_cast<int>(i);
         return -1;
     }
 
@@ -121,7 +63,7 @@ class Parameters {
         out[1] = static_cast<uint8_t>(kParamCount >> 8);
         uint8_t* p = out + 2;
         for (size_t i = 0; i < kParamCount; ++i) {
-            const char* n = kParamInfo[i].name;
+            const char* n = kParamTable[i].name;
             size_t k = 0;
             for (; k < kParamIdLength && n[k] != '\0'; ++k) p[k] = static_cast<uint8_t>(n[k]);
             for (; k < kParamIdLength; ++k) p[k] = 0;

@@ -37,12 +37,13 @@ inline int16_t clamp16(float v) {
     return static_cast<int16_t>(v < 0 ? v - 0.5f : v + 0.5f);
 }
 
-class Telemetry {
+class TelemetryMessages {
   public:
     // With a cycle counter SYS_STATUS.load is the share of its targetHz(), else of the time.
-    Telemetry(const AttitudeFilter& filter, const BodySample& sample, const SensorFrontend& sensors,
-              const gps::NmeaParser& gps, const mavlink::Parser& rx, MavlinkTx& tx,
-              const hal::CycleCounter* cycleCounter)
+    TelemetryMessages(const AttitudeFilter& filter, const BodySample& sample,
+                      const SensorFrontend& sensors, const gps::NmeaParser& gps,
+                      const mavlink::Parser& rx, MavlinkTx& tx,
+                      const hal::CycleCounter* cycleCounter)
         : filter_(filter),
           sample_(sample),
           sensors_(sensors),

@@ -9,6 +9,8 @@
 #include <random>
 #include <string>
 
+#include "app/param_table.hpp"
+#include "protocol/enums.hpp"
 #include "vehicle/calibration_writeback.hpp"
 
 namespace imu::test {
@@ -16,18 +18,19 @@ namespace imu::test {
 struct FakeDevice {
     std::map<std::string, float> ram, stored;
     std::map<std::string, std::pair<float, float>> range;  // name -> min, max
-    uint8_t storageResult = 0;                             // MAV_RESULT of a storage write
+    uint8_t storageResult = mavlink::MAV_RESULT_ACCEPTED;  // of a storage write
     int sets = 0, reads = 0, stores = 0;
 
     FakeDevice() {
-        const char* names[6] = {"MAG_SX", "MAG_SY", "MAG_SZ", "MAG_BX", "MAG_BY", "MAG_BZ"};
         const float values[6] = {1.0f, 1.02f, 0.98f, 3.5f, -7.25f, 12.0f};
-        for (int i = 0; i < 6; ++i) {
-            ram[names[i]] = stored[names[i]] = values[i];
-            range[names[i]] = i < 3 ? std::pair{0.5f, 2.0f} : std::pair{-200.0f, 200.0f};
-        }
-        ram["MAG_DEC"] = stored["MAG_DEC"] = -1.74f;
-        range["MAG_DEC"] = {-180.0f, 180.0f};
+        for (std::size_t i = 0; i < 6; ++i) add(vehicle::kMagCalParamNames[i], values[i]);
+        add("MAG_DEC", -1.74f);
+    }
+    // A parameter of the firmware's table with its range.
+    void add(const std::string& name, float value) {
+        const fw::app::ParamDef* def = fw::app::findParamDef(name);
+        ram[name] = stored[name] = value;
+        range[name] = {def->min, def->max};
     }
 };
 
@@ -62,9 +65,11 @@ class LossyLink : public vehicle::CalibrationTransport {
     void sendStorageWrite() override {
         up([this] {
             ++device_.stores;
-            if (device_.storageResult == 0) device_.stored = device_.ram;
+            if (device_.storageResult == mavlink::MAV_RESULT_ACCEPTED) device_.stored = device_.ram;
             const uint8_t result = device_.storageResult;
-            down([this, result] { ack_(vehicle::CommandAckInput{245, result, 0}); });
+            down([this, result] {
+                ack_(vehicle::CommandAckInput{mavlink::MAV_CMD_PREFLIGHT_STORAGE, result, 0});
+            });
         });
     }
 
@@ -90,7 +95,9 @@ class LossyLink : public vehicle::CalibrationTransport {
     void up(std::function<void()> action) { queue(toDevice_, dropUp_, std::move(action)); }
     void down(std::function<void()> action) { queue(toHost_, dropDown_, std::move(action)); }
     void answer(const std::string& name, float value) {
-        down([this, name, value] { param_(vehicle::ParamValueInput{name, value, 9, 0, 0}); });
+        down([this, name, value] {
+            param_(vehicle::ParamValueInput{name, value, mavlink::MAV_PARAM_TYPE_REAL32, 0, 0});
+        });
     }
     void queue(std::deque<InFlight>& q, double drop, std::function<void()> action) {
         if (!linkUp || std::uniform_real_distribution<double>(0, 1)(rng_) < drop) return;

@@ -180,7 +180,7 @@ TEST(Writeback, CancelAtEveryStepLeavesTheDeviceUnchanged) {
 
 TEST(Writeback, RefusedStorageRestoresThePreviousValues) {
     Harness h(5, 0.0);
-    h.device.storageResult = 4;  // MAV_RESULT_FAILED
+    h.device.storageResult = mavlink::MAV_RESULT_FAILED;
     h.start();
     h.run();
     const auto& o = h.writeback.outcome();

@@ -142,6 +142,23 @@ TEST(CliParamSitl, SaveDiffLoadRoundTrip) {
     EXPECT_EQ(runCli("param", "get " + spec + " MAG_SY").out, "MAG_SY           1\n");
 }
 
+// The firmware's table without a link: every row the device lists, with unit, range, default.
+TEST(CliParamSitl, InfoPrintsTheFirmwaresTable) {
+    auto r = runCli("param", "info");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 21) << r.out;
+    r = runCli("param", "info 'MAG_B?' SR_GPS");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(contains(r.out, "MAG_BX           REAL32 uT             -200..200 default 0: "))
+        << r.out;
+    EXPECT_TRUE(contains(r.out, "SR_GPS           REAL32 -              0..1 default 1: "))
+        << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4) << r.out;
+    r = runCli("param", "info NO_SUCH");
+    EXPECT_EQ(r.exitCode, 5) << r.out;
+    EXPECT_TRUE(contains(r.out, "no parameter 'NO_SUCH'")) << r.out;
+}
+
 TEST(CliParamSitl, StoreSurvivesARestart) {
     const auto storage = tempPath("storage.bin");
     fs::remove(storage);
