@@ -7,6 +7,7 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/message_stats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_compare.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/param_request.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameter_client.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/series_buffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/series_store.cpp

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "protocol/enums.hpp"
+
 namespace imu::vehicle {
 namespace {
 
-constexpr uint16_t kCmdPreflightStorage = 245;  // MAV_CMD_PREFLIGHT_STORAGE
-constexpr uint8_t kResultAccepted = 0;          // MAV_RESULT_ACCEPTED
-constexpr uint8_t kResultInProgress = 5;        // MAV_RESULT_IN_PROGRESS
 // Read-back answers that disagree this often (each after a fresh request) are the truth, not a
 // stale echo.
 constexpr int kMismatchesToBelieve = 3;
@@ -111,14 +110,9 @@ unsigned CalibrationWriteback::start(const Eigen::Vector3d& scale, const Eigen::
     }
     for (std::size_t i = 0; i < kMagCalParamCount; ++i) {
         const float v = outcome_.params[i].requested;
-        const bool isScale = i < 3;
-        const bool ok =
-            std::isfinite(v) && (isScale ? v >= settings_.minScale && v <= settings_.maxScale
-                                         : std::abs(v) <= settings_.maxAbsOffset);
-        if (!ok) {
-            const std::string range =
-                isScale ? value(settings_.minScale) + ".." + value(settings_.maxScale)
-                        : value(-settings_.maxAbsOffset) + ".." + value(settings_.maxAbsOffset);
+        const fw::app::ParamDef& def = fw::app::paramDef(kMagCalParams[i]);
+        if (!(std::isfinite(v) && v >= def.min && v <= def.max)) {
+            const std::string range = value(def.min) + ".." + value(def.max);
             phase_ = WritebackPhase::ReadingPrevious;
             finish(DeviceCalibrationState::Unchanged,
                    outcome_.params[i].name + " = " + value(v) +
@@ -132,18 +126,21 @@ unsigned CalibrationWriteback::start(const Eigen::Vector3d& scale, const Eigen::
     return attempt_;
 }
 
-void CalibrationWriteback::send(std::size_t i, double now) {
-    Request& r = requests_[i];
+// Opens the request for param i (answers from before `now` are not ours) and sends it.
+void CalibrationWriteback::request(std::size_t i, float value, double now) {
+    requests_[i] = ParamRequest({settings_.timeoutS, settings_.maxAttempts});
+    requests_[i].start(value, now);
+    transmit(i);
+}
+
+void CalibrationWriteback::transmit(std::size_t i) {
     const std::string& name = outcome_.params[i].name;
     if (isWrite(phase_)) {
-        transport_.sendParamSet(name, r.value);
+        transport_.sendParamSet(name, requests_[i].value());
         anySetSent_ = true;
     } else {
         transport_.sendParamRead(name);
     }
-    if (r.attempts == 0) r.firstSentAt = now;
-    ++r.attempts;
-    r.sentAt = now;
     ++outcome_.requestsSent;
 }
 
@@ -153,23 +150,18 @@ void CalibrationWriteback::beginReads(double now) {
         // A read-back counts only what it hears itself.
         if (outcome_.params[i].device) lastConfirmed_[i] = outcome_.params[i].device;
         outcome_.params[i].device.reset();
-        requests_[i] = Request{};
-        requests_[i].pending = true;
-        requests_[i].value = phase_ == WritebackPhase::Verifying ? outcome_.params[i].requested
-                                                                 : outcome_.params[i].previous;
-        send(i, now);
+        request(i,
+                phase_ == WritebackPhase::Verifying ? outcome_.params[i].requested
+                                                    : outcome_.params[i].previous,
+                now);
     }
 }
 
 void CalibrationWriteback::beginWrites(bool restore, double now) {
     phase_ = restore ? WritebackPhase::Restoring : WritebackPhase::Writing;
     outcome_.phase = phase_;
-    for (std::size_t i = 0; i < kMagCalParamCount; ++i) {
-        requests_[i] = Request{};
-        requests_[i].pending = true;
-        requests_[i].value = restore ? outcome_.params[i].previous : outcome_.params[i].requested;
-        send(i, now);
-    }
+    for (std::size_t i = 0; i < kMagCalParamCount; ++i)
+        request(i, restore ? outcome_.params[i].previous : outcome_.params[i].requested, now);
 }
 
 void CalibrationWriteback::beginStore(double now) {
@@ -184,12 +176,7 @@ void CalibrationWriteback::beginStore(double now) {
 
 bool CalibrationWriteback::allDone() const {
     return std::none_of(requests_.begin(), requests_.end(),
-                        [](const Request& r) { return r.pending; });
-}
-
-bool CalibrationWriteback::matches(float want, float got) const {
-    if (!std::isfinite(want) || !std::isfinite(got)) return false;
-    return std::abs(want - got) <= settings_.relativeTolerance * std::max(1.0f, std::abs(want));
+                        [](const ParamRequest& r) { return r.open(); });
 }
 
 void CalibrationWriteback::onParamValue(const ParamValueInput& m, double now) {
@@ -197,25 +184,23 @@ void CalibrationWriteback::onParamValue(const ParamValueInput& m, double now) {
     const auto it = std::find(kMagCalParamNames.begin(), kMagCalParamNames.end(), m.name);
     if (it == kMagCalParamNames.end()) return;
     const auto i = static_cast<std::size_t>(it - kMagCalParamNames.begin());
-    Request& r = requests_[i];
-    if (!r.pending || r.attempts == 0 || now < r.firstSentAt) return;  // not asked for (yet)
+    ParamRequest& r = requests_[i];
+    const ParamRequest::Answer answer = r.onValue(m.value, now);
+    if (answer == ParamRequest::Answer::Ignored) return;  // not asked for (yet)
     WritebackParam& p = outcome_.params[i];
     if (phase_ == WritebackPhase::ReadingPrevious) {
         p.previous = m.value;
         p.previousKnown = std::isfinite(m.value);
         p.device = m.value;
-        r.pending = !p.previousKnown;
-    } else if (matches(r.value, m.value)) {
+        if (p.previousKnown) r.close();
+    } else if (answer == ParamRequest::Answer::Matches) {
         p.device = m.value;
-        r.pending = false;
-    } else {
-        // An echo of something else: an earlier request's answer, or the device refuses.
-        r.mismatch = m.value;
-        ++r.mismatches;
-        if (isRead(phase_) && r.mismatches >= kMismatchesToBelieve) {
-            p.device = m.value;
-            r.pending = false;
-        }
+        r.close();
+    } else if (isRead(phase_) && r.mismatches() >= kMismatchesToBelieve) {
+        // Read-backs that keep disagreeing are the truth; a single one may be an earlier
+        // request's answer (and a write's other echo the device refusing: the timeout decides).
+        p.device = m.value;
+        r.close();
     }
     if (allDone()) advance(now);
 }
@@ -233,7 +218,7 @@ void CalibrationWriteback::advance(double now) {
             std::string wrong;
             for (std::size_t i = 0; i < kMagCalParamCount; ++i) {
                 const WritebackParam& p = outcome_.params[i];
-                if (p.device && matches(p.requested, *p.device)) continue;
+                if (p.device && paramValueMatches(p.requested, *p.device)) continue;
                 wrong += (wrong.empty() ? "" : ", ") + p.name + " reads " +
                          (p.device ? value(*p.device) : std::string("nothing")) + " instead of " +
                          value(p.requested);
@@ -267,12 +252,12 @@ void CalibrationWriteback::advance(double now) {
 }
 
 void CalibrationWriteback::onCommandAck(const CommandAckInput& m, double now) {
-    if (!isStore(phase_) || !storePending_ || m.command != kCmdPreflightStorage ||
+    if (!isStore(phase_) || !storePending_ || m.command != mavlink::MAV_CMD_PREFLIGHT_STORAGE ||
         now < storeFirstSentAt_)
         return;
-    if (m.result == kResultInProgress) return;
+    if (m.result == mavlink::MAV_RESULT_IN_PROGRESS) return;
     storePending_ = false;
-    const bool accepted = m.result == kResultAccepted;
+    const bool accepted = m.result == mavlink::MAV_RESULT_ACCEPTED;
     if (phase_ == WritebackPhase::Storing) {
         if (accepted) {
             outcome_.newValuesStored = true;
@@ -318,21 +303,24 @@ void CalibrationWriteback::tick(double now) {
         return;
     }
     for (std::size_t i = 0; i < kMagCalParamCount && busy() && !isStore(phase_); ++i) {
-        Request& r = requests_[i];
-        if (!r.pending || now - r.sentAt <= settings_.timeoutS) continue;
-        if (r.attempts < settings_.maxAttempts) {
-            send(i, now);
-            continue;
+        switch (requests_[i].poll(now)) {
+            case ParamRequest::Step::Wait:
+                break;
+            case ParamRequest::Step::Send:
+                transmit(i);
+                break;
+            case ParamRequest::Step::GiveUp:
+                giveUp(i, now);
+                break;
         }
-        giveUp(i, now);
     }
 }
 
 void CalibrationWriteback::giveUp(std::size_t i, double now) {
-    Request& r = requests_[i];
+    ParamRequest& r = requests_[i];
     WritebackParam& p = outcome_.params[i];
-    r.pending = false;
-    const std::string tries = std::to_string(r.attempts);
+    r.close();
+    const std::string tries = std::to_string(r.sends());
     switch (phase_) {
         case WritebackPhase::ReadingPrevious:
             finish(DeviceCalibrationState::Unchanged,
@@ -340,22 +328,23 @@ void CalibrationWriteback::giveUp(std::size_t i, double now) {
                        " PARAM_REQUEST_READ): nothing was written, the device is unchanged");
             return;
         case WritebackPhase::Writing:
-            startRestore(r.mismatch
-                             ? p.name + ": the device answers " + value(*r.mismatch) +
-                                   " instead of " + value(r.value) + " (out of range or read-only?)"
+            startRestore(r.mismatch()
+                             ? p.name + ": the device answers " + value(*r.mismatch()) +
+                                   " instead of " + value(r.value()) +
+                                   " (out of range or read-only?)"
                              : p.name + ": no PARAM_VALUE echo after " + tries + " PARAM_SET",
                          now);
             return;
         case WritebackPhase::Verifying:
-            if (r.mismatch) p.device = r.mismatch;
+            if (r.mismatch()) p.device = r.mismatch();
             // the read-back check in advance() names it
             break;
         case WritebackPhase::Restoring:
-            if (r.mismatch) p.device = r.mismatch;
+            if (r.mismatch()) p.device = r.mismatch();
             restoreFailed_ += (restoreFailed_.empty() ? "" : ", ") + p.name;
             break;
         case WritebackPhase::RestoreVerifying:
-            if (r.mismatch) p.device = r.mismatch;
+            if (r.mismatch()) p.device = r.mismatch();
             break;
         default:
             break;
@@ -389,11 +378,11 @@ void CalibrationWriteback::classify() {
     for (auto& p : outcome_.params) {
         if (!p.device) {
             p.holds = ParamHolds::Unknown;
-        } else if (restoring && p.previousKnown && matches(p.previous, *p.device)) {
+        } else if (restoring && p.previousKnown && paramValueMatches(p.previous, *p.device)) {
             p.holds = ParamHolds::Previous;
-        } else if (matches(p.requested, *p.device)) {
+        } else if (paramValueMatches(p.requested, *p.device)) {
             p.holds = ParamHolds::New;
-        } else if (p.previousKnown && matches(p.previous, *p.device)) {
+        } else if (p.previousKnown && paramValueMatches(p.previous, *p.device)) {
             p.holds = ParamHolds::Previous;
         } else {
             p.holds = ParamHolds::Other;

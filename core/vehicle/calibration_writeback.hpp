@@ -17,6 +17,8 @@
 #include <optional>
 #include <string>
 
+#include "app/param_table.hpp"
+#include "vehicle/param_request.hpp"
 #include "vehicle/vehicle_inputs.hpp"
 
 namespace imu::vehicle {
@@ -31,16 +33,20 @@ class CalibrationTransport {
     virtual void sendStorageWrite() = 0;  // COMMAND_LONG MAV_CMD_PREFLIGHT_STORAGE, param1 = 1
 };
 
+// The six parameters, rows of the firmware's table (firmware/app/param_table.hpp): a value
+// outside a row's range is refused before anything is sent.
 inline constexpr std::size_t kMagCalParamCount = 6;
+inline constexpr std::array<fw::app::Param, kMagCalParamCount> kMagCalParams = {
+    fw::app::Param::MagSx, fw::app::Param::MagSy, fw::app::Param::MagSz,
+    fw::app::Param::MagBx, fw::app::Param::MagBy, fw::app::Param::MagBz};
 inline constexpr std::array<const char*, kMagCalParamCount> kMagCalParamNames = {
-    "MAG_SX", "MAG_SY", "MAG_SZ", "MAG_BX", "MAG_BY", "MAG_BZ"};
+    fw::app::paramDef(kMagCalParams[0]).name, fw::app::paramDef(kMagCalParams[1]).name,
+    fw::app::paramDef(kMagCalParams[2]).name, fw::app::paramDef(kMagCalParams[3]).name,
+    fw::app::paramDef(kMagCalParams[4]).name, fw::app::paramDef(kMagCalParams[5]).name};
 
 struct CalibrationWritebackSettings {
-    double timeoutS = 0.4;            // wait for one answer before re-sending, s
-    int maxAttempts = 12;             // sends per request before giving up
-    float relativeTolerance = 1e-5f;  // |echo - want| <= tol * max(1, |want|)
-    // The firmware's ranges (firmware/app/params.hpp): refused before anything is sent.
-    float minScale = 0.5f, maxScale = 2.0f, maxAbsOffset = 200.0f;
+    double timeoutS = 0.4;  // wait for one answer before re-sending, s
+    int maxAttempts = 12;   // sends per request before giving up
 };
 
 enum class WritebackPhase {
@@ -115,21 +121,12 @@ class CalibrationWriteback {
     unsigned attempt() const { return attempt_; }
 
   private:
-    struct Request {
-        bool pending = false;
-        float value = 0;         // to write, or unused for reads
-        double firstSentAt = 0;  // answers from before this are not ours
-        double sentAt = 0;
-        int attempts = 0;
-        std::optional<float> mismatch;  // last echo that did not match
-        int mismatches = 0;
-    };
     void beginReads(double now);
     void beginWrites(bool restore, double now);
     void beginStore(double now);
-    void send(std::size_t i, double now);
+    void request(std::size_t i, float value, double now);
+    void transmit(std::size_t i);
     bool allDone() const;
-    bool matches(float want, float got) const;
     void advance(double now);
     void giveUp(std::size_t i, double now);
     void startRestore(const std::string& why, double now);
@@ -143,7 +140,8 @@ class CalibrationWriteback {
     unsigned attempt_ = 0;
     WritebackPhase phase_ = WritebackPhase::Idle;
     WritebackOutcome outcome_;
-    std::array<Request, kMagCalParamCount> requests_{};
+    // PARAM_SET (Writing, Restoring) or PARAM_REQUEST_READ (the other phases), one per param.
+    std::array<ParamRequest, kMagCalParamCount> requests_{};
     bool anySetSent_ = false;
     bool storeSent_ = false;
     bool storePending_ = false;

@@ -38,14 +38,10 @@ void ParameterClient::fetchAll(double now) {
 
 void ParameterClient::setParameter(const std::string& name, float value, uint8_t type, double now) {
     PendingSet& p = pendingSets_[name];
-    p = PendingSet{value, type, now, 1, 0, false};
+    p = PendingSet{type, ParamRequest({settings_.setTimeoutS, settings_.maxSetRetries + 1})};
+    p.request.start(value, now);
     transport_.sendSet(name, value, type);
     ++requestsSent_;
-}
-
-bool ParameterClient::withinTolerance(float want, float got) const {
-    if (!std::isfinite(want) || !std::isfinite(got)) return false;
-    return std::abs(want - got) <= settings_.setRelativeTolerance * std::max(1.0f, std::abs(want));
 }
 
 void ParameterClient::onParamValue(const ParamValueInput& m, double now) {
@@ -64,11 +60,10 @@ void ParameterClient::onParamValue(const ParamValueInput& m, double now) {
     }
     const auto it = pendingSets_.find(m.name);
     if (it == pendingSets_.end()) return;
-    PendingSet& p = it->second;
-    p.echoSeen = true;
-    p.lastEcho = m.value;
-    if (withinTolerance(p.value, m.value)) {
-        outcomes_.push_back({m.name, p.value, m.value, true, true, p.attempts, "verified by echo"});
+    ParamRequest& r = it->second.request;
+    if (r.onValue(m.value, now) == ParamRequest::Answer::Matches) {
+        outcomes_.push_back(
+            {m.name, r.value(), m.value, true, true, r.sends(), "verified by echo"});
         pendingSets_.erase(it);
     }
     // A different echo may be an older broadcast; the timeout decides.
@@ -122,24 +117,22 @@ void ParameterClient::tick(double now) {
 
     for (auto it = pendingSets_.begin(); it != pendingSets_.end();) {
         PendingSet& p = it->second;
-        if (now - p.sentAt <= settings_.setTimeoutS) {
-            ++it;
-            continue;
-        }
-        if (p.attempts > settings_.maxSetRetries) {
-            SetOutcome o{it->first, p.value, p.lastEcho, false, p.echoSeen, p.attempts, {}};
-            o.message = p.echoSeen
-                            ? "the vehicle answers " + std::to_string(p.lastEcho) + " instead of " +
-                                  std::to_string(p.value) + " (out of range or read-only?)"
-                            : "no echo after " + std::to_string(p.attempts) + " PARAM_SET";
+        const ParamRequest& r = p.request;
+        const ParamRequest::Step step = p.request.poll(now);
+        if (step == ParamRequest::Step::GiveUp) {
+            SetOutcome o{it->first, r.value(), r.lastAnswer(), false, r.answered(), r.sends(), {}};
+            o.message = r.answered() ? "the vehicle answers " + std::to_string(r.lastAnswer()) +
+                                           " instead of " + std::to_string(r.value()) +
+                                           " (out of range or read-only?)"
+                                     : "no echo after " + std::to_string(r.sends()) + " PARAM_SET";
             outcomes_.push_back(std::move(o));
             it = pendingSets_.erase(it);
             continue;
         }
-        ++p.attempts;
-        p.sentAt = now;
-        transport_.sendSet(it->first, p.value, p.type);
-        ++requestsSent_;
+        if (step == ParamRequest::Step::Send) {
+            transport_.sendSet(it->first, r.value(), p.type);
+            ++requestsSent_;
+        }
         ++it;
     }
 }

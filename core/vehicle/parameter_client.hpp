@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "protocol/enums.hpp"
+#include "vehicle/param_request.hpp"
 #include "vehicle/vehicle_inputs.hpp"
 
 namespace imu::vehicle {
@@ -32,8 +34,7 @@ struct ParameterClientSettings {
     int maxReadRetries = 10;        // per missing index
     std::size_t readsPerRound = 8;  // PARAM_REQUEST_READ sent per round (keeps the link usable)
     double setTimeoutS = 0.5;       // wait for the echo of PARAM_SET, s
-    int maxSetRetries = 5;
-    float setRelativeTolerance = 1e-6f;  // echo accepted when |echo - want| <= tol * max(1, |want|)
+    int maxSetRetries = 5;          // PARAM_SET re-sent this many times with no matching echo
 };
 
 enum class FetchState { Idle, Listing, FillingGaps, Complete, Failed };
@@ -80,16 +81,11 @@ class ParameterClient {
 
   private:
     struct PendingSet {
-        float value = 0;
-        uint8_t type = 9;
-        double sentAt = 0;
-        int attempts = 0;
-        float lastEcho = 0;
-        bool echoSeen = false;
+        uint8_t type = mavlink::MAV_PARAM_TYPE_REAL32;
+        ParamRequest request;  // the PARAM_SET, verified by its echo
     };
     void sendReadRound(double now);
     void fail(std::string message);
-    bool withinTolerance(float want, float got) const;
 
     ParameterTransport& transport_;
     ParameterClientSettings settings_;
