@@ -33,6 +33,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+# Host-side JSON (calibration files, the simulator's truth, --json output); never in firmware/.
+find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 

@@ -7,6 +7,7 @@ target_link_libraries(imucore_headers INTERFACE Eigen3::Eigen)
 add_library(imucore STATIC)
 target_link_libraries(imucore PUBLIC imucore_headers ${GeographicLib_LIBRARIES} Threads::Threads)
 target_include_directories(imucore PUBLIC ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(imucore PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(imucore PUBLIC
   IMU_RESOURCE_BUILD_DIR="${CMAKE_BINARY_DIR}/resources"
   IMU_RESOURCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"

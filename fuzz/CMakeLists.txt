@@ -16,6 +16,7 @@ endif()
 
 set(IMU_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
 
 set(IMU_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 add_compile_options(-Wall -Wextra -Werror -g -O2 ${IMU_SANITIZE} -fsanitize=fuzzer-no-link)
@@ -35,7 +36,7 @@ add_library(fuzzcore STATIC
   ${IMU_ROOT}/core/log/tlog_export.cpp
   ${IMU_ROOT}/core/log/tlog_reader.cpp)
 target_include_directories(fuzzcore PUBLIC ${IMU_ROOT}/core ${IMU_ROOT}/firmware)
-target_link_libraries(fuzzcore PUBLIC Eigen3::Eigen)
+target_link_libraries(fuzzcore PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
 set(IMU_FUZZ_TARGETS mavlink nmea param_storage tlog imu_csv cal_json link_spec ekf)
 foreach(target ${IMU_FUZZ_TARGETS})

@@ -1,5 +1,7 @@
 // imustation-cli wmm: the World Magnetic Model field at a place and date.
+#include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 
@@ -81,13 +83,23 @@ int runWmm(const std::vector<std::string>& argv) {
         std::fprintf(stderr, "imustation-cli wmm: warning: %s\n", warning.c_str());
     }
     if (args.has("json")) {
-        std::printf(
-            "{\"declination_deg\":%.4f,\"inclination_deg\":%.4f,\"horizontal_nt\":%.1f,"
-            "\"north_nt\":%.1f,\"east_nt\":%.1f,\"down_nt\":%.1f,\"total_nt\":%.1f,"
-            "\"compass\":\"%s\",\"warning\":%s}\n",
-            field->declinationRad * kRadToDeg, field->inclinationRad * kRadToDeg, h, field->northNt,
-            field->eastNt, field->downNt, field->totalNt, compass,
-            warning.empty() ? "null" : ("\"" + warning + "\"").c_str());
+        // Rounded to the decimals the text shows; nlohmann prints the shortest form of that.
+        auto fixed = [](double v, double decimals) {
+            const double f = std::pow(10.0, decimals);
+            return std::round(v * f) / f;
+        };
+        nlohmann::ordered_json j = {
+            {"declination_deg", fixed(field->declinationRad * kRadToDeg, 4)},
+            {"inclination_deg", fixed(field->inclinationRad * kRadToDeg, 4)},
+            {"horizontal_nt", fixed(h, 1)},
+            {"north_nt", fixed(field->northNt, 1)},
+            {"east_nt", fixed(field->eastNt, 1)},
+            {"down_nt", fixed(field->downNt, 1)},
+            {"total_nt", fixed(field->totalNt, 1)},
+            {"compass", compass},
+            {"warning",
+             warning.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(warning)}};
+        std::printf("%s\n", j.dump().c_str());
         return kExitOk;
     }
     std::printf("declination %.2f deg\n", field->declinationRad * kRadToDeg);

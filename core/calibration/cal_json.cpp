@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <map>
-#include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "calibration/hmc5883l_scale.hpp"
@@ -16,323 +16,93 @@ namespace imu::calibration {
 namespace {
 
 using Eigen::Vector3d;
+using Json = nlohmann::ordered_json;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr int kMaxDepth = 32;
 
-// ---- A small JSON value and parser (RFC 8259; numbers as double). ----
-
-struct Json {
-    enum class Kind { Null, Bool, Number, String, Array, Object };
-    Kind kind = Kind::Null;
-    bool boolean = false;
-    double number = 0;
-    std::string string;
-    std::vector<Json> array;
-    std::map<std::string, Json> object;
-
-    const Json* find(const std::string& key) const {
-        if (kind != Kind::Object) return nullptr;
-        const auto it = object.find(key);
-        return it == object.end() ? nullptr : &it->second;
-    }
-};
-
-class Parser {
-  public:
-    explicit Parser(std::string_view text) : text_(text) {}
-
-    bool parse(Json& out, std::string& error) {
-        skipSpace();
-        if (!value(out, 0)) {
-            error = error_;
-            return false;
-        }
-        skipSpace();
-        if (pos_ != text_.size()) {
-            fail("unexpected text after the JSON value");
-            error = error_;
-            return false;
-        }
-        return true;
-    }
-
-  private:
-    bool fail(const std::string& what) {
-        if (!error_.empty()) return false;
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i < pos_ && i < text_.size(); ++i) {
-            if (text_[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        error_ = "line " + std::to_string(line) + " column " + std::to_string(column) + ": " + what;
-        return false;
-    }
-    void skipSpace() {
-        while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' ||
-                                       text_[pos_] == '\n' || text_[pos_] == '\r'))
-            ++pos_;
-    }
-    bool literal(std::string_view word) {
-        if (text_.substr(pos_, word.size()) != word) return false;
-        pos_ += word.size();
-        return true;
-    }
-
-    bool value(Json& out, int depth) {
-        if (depth > kMaxDepth) return fail("nested deeper than " + std::to_string(kMaxDepth));
-        if (pos_ >= text_.size()) return fail("unexpected end of input, expected a value");
-        const char c = text_[pos_];
-        if (c == '{') return object(out, depth);
-        if (c == '[') return array(out, depth);
-        if (c == '"') {
-            out.kind = Json::Kind::String;
-            return string(out.string);
-        }
-        if (c == '-' || (c >= '0' && c <= '9')) return number(out);
-        if (literal("true")) {
-            out.kind = Json::Kind::Bool;
-            out.boolean = true;
-            return true;
-        }
-        if (literal("false")) {
-            out.kind = Json::Kind::Bool;
-            return true;
-        }
-        if (literal("null")) return true;
-        return fail(std::string("unexpected character '") + c + "', expected a value");
-    }
-
-    bool object(Json& out, int depth) {
-        out.kind = Json::Kind::Object;
-        ++pos_;
-        skipSpace();
-        if (pos_ < text_.size() && text_[pos_] == '}') {
-            ++pos_;
-            return true;
-        }
-        for (;;) {
-            skipSpace();
-            if (pos_ >= text_.size() || text_[pos_] != '"') return fail("expected a member name");
-            std::string key;
-            if (!string(key)) return false;
-            skipSpace();
-            if (pos_ >= text_.size() || text_[pos_] != ':') return fail("expected ':'");
-            ++pos_;
-            skipSpace();
-            Json member;
-            if (!value(member, depth + 1)) return false;
-            if (out.object.count(key)) return fail("member \"" + key + "\" appears twice");
-            out.object.emplace(std::move(key), std::move(member));
-            skipSpace();
-            if (pos_ < text_.size() && text_[pos_] == ',') {
-                ++pos_;
-                continue;
-            }
-            if (pos_ < text_.size() && text_[pos_] == '}') {
-                ++pos_;
-                return true;
-            }
-            return fail("expected ',' or '}' in an object");
-        }
-    }
-
-    bool array(Json& out, int depth) {
-        out.kind = Json::Kind::Array;
-        ++pos_;
-        skipSpace();
-        if (pos_ < text_.size() && text_[pos_] == ']') {
-            ++pos_;
-            return true;
-        }
-        for (;;) {
-            skipSpace();
-            out.array.emplace_back();
-            if (!value(out.array.back(), depth + 1)) return false;
-            skipSpace();
-            if (pos_ < text_.size() && text_[pos_] == ',') {
-                ++pos_;
-                continue;
-            }
-            if (pos_ < text_.size() && text_[pos_] == ']') {
-                ++pos_;
-                return true;
-            }
-            return fail("expected ',' or ']' in an array");
-        }
-    }
-
-    static void appendUtf8(std::string& s, unsigned cp) {
-        if (cp < 0x80) {
-            s += char(cp);
-        } else if (cp < 0x800) {
-            s += char(0xC0 | (cp >> 6));
-            s += char(0x80 | (cp & 0x3F));
-        } else if (cp < 0x10000) {
-            s += char(0xE0 | (cp >> 12));
-            s += char(0x80 | ((cp >> 6) & 0x3F));
-            s += char(0x80 | (cp & 0x3F));
-        } else {
-            s += char(0xF0 | (cp >> 18));
-            s += char(0x80 | ((cp >> 12) & 0x3F));
-            s += char(0x80 | ((cp >> 6) & 0x3F));
-            s += char(0x80 | (cp & 0x3F));
-        }
-    }
-
-    bool hex4(unsigned& cp) {
-        if (pos_ + 4 > text_.size()) return fail("truncated \\u escape");
-        cp = 0;
-        for (int i = 0; i < 4; ++i) {
-            const char h = text_[pos_++];
-            cp <<= 4;
-            if (h >= '0' && h <= '9')
-                cp |= unsigned(h - '0');
-            else if (h >= 'a' && h <= 'f')
-                cp |= unsigned(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F')
-                cp |= unsigned(h - 'A' + 10);
-            else
-                return fail("bad hex digit in a \\u escape");
-        }
-        return true;
-    }
-
-    bool string(std::string& out) {
-        ++pos_;  // opening quote
-        for (;;) {
-            if (pos_ >= text_.size()) return fail("unterminated string");
-            const char c = text_[pos_++];
-            if (c == '"') return true;
-            if (static_cast<unsigned char>(c) < 0x20) return fail("control character in a string");
-            if (c != '\\') {
-                out += c;
-                continue;
-            }
-            if (pos_ >= text_.size()) return fail("unterminated escape");
-            const char e = text_[pos_++];
-            switch (e) {
-                case '"':
-                case '\\':
-                case '/':
-                    out += e;
-                    break;
-                case 'b':
-                    out += '\b';
-                    break;
-                case 'f':
-                    out += '\f';
-                    break;
-                case 'n':
-                    out += '\n';
-                    break;
-                case 'r':
-                    out += '\r';
-                    break;
-                case 't':
-                    out += '\t';
-                    break;
-                case 'u': {
-                    unsigned cp = 0;
-                    if (!hex4(cp)) return false;
-                    if (cp >= 0xD800 && cp < 0xDC00 && text_.substr(pos_, 2) == "\\u") {
-                        pos_ += 2;
-                        unsigned low = 0;
-                        if (!hex4(low)) return false;
-                        if (low >= 0xDC00 && low < 0xE000)
-                            cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
-                    }
-                    appendUtf8(out, cp);
-                    break;
-                }
-                default:
-                    return fail(std::string("unknown escape '\\") + e + "'");
-            }
-        }
-    }
-
-    bool number(Json& out) {
-        const std::size_t start = pos_;
-        auto digits = [&] {
-            const std::size_t from = pos_;
-            while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') ++pos_;
-            return pos_ > from;
-        };
-        if (text_[pos_] == '-') ++pos_;
-        if (!digits()) return fail("expected digits in a number");
-        if (pos_ < text_.size() && text_[pos_] == '.') {
-            ++pos_;
-            if (!digits()) return fail("expected digits after '.'");
-        }
-        if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
-            ++pos_;
-            if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
-            if (!digits()) return fail("expected digits in an exponent");
-        }
-        const std::string token(text_.substr(start, pos_ - start));
-        out.kind = Json::Kind::Number;
-        out.number = std::strtod(token.c_str(), nullptr);
-        if (!std::isfinite(out.number)) return fail("number out of range: " + token);
-        return true;
-    }
-
-    std::string_view text_;
-    std::size_t pos_ = 0;
-    std::string error_;
-};
-
 // ---- Writing ----
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (u < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", u);
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-std::string num(double v, const char* fmt = "%.10g") {
-    if (!std::isfinite(v)) return "null";
+// The file keeps the precision it always had: 10 significant digits (7 for the accelerometer).
+// The value is rounded before nlohmann writes it, so its shortest round-trip form has no more
+// digits than that (no 0.30000000000000004). Non-finite values are null.
+Json num(double v, int digits = 10) {
+    if (!std::isfinite(v)) return nullptr;
     char buf[48];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return std::strtod(buf, nullptr);
 }
-std::string vec(const Vector3d& v) {
-    return "[" + num(v[0]) + "," + num(v[1]) + "," + num(v[2]) + "]";
+Json vec(const Vector3d& v, int digits = 10) {
+    return Json::array({num(v[0], digits), num(v[1], digits), num(v[2], digits)});
 }
-std::string mat(const Eigen::Matrix3d& m) {
-    return "[" + vec(m.row(0).transpose()) + "," + vec(m.row(1).transpose()) + "," +
-           vec(m.row(2).transpose()) + "]";
+Json mat(const Eigen::Matrix3d& m) {
+    return Json::array(
+        {vec(m.row(0).transpose()), vec(m.row(1).transpose()), vec(m.row(2).transpose())});
 }
-std::string quality(const QualitySummary& q) {
-    std::string s = "{\"field_ut\":" + num(q.fieldMicroTesla) +
-                    ",\"residual_rms_ut\":" + num(q.residualRmsMicroTesla) +
-                    ",\"residual_rms_percent\":" + num(100 * q.residualRmsRelative);
-    if (q.fieldDeviation) s += ",\"field_deviation_percent\":" + num(100 * *q.fieldDeviation);
-    return s + ",\"predicted_heading_error_rms_deg\":" + num(q.predictedHeadingErrorRmsRad * kDeg) +
-           "}";
+Json quality(const QualitySummary& q) {
+    Json j = {{"field_ut", num(q.fieldMicroTesla)},
+              {"residual_rms_ut", num(q.residualRmsMicroTesla)},
+              {"residual_rms_percent", num(100 * q.residualRmsRelative)}};
+    if (q.fieldDeviation) j["field_deviation_percent"] = num(100 * *q.fieldDeviation);
+    j["predicted_heading_error_rms_deg"] = num(q.predictedHeadingErrorRmsRad * kDeg);
+    j["predicted_heading_error_max_deg"] = num(q.predictedHeadingErrorMaxRad * kDeg);
+    j["inclination_used_deg"] = num(q.inclinationUsedRad * kDeg);
+    if (q.dip)
+        j["dip"] = {{"median_deg", num(q.dip->medianRad * kDeg)},
+                    {"spread_deg", num(q.dip->spreadRad * kDeg)},
+                    {"samples", q.dip->samples}};
+    return j;
 }
-std::string scaleBias(const ScaleBias& sb) {
-    return "\"S\":" + vec(sb.scale) + ",\"B_ut\":" + vec(sb.offset);
+void putScaleBias(Json& j, const ScaleBias& sb, const char* sKey = "S", const char* bKey = "B_ut") {
+    j[sKey] = vec(sb.scale);
+    j[bKey] = vec(sb.offset);
 }
 
 QualitySummary summarizeQuality(const MagQuality& q) {
-    return {q.fieldStrengthMicroTesla, q.residualRmsMicroTesla, q.residualRmsRelative,
-            q.fieldDeviation, q.predictedHeadingError.rmsRad};
+    return {q.fieldStrengthMicroTesla,      q.residualRmsMicroTesla,
+            q.residualRmsRelative,          q.fieldDeviation,
+            q.predictedHeadingError.rmsRad, q.predictedHeadingError.maxAbsRad,
+            q.inclinationUsedRad,           q.dip};
+}
+
+// ---- Parsing: nlohmann's parser, plus the two checks it does not make (a member named twice, a
+// nesting deeper than kMaxDepth). Its exceptions end at readCalibrationJson. ----
+
+struct ParseProblem {
+    std::string what;
+};
+
+Json parseStrict(std::string_view text) {
+    std::vector<std::set<std::string>> names;  // member names of each open object
+    const Json::parser_callback_t check = [&](int depth, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        if ((event == E::object_start || event == E::array_start) && depth >= kMaxDepth)
+            throw ParseProblem{"nested deeper than " + std::to_string(kMaxDepth)};
+        if (event == E::object_start) names.emplace_back();
+        if (event == E::object_end && !names.empty()) names.pop_back();
+        if (event == E::key && !names.empty() && parsed.is_string() &&
+            !names.back().insert(parsed.get<std::string>()).second)
+            throw ParseProblem{"member \"" + parsed.get<std::string>() + "\" appears twice"};
+        return true;
+    };
+    return Json::parse(text.begin(), text.end(), check);
+}
+
+// "[json.exception.parse_error.101] parse error at line 1, column 8: syntax error while parsing
+// value - invalid literal; last read: '1}x'; expected end of input" ->
+// "line 1 column 8: unexpected text after the JSON value".
+std::string describeParseError(const std::string& what) {
+    std::string s = what;
+    if (const auto at = s.find("line "); at != std::string::npos)
+        s = s.substr(at);
+    else if (const auto tag = s.find("] "); s.starts_with("[") && tag != std::string::npos)
+        s = s.substr(tag + 2);
+    if (const auto comma = s.find(", column "); comma != std::string::npos) s.erase(comma, 1);
+    if (s.find("; expected end of input") != std::string::npos) {
+        const auto colon = s.find(": ");
+        s = (colon == std::string::npos ? std::string() : s.substr(0, colon + 2)) +
+            "unexpected text after the JSON value";
+    }
+    return s;
 }
 
 // ---- Reading: typed access with the path in every error ----
@@ -346,39 +116,55 @@ class Reader {
     const Json* member(const Json& obj, const std::string& path, const std::string& key,
                        bool required = true) {
         if (!ok()) return nullptr;
-        if (obj.kind != Json::Kind::Object) {
+        if (!obj.is_object()) {
             fail(path, "expected an object");
             return nullptr;
         }
-        const Json* m = obj.find(key);
-        if (m == nullptr && required) fail(path + "." + key, "missing");
-        return m;
+        const auto it = obj.find(key);
+        if (it == obj.end()) {
+            if (required) fail(path + "." + key, "missing");
+            return nullptr;
+        }
+        return &*it;
+    }
+    double numberOf(const Json& v, const std::string& path) {
+        if (v.is_null()) return NAN;
+        if (!v.is_number()) {
+            fail(path, "expected a number");
+            return 0;
+        }
+        const double d = v.get<double>();
+        if (!std::isfinite(d)) fail(path, "number out of range");
+        return d;
     }
     double number(const Json& obj, const std::string& path, const std::string& key) {
         const Json* m = member(obj, path, key);
-        if (m == nullptr) return 0;
-        if (m->kind == Json::Kind::Null) return NAN;
-        if (m->kind != Json::Kind::Number) fail(path + "." + key, "expected a number");
-        return m->number;
+        return m ? numberOf(*m, path + "." + key) : 0;
     }
     std::optional<double> optionalNumber(const Json& obj, const std::string& path,
                                          const std::string& key) {
         const Json* m = member(obj, path, key, false);
-        if (m == nullptr || m->kind == Json::Kind::Null) return std::nullopt;
-        if (m->kind != Json::Kind::Number) fail(path + "." + key, "expected a number");
-        return m->number;
+        if (m == nullptr || m->is_null()) return std::nullopt;
+        return numberOf(*m, path + "." + key);
     }
-    std::string string(const Json& obj, const std::string& path, const std::string& key) {
-        const Json* m = member(obj, path, key);
+    std::string string(const Json& obj, const std::string& path, const std::string& key,
+                       bool required = true) {
+        const Json* m = member(obj, path, key, required);
         if (m == nullptr) return {};
-        if (m->kind != Json::Kind::String) fail(path + "." + key, "expected a string");
-        return m->string;
+        if (!m->is_string()) {
+            fail(path + "." + key, "expected a string");
+            return {};
+        }
+        return m->get<std::string>();
     }
     bool boolean(const Json& obj, const std::string& path, const std::string& key) {
         const Json* m = member(obj, path, key);
         if (m == nullptr) return false;
-        if (m->kind != Json::Kind::Bool) fail(path + "." + key, "expected true or false");
-        return m->boolean;
+        if (!m->is_boolean()) {
+            fail(path + "." + key, "expected true or false");
+            return false;
+        }
+        return m->get<bool>();
     }
     Vector3d vector(const Json& obj, const std::string& path, const std::string& key) {
         const Json* m = member(obj, path, key);
@@ -386,32 +172,24 @@ class Reader {
     }
     Vector3d vectorOf(const Json& v, const std::string& path) {
         Vector3d out = Vector3d::Zero();
-        if (v.kind != Json::Kind::Array || v.array.size() != 3) {
+        if (!v.is_array() || v.size() != 3) {
             fail(path, "expected an array of 3 numbers");
             return out;
         }
-        for (int i = 0; i < 3; ++i) {
-            const Json& e = v.array[static_cast<std::size_t>(i)];
-            if (e.kind == Json::Kind::Null) {
-                out[i] = NAN;
-            } else if (e.kind == Json::Kind::Number) {
-                out[i] = e.number;
-            } else {
-                fail(path + "[" + std::to_string(i) + "]", "expected a number");
-            }
-        }
+        for (int i = 0; i < 3; ++i)
+            out[i] = numberOf(v[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]");
         return out;
     }
     Eigen::Matrix3d matrix(const Json& obj, const std::string& path, const std::string& key) {
         Eigen::Matrix3d out = Eigen::Matrix3d::Identity();
         const Json* m = member(obj, path, key);
         if (m == nullptr) return out;
-        if (m->kind != Json::Kind::Array || m->array.size() != 3) {
+        if (!m->is_array() || m->size() != 3) {
             fail(path + "." + key, "expected 3 rows of 3 numbers");
             return out;
         }
         for (int r = 0; r < 3; ++r)
-            out.row(r) = vectorOf(m->array[static_cast<std::size_t>(r)],
+            out.row(r) = vectorOf((*m)[static_cast<std::size_t>(r)],
                                   path + "." + key + "[" + std::to_string(r) + "]")
                              .transpose();
         return out;
@@ -433,15 +211,32 @@ class Reader {
         q.residualRmsRelative = number(*m, p, "residual_rms_percent") / 100;
         if (auto d = optionalNumber(*m, p, "field_deviation_percent")) q.fieldDeviation = *d / 100;
         q.predictedHeadingErrorRmsRad = number(*m, p, "predicted_heading_error_rms_deg") / kDeg;
+        q.predictedHeadingErrorMaxRad =
+            optionalNumber(*m, p, "predicted_heading_error_max_deg").value_or(0) / kDeg;
+        q.inclinationUsedRad = optionalNumber(*m, p, "inclination_used_deg").value_or(0) / kDeg;
+        if (const Json* d = member(*m, p, "dip", false); d && !d->is_null()) {
+            DipCheck dip;
+            dip.medianRad = number(*d, p + ".dip", "median_deg") / kDeg;
+            dip.spreadRad = number(*d, p + ".dip", "spread_deg") / kDeg;
+            dip.samples = count(*d, p + ".dip", "samples");
+            q.dip = dip;
+        }
         return q;
     }
     // A whole number in [0, max]; checked before the cast (1e300 is no size_t).
     std::size_t count(const Json& obj, const std::string& path, const std::string& key,
                       double max = kMaxExactCount) {
         const double v = number(obj, path, key);
-        if (ok() && !(v >= 0 && v <= max && v == std::floor(v)))
-            fail(path + "." + key, "expected a whole number from 0 to " + num(max));
+        if (ok() && !(v >= 0 && v <= max && v == std::floor(v))) {
+            char limit[32];
+            std::snprintf(limit, sizeof limit, "%.10g", max);
+            fail(path + "." + key, std::string("expected a whole number from 0 to ") + limit);
+        }
         return ok() ? static_cast<std::size_t>(v) : 0;
+    }
+    std::size_t optionalCount(const Json& obj, const std::string& path, const std::string& key,
+                              double max = kMaxExactCount) {
+        return member(obj, path, key, false) ? count(obj, path, key, max) : 0;
     }
     static constexpr double kMaxExactCount = 9007199254740992.0;  // 2^53: exact in a double
     void fail(const std::string& path, const std::string& what) {
@@ -492,9 +287,12 @@ CalibrationSummary summarize(const MagCalReport& r) {
     s.usedSamples = r.usedSamples;
     s.spikeSamples = r.spikeSamples;
     s.overflowSamples = r.overflowSamples;
+    s.nonFiniteSamples = r.nonFiniteSamples;
     s.coverageFraction = r.coverage.coveredFraction;
     s.coverageCells = r.coverage.cellCount;
     s.sampleThickness = r.sampleThickness;
+    for (const MissingFace& m : r.coverage.missing)
+        s.missingFaces.push_back({toString(m.face), m.missingFraction, m.hint});
     s.minMicroTesla = r.extremes.min;
     s.maxMicroTesla = r.extremes.max;
     s.paperValid = r.paper.valid;
@@ -503,10 +301,17 @@ CalibrationSummary summarize(const MagCalReport& r) {
     s.diagonal = chooseScaleBias(r, ScaleBiasSource::Diagonal);
     s.paperQuality = summarizeQuality(r.paperQuality);
     s.ellipsoidStatus = toString(r.ellipsoid.diagnostics.status);
+    s.ellipsoidMessage = r.ellipsoid.diagnostics.message;
+    s.ellipsoidIterations = r.ellipsoid.diagnostics.iterations;
+    s.ellipsoidInliers = r.ellipsoid.diagnostics.inliers;
+    s.ellipsoidOutliers = r.ellipsoid.diagnostics.outliers;
     s.ellipsoidOffsetMicroTesla = r.ellipsoid.model.offset;
     s.ellipsoidSoftIron = r.ellipsoid.model.softIron;
     s.ellipsoidFieldMicroTesla = r.ellipsoid.model.fieldStrength;
     s.ellipsoidQuality = summarizeQuality(r.ellipsoidQuality);
+    s.diagonalStatus = toString(r.diagonal.diagnostics.status);
+    s.diagonalHeadingCostRmsRad = r.diagonalCost.rmsRad;
+    s.diagonalHeadingCostMaxRad = r.diagonalCost.maxAbsRad;
     return s;
 }
 
@@ -522,66 +327,86 @@ CalibrationFile makeCalibrationFile(const MagCalReport& report, const MagCalInpu
 }
 
 std::string writeCalibrationJson(const CalibrationFile& f) {
-    std::string s = "{\"format\":\"imustation-magcal\",\"version\":" + std::to_string(f.version);
-    s += ",\"date\":" + jsonString(f.date);
-    s += ",\"location\":";
-    s += f.location ? "{\"lat_deg\":" + num(f.location->latDeg) +
-                          ",\"lon_deg\":" + num(f.location->lonDeg) +
-                          ",\"alt_m\":" + num(f.location->altM) + "}"
-                    : "null";
-    s += ",\"wmm\":";
-    s += f.wmm ? "{\"field_ut\":" + num(f.wmm->totalMicroTesla) +
-                     ",\"inclination_deg\":" + num(f.wmm->inclinationRad * kDeg) + "}"
-               : "null";
-    s += ",\"gain\":" + std::to_string(f.magGain);
-    s += ",\n\"chosen\":{\"source\":" + jsonString(toString(f.chosenSource)) + "," +
-         scaleBias(f.chosen) + "}";
+    Json j = {{"format", "imustation-magcal"}, {"version", f.version}, {"date", f.date}};
+    j["location"] = f.location ? Json{{"lat_deg", num(f.location->latDeg)},
+                                      {"lon_deg", num(f.location->lonDeg)},
+                                      {"alt_m", num(f.location->altM)}}
+                               : Json(nullptr);
+    j["wmm"] = f.wmm ? Json{{"field_ut", num(f.wmm->totalMicroTesla)},
+                            {"inclination_deg", num(f.wmm->inclinationRad * kDeg)}}
+                     : Json(nullptr);
+    j["gain"] = f.magGain;
+    Json chosen = {{"source", toString(f.chosenSource)}};
+    putScaleBias(chosen, f.chosen);
+    j["chosen"] = std::move(chosen);
+
     const CalibrationSummary& r = f.result;
-    s += ",\n\"result\":{\"method\":" + jsonString(r.method) +
-         ",\"verdict\":" + jsonString(r.verdict) + ",\"good\":" + (r.good ? "true" : "false") +
-         ",\"issues\":[";
-    for (std::size_t i = 0; i < r.issues.size(); ++i)
-        s += std::string(i ? "," : "") + "{\"verdict\":" + jsonString(r.issues[i].verdict) +
-             ",\"reason\":" + jsonString(r.issues[i].reason) +
-             ",\"hint\":" + jsonString(r.issues[i].hint) + "}";
-    s += "],\"samples\":{\"total\":" + std::to_string(r.totalSamples) +
-         ",\"used\":" + std::to_string(r.usedSamples) +
-         ",\"spikes\":" + std::to_string(r.spikeSamples) +
-         ",\"overflow\":" + std::to_string(r.overflowSamples) + "}";
-    s += ",\"coverage\":{\"percent\":" + num(100 * r.coverageFraction) +
-         ",\"cells\":" + std::to_string(r.coverageCells) +
-         ",\"sample_thickness\":" + num(r.sampleThickness) + "}";
-    s += ",\n\"paper\":{\"max_ut\":" + vec(r.maxMicroTesla) +
-         ",\"min_ut\":" + vec(r.minMicroTesla) + ",\"valid\":" + (r.paperValid ? "true" : "false") +
-         "," + scaleBias(r.paper) + ",\"S_symmetric\":" + vec(r.paperSymmetric.scale) +
-         ",\"B_symmetric_ut\":" + vec(r.paperSymmetric.offset) +
-         ",\"quality\":" + quality(r.paperQuality) + "}";
-    s += ",\n\"ellipsoid\":{\"status\":" + jsonString(r.ellipsoidStatus) +
-         ",\"offset_ut\":" + vec(r.ellipsoidOffsetMicroTesla) +
-         ",\"soft_iron\":" + mat(r.ellipsoidSoftIron) +
-         ",\"field_ut\":" + num(r.ellipsoidFieldMicroTesla) +
-         ",\"quality\":" + quality(r.ellipsoidQuality) + "}";
-    s += ",\n\"diagonal\":{" + scaleBias(r.diagonal) + "}}";
-    s += ",\n\"samples\":{\"columns\":[\"mx_ut\",\"my_ut\",\"mz_ut\",\"ax_ms2\",\"ay_ms2\","
-         "\"az_ms2\"],\"data\":[";
+    Json result = {{"method", r.method}, {"verdict", r.verdict}, {"good", r.good}};
+    Json issues = Json::array();
+    for (const IssueSummary& i : r.issues)
+        issues.push_back({{"verdict", i.verdict}, {"reason", i.reason}, {"hint", i.hint}});
+    result["issues"] = std::move(issues);
+    result["samples"] = {{"total", r.totalSamples},          {"used", r.usedSamples},
+                         {"spikes", r.spikeSamples},         {"overflow", r.overflowSamples},
+                         {"non_finite", r.nonFiniteSamples}, {"bad_rows", r.badRows}};
+    Json missing = Json::array();
+    for (const MissingFaceSummary& m : r.missingFaces)
+        missing.push_back({{"face", m.face},
+                           {"missing_percent", num(100 * m.missingFraction)},
+                           {"hint", m.hint}});
+    result["coverage"] = {{"percent", num(100 * r.coverageFraction)},
+                          {"cells", r.coverageCells},
+                          {"sample_thickness", num(r.sampleThickness)},
+                          {"missing", std::move(missing)}};
+    Json paper = {{"max_ut", vec(r.maxMicroTesla)},
+                  {"min_ut", vec(r.minMicroTesla)},
+                  {"valid", r.paperValid}};
+    putScaleBias(paper, r.paper);
+    putScaleBias(paper, r.paperSymmetric, "S_symmetric", "B_symmetric_ut");
+    paper["quality"] = quality(r.paperQuality);
+    result["paper"] = std::move(paper);
+    result["ellipsoid"] = {
+        {"status", r.ellipsoidStatus},           {"message", r.ellipsoidMessage},
+        {"iterations", r.ellipsoidIterations},   {"inliers", r.ellipsoidInliers},
+        {"outliers", r.ellipsoidOutliers},       {"offset_ut", vec(r.ellipsoidOffsetMicroTesla)},
+        {"soft_iron", mat(r.ellipsoidSoftIron)}, {"field_ut", num(r.ellipsoidFieldMicroTesla)},
+        {"quality", quality(r.ellipsoidQuality)}};
+    Json diagonal = {{"status", r.diagonalStatus}};
+    putScaleBias(diagonal, r.diagonal);
+    diagonal["heading_cost_rms_deg"] = num(r.diagonalHeadingCostRmsRad * kDeg);
+    diagonal["heading_cost_max_deg"] = num(r.diagonalHeadingCostMaxRad * kDeg);
+    result["diagonal"] = std::move(diagonal);
+    j["result"] = std::move(result);
+
+    Json data = Json::array();
     const MagCalInput& in = f.samples;
     const bool haveAccel = in.accel.size() == in.mag.size();
     for (std::size_t i = 0; i < in.mag.size(); ++i) {
         const bool valid = in.magValid.empty() || i >= in.magValid.size() || in.magValid[i];
         const Vector3d m = valid ? in.mag[i] : Vector3d::Constant(NAN);
         const Vector3d a = haveAccel ? in.accel[i] : Vector3d::Constant(NAN);
-        s += std::string(i ? ",\n" : "\n") + "[" + num(m[0]) + "," + num(m[1]) + "," + num(m[2]) +
-             "," + num(a[0], "%.7g") + "," + num(a[1], "%.7g") + "," + num(a[2], "%.7g") + "]";
+        data.push_back({num(m[0]), num(m[1]), num(m[2]), num(a[0], 7), num(a[1], 7), num(a[2], 7)});
     }
-    return s + "]}}\n";
+    j["samples"] = {{"columns", {"mx_ut", "my_ut", "mz_ut", "ax_ms2", "ay_ms2", "az_ms2"}},
+                    {"data", std::move(data)}};
+    // Strings come from the program or from a file nlohmann already checked; an invalid UTF-8
+    // byte is still written as U+FFFD rather than thrown.
+    return j.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
     using R = geo::Result<CalibrationFile>;
     Json root;
-    std::string parseError;
-    if (!Parser(text).parse(root, parseError)) return R::failure("not valid JSON: " + parseError);
-    if (root.kind != Json::Kind::Object) return R::failure("$: expected an object");
+    try {
+        root = parseStrict(text);
+    } catch (const ParseProblem& e) {
+        return R::failure("not valid JSON: " + e.what);
+    } catch (const Json::parse_error& e) {
+        return R::failure("not valid JSON: " + describeParseError(e.what()));
+    } catch (const Json::exception& e) {  // out_of_range.406: a number too large for a double
+        return R::failure("not valid JSON: " + describeParseError(e.what()));
+    }
+    if (!root.is_object()) return R::failure("$: expected an object");
     Reader rd;
     CalibrationFile f;
     const std::string format = rd.string(root, "$", "format");
@@ -589,14 +414,17 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
         return R::failure("$.format: \"" + format +
                           "\" is not an imustation magnetometer calibration");
     const double version = rd.number(root, "$", "version");
-    if (rd.ok() && version != 1)
-        return R::failure("$.version: " + num(version) + " is not supported (this reads 1)");
+    if (rd.ok() && version != 1) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%.10g", version);
+        return R::failure(std::string("$.version: ") + v + " is not supported (this reads 1)");
+    }
     f.date = rd.string(root, "$", "date");
-    if (const Json* loc = rd.member(root, "$", "location"); loc && loc->kind != Json::Kind::Null)
+    if (const Json* loc = rd.member(root, "$", "location"); loc && !loc->is_null())
         f.location = CalibrationLocation{rd.number(*loc, "$.location", "lat_deg"),
                                          rd.number(*loc, "$.location", "lon_deg"),
                                          rd.number(*loc, "$.location", "alt_m")};
-    if (const Json* w = rd.member(root, "$", "wmm"); w && w->kind != Json::Kind::Null)
+    if (const Json* w = rd.member(root, "$", "wmm"); w && !w->is_null())
         f.wmm = ExpectedField{rd.number(*w, "$.wmm", "field_ut"),
                               rd.number(*w, "$.wmm", "inclination_deg") / kDeg};
     f.magGain = static_cast<int>(rd.count(root, "$", "gain", kHmc5883lGainCount - 1));
@@ -620,25 +448,39 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
         s.verdict = rd.string(*r, p, "verdict");
         s.good = rd.boolean(*r, p, "good");
         if (const Json* issues = rd.member(*r, p, "issues")) {
-            if (issues->kind != Json::Kind::Array) rd.fail(p + ".issues", "expected an array");
-            for (std::size_t i = 0; rd.ok() && i < issues->array.size(); ++i) {
+            if (!issues->is_array()) rd.fail(p + ".issues", "expected an array");
+            for (std::size_t i = 0; rd.ok() && i < issues->size(); ++i) {
                 const std::string ip = p + ".issues[" + std::to_string(i) + "]";
-                const Json& e = issues->array[i];
+                const Json& e = (*issues)[i];
                 s.issues.push_back({rd.string(e, ip, "verdict"), rd.string(e, ip, "reason"),
                                     rd.string(e, ip, "hint")});
             }
         }
         if (const Json* n = rd.member(*r, p, "samples")) {
-            s.totalSamples = rd.count(*n, p + ".samples", "total");
-            s.usedSamples = rd.count(*n, p + ".samples", "used");
-            s.spikeSamples = rd.count(*n, p + ".samples", "spikes");
-            s.overflowSamples = rd.count(*n, p + ".samples", "overflow");
+            const std::string q = p + ".samples";
+            s.totalSamples = rd.count(*n, q, "total");
+            s.usedSamples = rd.count(*n, q, "used");
+            s.spikeSamples = rd.count(*n, q, "spikes");
+            s.overflowSamples = rd.count(*n, q, "overflow");
+            s.nonFiniteSamples = rd.optionalCount(*n, q, "non_finite");
+            s.badRows = rd.optionalCount(*n, q, "bad_rows");
         }
         if (const Json* c = rd.member(*r, p, "coverage")) {
-            s.coverageFraction = rd.number(*c, p + ".coverage", "percent") / 100;
-            s.coverageCells = static_cast<int>(
-                rd.count(*c, p + ".coverage", "cells", std::numeric_limits<int>::max()));
-            s.sampleThickness = rd.number(*c, p + ".coverage", "sample_thickness");
+            const std::string q = p + ".coverage";
+            s.coverageFraction = rd.number(*c, q, "percent") / 100;
+            s.coverageCells =
+                static_cast<int>(rd.count(*c, q, "cells", std::numeric_limits<int>::max()));
+            s.sampleThickness = rd.number(*c, q, "sample_thickness");
+            if (const Json* m = rd.member(*c, q, "missing", false)) {
+                if (!m->is_array()) rd.fail(q + ".missing", "expected an array");
+                for (std::size_t i = 0; rd.ok() && i < m->size(); ++i) {
+                    const std::string mp = q + ".missing[" + std::to_string(i) + "]";
+                    const Json& e = (*m)[i];
+                    s.missingFaces.push_back({rd.string(e, mp, "face"),
+                                              rd.number(e, mp, "missing_percent") / 100,
+                                              rd.string(e, mp, "hint")});
+                }
+            }
         }
         if (const Json* pp = rd.member(*r, p, "paper")) {
             const std::string q = p + ".paper";
@@ -652,34 +494,43 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
         if (const Json* e = rd.member(*r, p, "ellipsoid")) {
             const std::string q = p + ".ellipsoid";
             s.ellipsoidStatus = rd.string(*e, q, "status");
+            s.ellipsoidMessage = rd.string(*e, q, "message", false);
+            s.ellipsoidIterations = static_cast<int>(
+                rd.optionalCount(*e, q, "iterations", std::numeric_limits<int>::max()));
+            s.ellipsoidInliers = rd.optionalCount(*e, q, "inliers");
+            s.ellipsoidOutliers = rd.optionalCount(*e, q, "outliers");
             s.ellipsoidOffsetMicroTesla = rd.vector(*e, q, "offset_ut");
             s.ellipsoidSoftIron = rd.matrix(*e, q, "soft_iron");
             s.ellipsoidFieldMicroTesla = rd.number(*e, q, "field_ut");
             s.ellipsoidQuality = rd.quality(*e, q);
         }
-        if (const Json* d = rd.member(*r, p, "diagonal"))
-            s.diagonal = rd.scaleBias(*d, p + ".diagonal");
+        if (const Json* d = rd.member(*r, p, "diagonal")) {
+            const std::string q = p + ".diagonal";
+            s.diagonalStatus = rd.string(*d, q, "status", false);
+            s.diagonal = rd.scaleBias(*d, q);
+            s.diagonalHeadingCostRmsRad =
+                rd.optionalNumber(*d, q, "heading_cost_rms_deg").value_or(0) / kDeg;
+            s.diagonalHeadingCostMaxRad =
+                rd.optionalNumber(*d, q, "heading_cost_max_deg").value_or(0) / kDeg;
+        }
     }
     if (const Json* smp = rd.member(root, "$", "samples")) {
         const Json* data = rd.member(*smp, "$.samples", "data");
-        if (data && data->kind != Json::Kind::Array) rd.fail("$.samples.data", "expected an array");
+        if (data && !data->is_array()) rd.fail("$.samples.data", "expected an array");
         bool anyAccel = false;
-        for (std::size_t i = 0; rd.ok() && data && i < data->array.size(); ++i) {
-            const Json& row = data->array[i];
+        for (std::size_t i = 0; rd.ok() && data && i < data->size(); ++i) {
+            const Json& row = (*data)[i];
             const std::string rp = "$.samples.data[" + std::to_string(i) + "]";
-            if (row.kind != Json::Kind::Array || row.array.size() != 6) {
+            if (!row.is_array() || row.size() != 6) {
                 rd.fail(rp, "expected [mx, my, mz, ax, ay, az] (numbers or null)");
                 break;
             }
             double v[6];
             for (std::size_t k = 0; k < 6; ++k) {
-                const Json& e = row.array[k];
-                if (e.kind == Json::Kind::Number)
-                    v[k] = e.number;
-                else if (e.kind == Json::Kind::Null)
-                    v[k] = NAN;
-                else
+                const Json& e = row[k];
+                if (!e.is_number() && !e.is_null())
                     rd.fail(rp + "[" + std::to_string(k) + "]", "expected a number or null");
+                v[k] = rd.ok() ? rd.numberOf(e, rp + "[" + std::to_string(k) + "]") : 0;
             }
             if (!rd.ok()) break;
             const Vector3d m(v[0], v[1], v[2]), a(v[3], v[4], v[5]);

@@ -2,24 +2,10 @@
 // A magnetometer calibration as a JSON file: the S/B chosen for the firmware, both methods'
 // results and quality figures, coverage, the verdict, location, date, WMM field and every raw
 // sample, so a file can be re-fitted later (imustation-cli magcal --in cal.json) or written to a
-// device. The reader says where and what is wrong ("$.chosen.S: expected 3 numbers").
-//
-// Layout (version 1):
-//   {"format":"imustation-magcal","version":1,"date":"2026-05-01",
-//    "location":{"lat_deg","lon_deg","alt_m"}|null,"wmm":{"field_ut","inclination_deg"}|null,
-//    "gain":1,"chosen":{"source":"paper|paper-symmetric|diagonal","S":[3],"B_ut":[3]},
-//    "result":{"method","verdict","good","issues":[{"verdict","reason","hint"}],
-//              "samples":{"total","used","spikes","overflow"},
-//              "coverage":{"percent","cells","sample_thickness"},
-//              "paper":{"max_ut","min_ut","valid","S","B_ut","S_symmetric","B_symmetric_ut",
-//                       "quality"},
-//              "ellipsoid":{"status","offset_ut","soft_iron":[[3],[3],[3]],"field_ut","quality"},
-//              "diagonal":{"S","B_ut"}},
-//    "samples":{"columns":["mx_ut","my_ut","mz_ut","ax_ms2","ay_ms2","az_ms2"],
-//               "data":[[mx,my,mz,ax,ay,az],...]}}
-// quality = {"field_ut","residual_rms_ut","residual_rms_percent","field_deviation_percent"?,
-//            "predicted_heading_error_rms_deg"}. An invalid (overflow) sample has null mag
-// values, a sample without accelerometer null accel values.
+// device. The schema (every member, unit and frame) is docs/calibration-file.md. Written by
+// `imustation-cli magcal --json`, `imustation-cli calibrate --out` and the GUI wizard's export;
+// read by magcal --in, the wizard's import and calibrate. The reader says where and what is wrong
+// ("$.chosen.S: expected an array of 3 numbers"); bad input is an error result, never a crash.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -48,10 +34,19 @@ struct QualitySummary {
     double residualRmsRelative = 0;
     std::optional<double> fieldDeviation;  // (F - F_wmm) / F_wmm
     double predictedHeadingErrorRmsRad = 0;
+    double predictedHeadingErrorMaxRad = 0;
+    double inclinationUsedRad = 0;
+    std::optional<DipCheck> dip;
 };
 
 struct IssueSummary {
     std::string verdict, reason, hint;
+};
+
+struct MissingFaceSummary {
+    std::string face;  // "nose", "tail", ...
+    double missingFraction = 0;
+    std::string hint;
 };
 
 // The figures of a MagCalReport that go into the file.
@@ -61,19 +56,27 @@ struct CalibrationSummary {
     bool good = false;
     std::vector<IssueSummary> issues;
     std::size_t totalSamples = 0, usedSamples = 0, spikeSamples = 0, overflowSamples = 0;
+    std::size_t nonFiniteSamples = 0;
+    std::size_t badRows = 0;  // input rows that could not be read (CSV), set by the caller
     double coverageFraction = 0;
     int coverageCells = 0;
     double sampleThickness = 0;
+    std::vector<MissingFaceSummary> missingFaces;
     Eigen::Vector3d minMicroTesla = Eigen::Vector3d::Zero(),
                     maxMicroTesla = Eigen::Vector3d::Zero();
     bool paperValid = false;
     ScaleBias paper, paperSymmetric, diagonal;
     QualitySummary paperQuality;
     std::string ellipsoidStatus;
+    std::string ellipsoidMessage;  // why, when the status is not "ok"
+    int ellipsoidIterations = 0;
+    std::size_t ellipsoidInliers = 0, ellipsoidOutliers = 0;
     Eigen::Vector3d ellipsoidOffsetMicroTesla = Eigen::Vector3d::Zero();
     Eigen::Matrix3d ellipsoidSoftIron = Eigen::Matrix3d::Identity();
     double ellipsoidFieldMicroTesla = 0;
     QualitySummary ellipsoidQuality;
+    std::string diagonalStatus;
+    double diagonalHeadingCostRmsRad = 0, diagonalHeadingCostMaxRad = 0;
 };
 CalibrationSummary summarize(const MagCalReport& report);
 

@@ -89,6 +89,41 @@ TEST(CalJson, FileRoundTripAndMissingFile) {
     EXPECT_NE(missing.error().find("cannot open"), std::string::npos);
 }
 
+// A file in the format the hand-written writer produced before nlohmann-json (one sample per
+// line, no ellipsoid message, no dip, no missing faces): it still loads, and fits again.
+TEST(CalJson, LoadsAFileWrittenByTheEarlierWriter) {
+    const auto f = readCalibrationJsonFile(IMU_CALWIZARD_DATA_DIR "/calibration_v1.json");
+    ASSERT_TRUE(f.ok()) << f.error();
+    EXPECT_EQ(f->date, "2026-11-15");
+    ASSERT_TRUE(f->location);
+    EXPECT_DOUBLE_EQ(f->location->lonDeg, 105.8542);
+    ASSERT_TRUE(f->wmm);
+    EXPECT_DOUBLE_EQ(f->wmm->totalMicroTesla, 45);
+    EXPECT_EQ(f->magGain, 1);
+    EXPECT_EQ(f->chosenSource, ScaleBiasSource::Diagonal);
+    EXPECT_DOUBLE_EQ(f->chosen.scale.x(), 0.9431955415);
+    EXPECT_DOUBLE_EQ(f->chosen.offset.z(), -30.18221123);
+    EXPECT_EQ(f->result.verdict, "good");
+    EXPECT_EQ(f->result.totalSamples, 600u);
+    EXPECT_EQ(f->result.overflowSamples, 1u);
+    EXPECT_TRUE(f->result.paperValid);
+    EXPECT_EQ(f->result.ellipsoidStatus, "ok");
+    EXPECT_EQ(f->result.ellipsoidMessage, "");  // not in this version's files
+    EXPECT_FALSE(f->result.paperQuality.dip);
+    ASSERT_EQ(f->samples.mag.size(), 600u);
+    ASSERT_EQ(f->samples.accel.size(), 600u);
+    EXPECT_FALSE(f->samples.magValid[17]);  // the overflow sample, null in the file
+    EXPECT_DOUBLE_EQ(f->samples.mag[0].x(), 43.92816977);
+    const MagCalReport again = calibrateMagnetometer(f->samples);
+    EXPECT_EQ(toString(again.verdict), f->result.verdict);
+    EXPECT_LT((again.diagonal.model.scale - f->chosen.scale).norm(), 1e-6);
+    // Written again by the current writer it reads back the same.
+    const auto back = readCalibrationJson(writeCalibrationJson(*f));
+    ASSERT_TRUE(back.ok()) << back.error();
+    EXPECT_EQ(back->chosen.offset, f->chosen.offset);
+    EXPECT_EQ(back->samples.mag.size(), f->samples.mag.size());
+}
+
 struct Bad {
     const char* what;
     std::string text;
@@ -122,11 +157,15 @@ TEST(CalJson, MalformedInputSaysWhereAndWhat) {
         {"missing result", replaced("\"result\":", "\"resultx\":"), "$.result: missing"},
         {"string for a number", replaced("\"gain\":1", "\"gain\":\"one\""),
          "$.gain: expected a number"},
-        {"short sample row", replaced("\"data\":[\n[", "\"data\":[\n[1,2],["), "$.samples.data[0]"},
+        {"short sample row", replaced("\"data\":[[", "\"data\":[[1,2],["), "$.samples.data[0]"},
         {"duplicate key", replaced("\"gain\":1", "\"gain\":1,\"gain\":2"), "appears twice"},
         {"deep nesting", std::string(200, '[') + std::string(200, ']'), "nested deeper"},
-        {"bad escape", "{\"format\":\"a\\q\"}", "unknown escape"},
-        {"bare NaN", replaced("\"gain\":1", "\"gain\":NaN"), "expected a value"},
+        // The lexer's own words (nlohmann) for these two:
+        {"bad escape", "{\"format\":\"a\\q\"}", "forbidden character after backslash"},
+        {"bare NaN", replaced("\"gain\":1", "\"gain\":NaN"), "invalid literal"},
+        {"number too large", replaced("\"gain\":1", "\"gain\":1e400"), "number overflow"},
+        {"mag as a string", replaced("\"data\":[[", "\"data\":[[\"1\",2,3,4,5,6],["),
+         "$.samples.data[0][0]: expected a number"},
     };
     for (const Bad& b : cases) {
         const auto r = readCalibrationJson(b.text);

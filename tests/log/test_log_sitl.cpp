@@ -25,6 +25,7 @@
 #include "protocol/msg_sensor.hpp"
 #include "protocol/parser.hpp"
 #include "protocol/text.hpp"
+#include "sim/truth_json.hpp"
 
 namespace {
 
@@ -185,18 +186,13 @@ TEST(LogSitl, RecordedLogHoldsWhatArrivedAndExports) {
 imu::quat::Vec3<double> simulatedField(const imu::test::TempDir& dir) {
     const std::string truth = dir.file("truth.json");
     const std::string cmd = std::string(IMU_SITL_PATH) +
-                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth + " > /dev/null";
+                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth +
+                            " > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
-    const std::string json = imu::test::readText(truth);
-    const auto at = json.find('[', json.find("\"earth_field_ned_ut\""));
+    const auto read = imu::sim::readMagTruthFile(truth);
+    EXPECT_TRUE(read.ok()) << read.error();
     imu::quat::Vec3<double> f = imu::quat::Vec3<double>::Zero();
-    EXPECT_NE(at, std::string::npos);
-    if (at == std::string::npos) return f;
-    char* p = const_cast<char*>(json.c_str()) + at + 1;
-    for (int i = 0; i < 3; ++i) {
-        f[i] = std::strtod(p, &p);
-        while (*p == ',' || *p == ' ') ++p;
-    }
+    if (read) f = read->earthFieldNedUt;
     return f;
 }
 

@@ -103,7 +103,8 @@ TEST_F(SimulateCli, HardProfilesAndARampedDisturbance) {
               0);
     const std::string json = slurp(path("m.json"));
     EXPECT_NE(json.find("\"ramp_s\": 0.5"), std::string::npos) << json;
-    EXPECT_NE(json.find("\"ramp_s\": 1, \"period_s\": 60"), std::string::npos) << json;
+    // nlohmann writes a double with its decimal point: 1.0, 60.0.
+    EXPECT_NE(json.find("\"ramp_s\": 1.0,\n      \"period_s\": 60.0"), std::string::npos) << json;
     EXPECT_EQ(cli("--profile static --disturbance 1,3,0,20,0,-1 --out " + path("x.csv")).exitCode,
               2);
 }
