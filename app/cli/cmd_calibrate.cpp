@@ -224,11 +224,7 @@ int runCalibrate(const std::vector<std::string>& argv) {
     const cal::MagCalReport report = session.finish();
     printMagCalReport(report, settings.expected, 0);
     const cal::ScaleBiasChoice choice = cal::chooseByQuality(report, settings.quality);
-    std::printf("\noptions (predicted heading error over a level turn, as written):\n");
-    for (const auto& o : choice.options)
-        std::printf("  %-16s %.2f deg RMS  %s\n", cal::toString(o.source),
-                    o.headingErrorRmsRad * kDeg, o.passes ? "passes" : "does not pass");
-    std::printf("%s\n", choice.why.c_str());
+    printScaleBiasChoice(choice);
     const cal::ScaleBiasSource chosen = forced.value_or(choice.preselected);
 
     cal::CalibrationFile file = cal::makeCalibrationFile(report, session.samples(), chosen);

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <string>
 
 #include "args.hpp"
 #include "calibration/cal_json.hpp"
 #include "calibration/hmc5883l_scale.hpp"
 #include "calibration/mag_calibration.hpp"
+#include "calibration/scale_bias_choice.hpp"
 #include "command.hpp"
 #include "io/imu_csv.hpp"
 #include "magcal_text.hpp"
@@ -18,7 +18,6 @@ namespace {
 
 namespace cal = imu::calibration;
 using Eigen::Vector3d;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 const char* kUsage =
     "usage: imustation-cli magcal --in FILE [--method minmax|ellipsoid|both]\n"
@@ -34,7 +33,8 @@ const char* kUsage =
     "                 against the World Magnetic Model\n"
     "  --counts       mx,my,mz are raw HMC5883L counts (-4096 = overflow, rejected and counted)\n"
     "  --gain GN      HMC5883L gain 0..7 for --counts (1370 1090 820 660 440 390 330 230 LSB/G)\n"
-    "  --json         one JSON object on stdout\n"
+    "  --json         the calibration file on stdout (docs/calibration-file.md; the wizard's\n"
+    "                 export format, with the recommended S/B as \"chosen\")\n"
     "Exit code 0 when the verdict is good, 1 when it is not, 2 usage, 3 unreadable input.\n";
 
 // A calibration JSON (the wizard's export) starts with '{'; a CSV never does.
@@ -51,104 +51,36 @@ int fail(int code, const std::string& message) {
     return imu::cli::fail("magcal", code, message);
 }
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) continue;
-        out += c;
-    }
-    return out + "\"";
-}
-std::string jsonNumber(double v) {
-    if (!std::isfinite(v)) return "null";
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-}
-std::string jsonVec(const Vector3d& v) {
-    return "[" + jsonNumber(v[0]) + "," + jsonNumber(v[1]) + "," + jsonNumber(v[2]) + "]";
-}
-std::string jsonMat(const Eigen::Matrix3d& m) {
-    return "[" + jsonVec(m.row(0).transpose()) + "," + jsonVec(m.row(1).transpose()) + "," +
-           jsonVec(m.row(2).transpose()) + "]";
+// The place the WMM field was computed for (only called when --lat/--lon were accepted).
+cal::CalibrationLocation locationFromArgs(imu::cli::Args& args) {
+    return {args.number("lat", 0), args.number("lon", 0), args.number("alt", 0)};
 }
 
-std::string jsonQuality(const cal::MagQuality& q) {
-    std::string s = "{\"field_ut\":" + jsonNumber(q.fieldStrengthMicroTesla) +
-                    ",\"residual_rms_ut\":" + jsonNumber(q.residualRmsMicroTesla) +
-                    ",\"residual_rms_percent\":" + jsonNumber(100 * q.residualRmsRelative) +
-                    ",\"predicted_heading_error_rms_deg\":" +
-                    jsonNumber(q.predictedHeadingError.rmsRad * kDeg) +
-                    ",\"predicted_heading_error_max_deg\":" +
-                    jsonNumber(q.predictedHeadingError.maxAbsRad * kDeg) +
-                    ",\"inclination_used_deg\":" + jsonNumber(q.inclinationUsedRad * kDeg);
-    if (q.fieldDeviation)
-        s += ",\"field_deviation_percent\":" + jsonNumber(100 * *q.fieldDeviation);
-    if (q.dip)
-        s += ",\"dip\":{\"median_deg\":" + jsonNumber(q.dip->medianRad * kDeg) +
-             ",\"spread_deg\":" + jsonNumber(q.dip->spreadRad * kDeg) +
-             ",\"samples\":" + std::to_string(q.dip->samples) + "}";
-    return s + "}";
-}
-
-void printJson(const cal::MagCalReport& r, const std::optional<cal::ExpectedField>& expected,
+// The run as a calibration file (docs/calibration-file.md): the same writer as the GUI wizard's
+// export and `calibrate --out`, so the output can be read back with --in or imported.
+void printJson(const cal::MagCalReport& r, const cal::MagCalInput& input,
+               cal::ScaleBiasSource chosen, const cal::CalibrationFile& about,
                std::size_t badRows) {
-    std::string s = "{\"method\":" + jsonString(cal::toString(r.method));
-    s += ",\"verdict\":" + jsonString(cal::toString(r.verdict)) +
-         ",\"good\":" + (r.good() ? "true" : "false");
-    s += ",\"issues\":[";
-    for (std::size_t i = 0; i < r.issues.size(); ++i)
-        s += std::string(i ? "," : "") +
-             "{\"verdict\":" + jsonString(cal::toString(r.issues[i].verdict)) +
-             ",\"reason\":" + jsonString(r.issues[i].reason) +
-             ",\"hint\":" + jsonString(r.issues[i].hint) + "}";
-    s += "],\"samples\":{\"total\":" + std::to_string(r.totalSamples) +
-         ",\"used\":" + std::to_string(r.usedSamples) +
-         ",\"spikes\":" + std::to_string(r.spikeSamples) +
-         ",\"overflow\":" + std::to_string(r.overflowSamples) +
-         ",\"non_finite\":" + std::to_string(r.nonFiniteSamples) +
-         ",\"bad_rows\":" + std::to_string(badRows) + "}";
-    if (expected)
-        s += ",\"wmm\":{\"field_ut\":" + jsonNumber(expected->totalMicroTesla) +
-             ",\"inclination_deg\":" + jsonNumber(expected->inclinationRad * kDeg) + "}";
-    if (r.method != cal::MagCalMethod::Ellipsoid) {
-        s += ",\"paper\":{\"max_ut\":" + jsonVec(r.extremes.max) +
-             ",\"min_ut\":" + jsonVec(r.extremes.min) +
-             ",\"valid\":" + (r.paper.valid ? "true" : "false") +
-             ",\"S\":" + jsonVec(r.paper.scale) + ",\"B_ut\":" + jsonVec(r.paper.offset) +
-             ",\"S_symmetric\":" + jsonVec(r.paperSymmetric.scale) +
-             ",\"B_symmetric_ut\":" + jsonVec(r.paperSymmetric.offset) +
-             ",\"quality\":" + jsonQuality(r.paperQuality) + "}";
+    cal::CalibrationFile file = cal::makeCalibrationFile(r, input, chosen);
+    file.date = about.date;
+    file.location = about.location;
+    file.magGain = about.magGain;
+    file.result.badRows = badRows;
+    std::fputs(cal::writeCalibrationJson(file).c_str(), stdout);
+}
+
+// Prints the report and the recommended S/B (the wizard's and calibrate's choice), or the JSON.
+int report(const cal::MagCalInput& input, cal::MagCalMethod method, bool json,
+           const cal::CalibrationFile& about, std::size_t badRows) {
+    const auto r = cal::calibrateMagnetometer(input, method);
+    const cal::ScaleBiasChoice choice = cal::chooseByQuality(r, cal::MagQualitySettings{});
+    if (json) {
+        printJson(r, input, choice.preselected, about, badRows);
+    } else {
+        imu::cli::printMagCalReport(r, input.expected, badRows);
+        imu::cli::printScaleBiasChoice(choice);
     }
-    if (r.method != cal::MagCalMethod::MinMax) {
-        const auto& d = r.ellipsoid.diagnostics;
-        s += ",\"ellipsoid\":{\"status\":" + jsonString(cal::toString(d.status)) +
-             ",\"message\":" + jsonString(d.message) +
-             ",\"offset_ut\":" + jsonVec(r.ellipsoid.model.offset) +
-             ",\"soft_iron\":" + jsonMat(r.ellipsoid.model.softIron) +
-             ",\"field_ut\":" + jsonNumber(r.ellipsoid.model.fieldStrength) +
-             ",\"iterations\":" + std::to_string(d.iterations) +
-             ",\"inliers\":" + std::to_string(d.inliers) +
-             ",\"outliers\":" + std::to_string(d.outliers) +
-             ",\"quality\":" + jsonQuality(r.ellipsoidQuality) + "}";
-        s += ",\"diagonal\":{\"status\":" +
-             jsonString(cal::toString(r.diagonal.diagnostics.status)) +
-             ",\"S\":" + jsonVec(r.diagonal.model.scale) +
-             ",\"B_ut\":" + jsonVec(r.diagonal.model.offset) +
-             ",\"heading_cost_rms_deg\":" + jsonNumber(r.diagonalCost.rmsRad * kDeg) +
-             ",\"heading_cost_max_deg\":" + jsonNumber(r.diagonalCost.maxAbsRad * kDeg) + "}";
-    }
-    s += ",\"coverage\":{\"percent\":" + jsonNumber(100 * r.coverage.coveredFraction) +
-         ",\"cells\":" + std::to_string(r.coverage.cellCount) +
-         ",\"sample_thickness\":" + jsonNumber(r.sampleThickness) + ",\"missing\":[";
-    for (std::size_t i = 0; i < r.coverage.missing.size(); ++i)
-        s += std::string(i ? "," : "") +
-             "{\"face\":" + jsonString(cal::toString(r.coverage.missing[i].face)) +
-             ",\"missing_percent\":" + jsonNumber(100 * r.coverage.missing[i].missingFraction) +
-             ",\"hint\":" + jsonString(r.coverage.missing[i].hint) + "}";
-    s += "]}}";
-    std::printf("%s\n", s.c_str());
+    return r.good() ? imu::cli::kExitOk : imu::cli::kExitFailure;
 }
 
 int runMagcal(const std::vector<std::string>& argv) {
@@ -189,13 +121,10 @@ int runMagcal(const std::vector<std::string>& argv) {
             return fail(kExitInput, "no samples in " + *args.value("in"));
         cal::MagCalInput input = file->samples;
         if (expected) input.expected = expected;
-        const auto report = cal::calibrateMagnetometer(input, method);
-        if (args.has("json")) {
-            printJson(report, input.expected, 0);
-        } else {
-            printMagCalReport(report, input.expected, 0);
-        }
-        return report.good() ? kExitOk : kExitFailure;
+        cal::CalibrationFile about = *file;
+        if (expected) about.location = locationFromArgs(args);
+        if (args.has("date")) about.date = *args.value("date");
+        return report(input, method, args.has("json"), about, 0);
     }
 
     const auto data = imu::io::readImuCsvFile(*args.value("in"));
@@ -218,13 +147,11 @@ int runMagcal(const std::vector<std::string>& argv) {
         input.magValid.push_back(valid);
         if (full) input.accel.push_back(s.accelValid ? s.accel : Vector3d::Constant(NAN));
     }
-    const auto report = cal::calibrateMagnetometer(input, method);
-    if (args.has("json")) {
-        printJson(report, expected, data.diagnostics.errorCount);
-    } else {
-        printMagCalReport(report, expected, data.diagnostics.errorCount);
-    }
-    return report.good() ? kExitOk : kExitFailure;
+    cal::CalibrationFile about;
+    if (expected) about.location = locationFromArgs(args);
+    about.date = args.valueOr("date", "");
+    about.magGain = counts ? static_cast<int>(gain) : 1;
+    return report(input, method, args.has("json"), about, data.diagnostics.errorCount);
 }
 
 const imu::cli::Registration reg{

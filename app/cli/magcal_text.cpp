@@ -106,6 +106,14 @@ void printMagCalReport(const cal::MagCalReport& r,
                     issue.reason.c_str(), issue.hint.c_str());
 }
 
+void printScaleBiasChoice(const cal::ScaleBiasChoice& choice) {
+    std::printf("\noptions (predicted heading error over a level turn, as written):\n");
+    for (const auto& o : choice.options)
+        std::printf("  %-16s %.2f deg RMS  %s\n", cal::toString(o.source),
+                    o.headingErrorRmsRad * kDeg, o.passes ? "passes" : "does not pass");
+    std::printf("%s\n", choice.why.c_str());
+}
+
 int expectedFieldFromArgs(Args& args, const std::optional<std::string>& defaultDate,
                           std::optional<cal::ExpectedField>& expected, std::string& error) {
     expected.reset();

@@ -6,6 +6,7 @@
 
 #include "args.hpp"
 #include "calibration/mag_calibration.hpp"
+#include "calibration/scale_bias_choice.hpp"
 #include "command.hpp"
 
 namespace imu::cli {
@@ -13,6 +14,9 @@ namespace imu::cli {
 void printMagCalReport(const calibration::MagCalReport& r,
                        const std::optional<calibration::ExpectedField>& expected,
                        std::size_t badRows);
+
+// The S/B options with their predicted heading error, and which one is recommended and why.
+void printScaleBiasChoice(const calibration::ScaleBiasChoice& choice);
 
 // Empty `expected` when no location option is given. --date may be left out when defaultDate is
 // set (YYYY-MM-DD). Returns kExitOk, or the exit code with `error` set.

@@ -3,6 +3,8 @@ imu_add_test(test_calwizard
   SOURCES test_live_session.cpp test_cal_json.cpp test_cal_json_counts.cpp test_writeback.cpp
           test_lossy_link.cpp
   LIBS imucore)
+target_compile_definitions(test_calwizard PRIVATE
+  IMU_CALWIZARD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 imu_add_test(test_calwizard_cli SOURCES test_cli_json.cpp LIBS imucore)
 if(TARGET imustation-cli)
