@@ -1,5 +1,7 @@
 #include "link/link_stats.hpp"
 
+#include "protocol/sequence.hpp"
+
 #include <algorithm>
 
 namespace imu::link {
@@ -45,12 +47,10 @@ void LinkStats::addFrame(std::uint8_t systemId, std::uint8_t componentId, std::u
     ++totals_.frames;
     const auto key = static_cast<std::uint16_t>(systemId << 8 | componentId);
     if (const auto it = lastSequence_.find(key); it != lastSequence_.end()) {
-        // A repeated sequence number (gap of 255) is a duplicate, not 255 lost frames.
-        const auto gap = static_cast<std::uint8_t>(sequence - it->second - 1);
-        if (gap != 255) {
-            bucket.lost += gap;
-            totals_.framesLost += gap;
-        }
+        const mavlink::SequenceStep step = mavlink::sequenceStep(it->second, sequence);
+        bucket.lost += step.lost;
+        totals_.framesLost += step.lost;
+        if (step.duplicate) ++totals_.framesDuplicate;
     }
     lastSequence_[key] = sequence;
     if (messageId == kHeartbeatId) lastHeartbeat_ = now;

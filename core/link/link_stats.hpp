@@ -27,7 +27,8 @@ struct LinkStatsSnapshot {
     std::uint64_t bytesOut{0};
     std::uint64_t frames{0};
     std::uint64_t checksumErrors{0};
-    std::uint64_t framesLost{0};
+    std::uint64_t framesLost{0};       // protocol/sequence.hpp: missing sequence numbers
+    std::uint64_t framesDuplicate{0};  // a repeated sequence number (not counted as lost)
 };
 
 class LinkStats {

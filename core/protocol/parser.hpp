@@ -26,6 +26,7 @@
 #include "protocol/crc.hpp"
 #include "protocol/frame.hpp"
 #include "protocol/registry.hpp"
+#include "protocol/sequence.hpp"
 
 namespace imu::mavlink {
 
@@ -47,9 +48,10 @@ struct SourceStats {
     std::uint8_t sysid = 0;
     std::uint8_t compid = 0;
     std::uint8_t lastSeq = 0;
-    std::uint32_t frames = 0;  // frames counted for this source
-    std::uint32_t lost = 0;    // frames missing according to the sequence numbers
-    std::uint32_t gaps = 0;    // number of sequence discontinuities
+    std::uint32_t frames = 0;      // frames counted for this source
+    std::uint32_t lost = 0;        // frames missing according to the sequence numbers
+    std::uint32_t gaps = 0;        // number of sequence discontinuities
+    std::uint32_t duplicates = 0;  // frames that repeated the previous sequence number
 };
 
 class Parser {
@@ -223,11 +225,10 @@ class Parser {
         for (std::size_t i = 0; i < sourceCount_; ++i) {
             SourceStats& s = sources_[i];
             if (s.sysid != f.sysid || s.compid != f.compid) continue;
-            const std::uint8_t missing = static_cast<std::uint8_t>(f.seq - s.lastSeq - 1);
-            if (missing != 0) {
-                s.lost += missing;
-                ++s.gaps;
-            }
+            const SequenceStep step = sequenceStep(s.lastSeq, f.seq);
+            s.lost += step.lost;
+            if (step.gap()) ++s.gaps;
+            if (step.duplicate) ++s.duplicates;
             s.lastSeq = f.seq;
             ++s.frames;
             return;
@@ -237,7 +238,7 @@ class Parser {
             ++stats_.untrackedFrames;
             return;
         }
-        sources_[sourceCount_++] = SourceStats{f.sysid, f.compid, f.seq, 1, 0, 0};
+        sources_[sourceCount_++] = SourceStats{f.sysid, f.compid, f.seq, 1, 0, 0, 0};
     }
 
     MessageTable table_;

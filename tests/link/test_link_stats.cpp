@@ -3,6 +3,9 @@
 #include "link/link_stats.hpp"
 #include "link/mavlink_monitor.hpp"
 #include "link_test_util.hpp"
+#include "protocol/encoder.hpp"
+#include "protocol/msg_system.hpp"
+#include "protocol/parser.hpp"
 
 using namespace imu::link;
 using namespace std::chrono_literals;
@@ -64,6 +67,31 @@ TEST(LinkStats, DuplicatesAreNotLossAndResetSequences) {
     stats.resetSequences();  // device restarted: sequence starts again at 0
     stats.addFrame(1, 1, 0, 0, t0);
     EXPECT_EQ(stats.snapshot(t0).framesLost, 0u);
+}
+
+TEST(LinkStats, AgreesWithTheParserOnLossAndDuplicates) {
+    // One meaning of a sequence step (protocol/sequence.hpp) for the parser's per-source
+    // statistics and the link's loss: the same frames give the same figures in both.
+    const auto t0 = Clock::time_point{} + 10s;
+    LinkStats stats(2s, 20, t0);
+    imu::mavlink::Parser parser;
+    const std::uint8_t sequence[] = {250, 251, 251, 253, 254, 255, 0, 0, 0, 4, 5, 5, 9};
+    for (std::uint8_t seq : sequence) {
+        std::uint8_t buf[imu::mavlink::kMaxFrameLength];
+        const std::size_t n =
+            imu::mavlink::encodeFrame(imu::mavlink::msg::Heartbeat{}, {seq, 1, 1}, buf);
+        for (std::size_t i = 0; i < n; ++i)
+            if (const auto* f = parser.feed(buf[i]))
+                stats.addFrame(f->sysid, f->compid, f->msgid, f->seq, t0);
+    }
+    const auto s = stats.snapshot(t0);
+    const auto* src = parser.source(1, 1);
+    ASSERT_NE(src, nullptr);
+    EXPECT_EQ(s.frames, std::size(sequence));
+    EXPECT_EQ(s.framesLost, 1u + 3u + 3u);  // 252; 1, 2, 3; 6, 7, 8
+    EXPECT_EQ(s.framesDuplicate, 4u);       // 251, 0, 0, 5
+    EXPECT_EQ(parser.framesLost(), s.framesLost);
+    EXPECT_EQ(src->duplicates, s.framesDuplicate);
 }
 
 TEST(LinkStats, OldEventsLeaveTheWindow) {

@@ -341,6 +341,32 @@ TEST(Parser, SequenceGapsAreCountedPerSourceAcrossTheWrap) {
     EXPECT_EQ(parser.source(3, 1), nullptr);
 }
 
+TEST(Parser, RepeatedSequenceIsADuplicateNotLoss) {
+    // protocol/sequence.hpp: the same number twice is one frame delivered twice, not 255 lost
+    // (pymavlink would count 255; QGroundControl, like this, counts none).
+    EXPECT_EQ(sequenceStep(7, 7).lost, 0u);
+    EXPECT_TRUE(sequenceStep(7, 7).duplicate);
+    EXPECT_EQ(sequenceStep(7, 8).lost, 0u);
+    EXPECT_EQ(sequenceStep(255, 0).lost, 0u);
+    EXPECT_EQ(sequenceStep(254, 1).lost, 2u);
+    EXPECT_EQ(sequenceStep(8, 7).lost, 254u);  // a step back is a long gap, as before
+    Parser parser;
+    auto send = [&](std::uint8_t seq) {
+        for (std::uint8_t b : frameOf(msg::Heartbeat{}, {seq, 1, 1})) parser.feed(b);
+    };
+    send(10);
+    send(10);  // duplicate
+    send(11);
+    send(13);  // 12 lost
+    const SourceStats* a = parser.source(1, 1);
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->frames, 4u);
+    EXPECT_EQ(a->duplicates, 1u);
+    EXPECT_EQ(a->lost, 1u);
+    EXPECT_EQ(a->gaps, 1u);
+    EXPECT_EQ(parser.framesLost(), 1u);
+}
+
 TEST(Parser, SourceTableOverflowIsCountedNotFatal) {
     Parser parser;
     for (int sys = 1; sys <= 20; ++sys) {
