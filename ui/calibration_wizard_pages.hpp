@@ -135,7 +135,7 @@ class WritePage : public QWizardPage {
     bool importJson(const QString& path, QString* error = nullptr);
 
   private:
-    bool startWriteback(const Eigen::Vector3d& scale, const Eigen::Vector3d& offset);
+    bool startWriteback(const calibration::ScaleBias& sb);
     void poll();
     void refresh();
     CalibrationWizardContext& ctx_;

@@ -97,10 +97,10 @@ void WritePage::initializePage() {
 bool WritePage::startWrite() {
     restoring_ = false;
     const calibration::ScaleBias sb = chosenScaleBias(ctx_);
-    return startWriteback(sb.scale, sb.offset);
+    return startWriteback(sb);
 }
 
-bool WritePage::startWriteback(const Eigen::Vector3d& scale, const Eigen::Vector3d& offset) {
+bool WritePage::startWriteback(const calibration::ScaleBias& sb) {
     vehicle::CalibrationTransport* transport = ctx_.transport ? ctx_.transport() : nullptr;
     if (!transport) {
         outcome_->setText(tr("No link to a device: nothing was written."));
@@ -110,7 +110,7 @@ bool WritePage::startWriteback(const Eigen::Vector3d& scale, const Eigen::Vector
     writeback_ = std::make_unique<vehicle::CalibrationWriteback>(*transport);
     // Answers already in the vehicle state are older than this attempt: skip them.
     feed_.skipCurrent(ctx_.vehicle->state().snapshot());
-    writeback_->start(scale, offset, vehicle::monotonicSeconds());
+    writeback_->start(sb, vehicle::monotonicSeconds());
     writeButton_->setEnabled(false);
     timer_->start(ctx_.pollIntervalMs);
     refresh();
@@ -122,13 +122,13 @@ bool WritePage::restorePrevious() {
     if (!writeback_ || writeback_->busy()) return false;
     const vehicle::WritebackOutcome& o = writeback_->outcome();
     if (o.state != vehicle::DeviceCalibrationState::NewStored) return false;
-    Eigen::Vector3d scale, offset;
+    calibration::ScaleBias previous;
     for (std::size_t i = 0; i < vehicle::kMagCalParamCount; ++i) {
         if (!o.params[i].previousKnown) return false;
-        (i < 3 ? scale[int(i)] : offset[int(i) - 3]) = o.params[i].previous;
+        (i < 3 ? previous.scale[int(i)] : previous.offset[int(i) - 3]) = o.params[i].previous;
     }
     restoring_ = true;
-    return startWriteback(scale, offset);
+    return startWriteback(previous);
 }
 
 void WritePage::cancelWrite() {

@@ -100,7 +100,7 @@ int writeBack(LiveLink& link, const cal::ScaleBias& sb) {
     feed.skipCurrent(link.vehicle().state().snapshot());
     std::printf("writing S = %.4f %.4f %.4f, B = %.2f %.2f %.2f uT\n", sb.scale.x(), sb.scale.y(),
                 sb.scale.z(), sb.offset.x(), sb.offset.y(), sb.offset.z());
-    writeback.start(sb.scale, sb.offset, veh::monotonicSeconds());
+    writeback.start(sb, veh::monotonicSeconds());
     veh::WritebackPhase shown = veh::WritebackPhase::Idle;
     while (writeback.busy()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));

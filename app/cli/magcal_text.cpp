@@ -64,7 +64,7 @@ void printMagCalReport(const cal::MagCalReport& r,
         std::printf("paper min/max       (eq. 1: M_hc = S * M_do + B; eq. 2 as printed, eq. 3)\n");
         std::printf("  max               %s uT\n", vec(r.extremes.max, "%.3f").c_str());
         std::printf("  min               %s uT\n", vec(r.extremes.min, "%.3f").c_str());
-        if (r.paper.valid) {
+        if (r.paperValid) {
             std::printf("  S                 %s\n", vec(r.paper.scale).c_str());
             std::printf("  B                 %s uT\n", vec(r.paper.offset, "%.3f").c_str());
             if (!r.paper.scale.isApprox(r.paperSymmetric.scale, 1e-9))

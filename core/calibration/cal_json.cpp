@@ -268,11 +268,11 @@ std::optional<ScaleBiasSource> parseScaleBiasSource(std::string_view name) {
 ScaleBias chooseScaleBias(const MagCalReport& report, ScaleBiasSource source) {
     switch (source) {
         case ScaleBiasSource::Paper:
-            return {report.paper.scale, report.paper.offset};
+            return report.paper;
         case ScaleBiasSource::PaperSymmetric:
-            return {report.paperSymmetric.scale, report.paperSymmetric.offset};
+            return report.paperSymmetric;
         case ScaleBiasSource::Diagonal:
-            return {report.diagonal.model.scale, report.diagonal.model.offset};
+            return report.diagonal.model;
     }
     return {};
 }
@@ -295,7 +295,7 @@ CalibrationSummary summarize(const MagCalReport& r) {
         s.missingFaces.push_back({toString(m.face), m.missingFraction, m.hint});
     s.minMicroTesla = r.extremes.min;
     s.maxMicroTesla = r.extremes.max;
-    s.paperValid = r.paper.valid;
+    s.paperValid = r.paperValid;
     s.paper = chooseScaleBias(r, ScaleBiasSource::Paper);
     s.paperSymmetric = chooseScaleBias(r, ScaleBiasSource::PaperSymmetric);
     s.diagonal = chooseScaleBias(r, ScaleBiasSource::Diagonal);

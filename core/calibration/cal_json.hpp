@@ -22,10 +22,6 @@ enum class ScaleBiasSource { Paper, PaperSymmetric, Diagonal };
 const char* toString(ScaleBiasSource source);  // "paper", "paper-symmetric", "diagonal"
 std::optional<ScaleBiasSource> parseScaleBiasSource(std::string_view name);
 
-struct ScaleBias {
-    Eigen::Vector3d scale = Eigen::Vector3d::Ones();   // MAG_SX..SZ
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // MAG_BX..BZ, uT
-};
 ScaleBias chooseScaleBias(const MagCalReport& report, ScaleBiasSource source);
 
 struct QualitySummary {

@@ -340,10 +340,10 @@ const char* toString(FitStatus status) {
     return "?";
 }
 
-EllipsoidModel DiagonalModel::asEllipsoid() const {
+EllipsoidModel asEllipsoid(const ScaleBias& sb, double fieldStrength) {
     EllipsoidModel m;
-    m.softIron = scale.asDiagonal();
-    m.offset = -offset.cwiseQuotient(scale);
+    m.softIron = sb.scale.asDiagonal();
+    m.offset = -sb.offset.cwiseQuotient(sb.scale);
     m.fieldStrength = fieldStrength;
     return m;
 }
@@ -392,10 +392,10 @@ DiagonalFitResult fitDiagonal(const std::vector<Vector3d>& raw,
         const double s = std::cbrt(w.prod());
         result.model.scale = w / s;
         result.model.offset = -result.model.scale.cwiseProduct(p.tail<3>());
-        result.model.fieldStrength = 1.0 / s;
+        result.fieldStrength = 1.0 / s;
     }
     result.diagnostics.residualRmsMicroTesla =
-        result.diagnostics.residualRmsRelative * result.model.fieldStrength;
+        result.diagnostics.residualRmsRelative * result.fieldStrength;
     return result;
 }
 

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "calibration/scale_bias.hpp"
+
 namespace imu::calibration {
 
 struct EllipsoidFitSettings {
@@ -47,16 +49,8 @@ struct EllipsoidModel {
     }
 };
 
-struct DiagonalModel {
-    Eigen::Vector3d scale = Eigen::Vector3d::Ones();   // S, eq. 1
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // B, eq. 1, uT
-    double fieldStrength = 0;                          // F, uT
-
-    Eigen::Vector3d apply(const Eigen::Vector3d& raw) const {
-        return scale.cwiseProduct(raw) + offset;
-    }
-    EllipsoidModel asEllipsoid() const;
-};
+// The per-axis S/B in the W (raw - b) form: W = diag(S), b = -B / S.
+EllipsoidModel asEllipsoid(const ScaleBias& sb, double fieldStrength);
 
 struct FitDiagnostics {
     FitStatus status = FitStatus::TooFewSamples;
@@ -78,7 +72,8 @@ struct EllipsoidFitResult {
 };
 
 struct DiagonalFitResult {
-    DiagonalModel model;
+    ScaleBias model;           // S (det 1) and B in uT, eq. 1
+    double fieldStrength = 0;  // F, uT: the calibrated norm
     FitDiagnostics diagnostics;
 };
 

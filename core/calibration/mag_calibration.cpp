@@ -134,7 +134,7 @@ void judge(MagCalReport& r, const MagCalInput& input, const MagQualitySettings& 
             format("the sensor saturated (overflow) in %.0f samples (%.1f %%, limit %.1f %%)",
                    double(r.overflowSamples), 100 * overflow, 100 * s.maxOverflowFraction),
             "choose a wider range (a higher HMC5883L gain number GN) or move away from magnets");
-    if (r.method == MagCalMethod::MinMax && !r.paper.valid)
+    if (r.method == MagCalMethod::MinMax && !r.paperValid)
         add(MagVerdict::InsufficientCoverage, "an axis never changed: min equals max",
             "turn the board so that every axis points up and down");
     if (r.coverage.coveredFraction < s.minCoverageFraction)
@@ -293,8 +293,13 @@ MagCalReport calibrateMagnetometer(const MagCalInput& input, MagCalMethod method
     // Extremes of fewer samples than the minimum are no calibration (3 samples give S = 6):
     // invalid, identity, like extremes that cannot be used.
     if (r.usedSamples >= s.minSamples) {
-        r.paper = paperCalibration(r.extremes, PaperScaleForm::AsPrinted);
-        r.paperSymmetric = paperCalibration(r.extremes, PaperScaleForm::Symmetric);
+        const auto printed = paperCalibration(r.extremes, PaperScaleForm::AsPrinted);
+        const auto symmetric = paperCalibration(r.extremes, PaperScaleForm::Symmetric);
+        r.paperValid = printed && symmetric;
+        if (r.paperValid) {
+            r.paper = *printed;
+            r.paperSymmetric = *symmetric;
+        }
     }
 
     r.ellipsoid = fitEllipsoid(used.mag, fitSettings);
@@ -329,7 +334,7 @@ MagCalReport calibrateMagnetometer(const MagCalInput& input, MagCalMethod method
     if (!used.mag.empty()) mean /= static_cast<double>(used.mag.size());
     for (const auto& m : used.mag) {
         directions.push_back(fitOk                    ? r.ellipsoid.model.apply(m)
-                             : r.paperSymmetric.valid ? r.paperSymmetric.apply(m)
+                             : r.paperValid ? r.paperSymmetric.apply(m)
                                                       : Vector3d(m - mean));
     }
     std::optional<double> knownDip;

@@ -95,10 +95,11 @@ struct MagCalReport {
     std::size_t spikeSamples = 0;  // rejected by the spike screen
     std::size_t usedSamples = 0;
 
-    AxisExtremes<double> extremes;            // robust per-axis min/max
-    PaperCalibration<double> paper;           // eq. 2 as printed, eq. 3
-    PaperCalibration<double> paperSymmetric;  // eq. 2 with S_x corrected
-    MagQuality paperQuality;                  // of `paper`
+    AxisExtremes<double> extremes;  // robust per-axis min/max
+    ScaleBias paper;                // eq. 2 as printed, eq. 3
+    ScaleBias paperSymmetric;       // eq. 2 with S_x corrected
+    bool paperValid = false;        // false: too few samples or unusable extremes, identity above
+    MagQuality paperQuality;        // of `paper`
 
     EllipsoidFitResult ellipsoid;
     DiagonalFitResult diagonal;      // best S/B in eq. 1 form

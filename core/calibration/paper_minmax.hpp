@@ -9,7 +9,9 @@
 // (zmax-zmin)/(xmax-xmin); PaperScaleForm::Symmetric is that corrected form, which scales every
 // axis to the largest range. AsPrinted is what the paper prints.
 #include <cmath>
+#include <optional>
 
+#include "calibration/scale_bias.hpp"
 #include "math/quaternion.hpp"
 
 namespace imu::calibration {
@@ -29,18 +31,6 @@ struct AxisExtremes {
 };
 
 enum class PaperScaleForm { AsPrinted, Symmetric };
-
-template <typename T>
-struct PaperCalibration {
-    quat::Vec3<T> scale{quat::Vec3<T>::Ones()};   // S, eq. 2
-    quat::Vec3<T> offset{quat::Vec3<T>::Zero()};  // B, eq. 3, in the unit of the samples
-    bool valid = false;                           // false: extremes unusable, identity returned
-
-    // Eq. 1.
-    quat::Vec3<T> apply(const quat::Vec3<T>& measured) const {
-        return scale.cwiseProduct(measured) + offset;
-    }
-};
 
 // Eq. 2.
 template <typename T>
@@ -62,15 +52,15 @@ quat::Vec3<T> paperOffset(const AxisExtremes<T>& e, const quat::Vec3<T>& scale) 
     return (r / T(2) - e.max).cwiseProduct(scale);
 }
 
+// S (eq. 2) and B (eq. 3); empty when the extremes cannot be used.
 template <typename T>
-PaperCalibration<T> paperCalibration(const AxisExtremes<T>& e,
-                                     PaperScaleForm form = PaperScaleForm::AsPrinted) {
-    PaperCalibration<T> c;
-    if (!e.usable()) return c;
+std::optional<BasicScaleBias<T>> paperCalibration(const AxisExtremes<T>& e,
+                                                  PaperScaleForm form = PaperScaleForm::AsPrinted) {
+    if (!e.usable()) return std::nullopt;
+    BasicScaleBias<T> c;
     c.scale = paperScale(e, form);
     c.offset = paperOffset(e, c.scale);
-    c.valid = c.scale.allFinite() && c.offset.allFinite();
-    if (!c.valid) c = PaperCalibration<T>{};
+    if (!(c.scale.allFinite() && c.offset.allFinite())) return std::nullopt;
     return c;
 }
 

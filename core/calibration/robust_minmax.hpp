@@ -24,7 +24,8 @@ class RobustMinMax {
         if (filter_.flush(released)) collector_.add(released);
     }
 
-    PaperCalibration<T> calibration(PaperScaleForm form = PaperScaleForm::AsPrinted) const {
+    std::optional<BasicScaleBias<T>> calibration(
+        PaperScaleForm form = PaperScaleForm::AsPrinted) const {
         return paperCalibration(collector_.extremes(), form);
     }
     const AxisExtremes<T>& extremes() const { return collector_.extremes(); }

@@ -45,7 +45,7 @@ ScaleBiasChoice chooseByQuality(const MagCalReport& r, const MagQualitySettings&
         o.source = sources[i];
         const bool paperKind = o.source != ScaleBiasSource::Diagonal;
         const MagQuality& q = paperKind ? r.paperQuality : r.ellipsoidQuality;
-        o.valid = paperKind ? r.paper.valid : fitOk && r.diagonal.diagnostics.ok();
+        o.valid = paperKind ? r.paperValid : fitOk && r.diagonal.diagnostics.ok();
         if (fitOk) {
             const ScaleBias sb = chooseScaleBias(r, o.source);
             const auto model = levelTurnHeadingError(

@@ -91,8 +91,7 @@ CalibrationWriteback::CalibrationWriteback(CalibrationTransport& transport,
                                            CalibrationWritebackSettings settings)
     : transport_(transport), settings_(settings) {}
 
-unsigned CalibrationWriteback::start(const Eigen::Vector3d& scale, const Eigen::Vector3d& offset,
-                                     double now) {
+unsigned CalibrationWriteback::start(const calibration::ScaleBias& sb, double now) {
     ++attempt_;
     outcome_ = WritebackOutcome{};
     outcome_.attempt = attempt_;
@@ -106,8 +105,8 @@ unsigned CalibrationWriteback::start(const Eigen::Vector3d& scale, const Eigen::
     for (std::size_t i = 0; i < kMagCalParamCount; ++i) {
         WritebackParam& p = outcome_.params[i];
         p.name = kMagCalParamNames[i];
-        p.requested = static_cast<float>(i < 3 ? scale[static_cast<Eigen::Index>(i)]
-                                               : offset[static_cast<Eigen::Index>(i - 3)]);
+        p.requested = static_cast<float>(i < 3 ? sb.scale[static_cast<Eigen::Index>(i)]
+                                               : sb.offset[static_cast<Eigen::Index>(i - 3)]);
     }
     for (std::size_t i = 0; i < kMagCalParamCount; ++i) {
         const float v = outcome_.params[i].requested;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "calibration/scale_bias.hpp"
 #include "vehicle/vehicle_inputs.hpp"
 
 namespace imu::vehicle {
@@ -97,8 +98,8 @@ class CalibrationWriteback {
                                   CalibrationWritebackSettings settings = {});
 
     // Starts a new attempt (abandoning any running one without touching the device further);
-    // returns its id. scale = MAG_SX..SZ, offset = MAG_BX..BZ (uT).
-    unsigned start(const Eigen::Vector3d& scale, const Eigen::Vector3d& offset, double now);
+    // returns its id. sb.scale = MAG_SX..SZ, sb.offset = MAG_BX..BZ (uT).
+    unsigned start(const calibration::ScaleBias& sb, double now);
     // Cancel: before the first PARAM_SET nothing changes; after it, the previous values are
     // restored (the outcome says when that is done).
     void cancel(double now);

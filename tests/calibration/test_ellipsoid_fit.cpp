@@ -144,7 +144,8 @@ TEST(DiagonalFit, RecoversADiagonalDistortionInEquationOneForm) {
     EXPECT_LT(bErr, 0.005);
     // Eq. 1 form and the W (raw - b) form agree.
     const Vector3d m(10, 20, -30);
-    EXPECT_TRUE(fit.model.apply(m).isApprox(fit.model.asEllipsoid().apply(m), 1e-12));
+    EXPECT_TRUE(
+        fit.model.apply(m).isApprox(asEllipsoid(fit.model, fit.fieldStrength).apply(m), 1e-12));
 }
 
 TEST(DiagonalFit, CostOfDroppingTheOffDiagonalTerms) {

@@ -96,8 +96,10 @@ Expected paperTruth(const Distortion& d) {
     return e;
 }
 
-void expectRecovered(const PaperCalibration<double>& c, const Expected& truth, double fieldUt,
+void expectRecovered(const std::optional<ScaleBias>& found, const Expected& truth, double fieldUt,
                      const char* label) {
+    ASSERT_TRUE(found) << label;
+    const ScaleBias& c = *found;
     const Vec3 sErr = (c.scale - truth.scale).cwiseQuotient(truth.scale);
     const Vec3 bErr = (c.offset - truth.offset) / (fieldUt * truth.scale.maxCoeff());
     std::printf("%s: S = (%.4f %.4f %.4f) truth (%.4f %.4f %.4f), max S error %.3f %%\n", label,
@@ -141,7 +143,7 @@ TEST(PaperMinMax, AsPrintedScaleFailsWhenZHasTheLargestRange) {
     const auto mm = collect(raw);
     expectRecovered(mm.calibration(PaperScaleForm::Symmetric), paperTruth(d), kField,
                     "eq.2 symmetric, z largest");
-    const auto printed = mm.calibration(PaperScaleForm::AsPrinted);
+    const auto printed = mm.calibration(PaperScaleForm::AsPrinted).value();
     const double truthSx = paperTruth(d).scale[0];
     std::printf("eq.2 as printed, z largest: S_x = %.4f, truth %.4f (ry/rx instead of rz/rx)\n",
                 printed.scale[0], truthSx);
@@ -179,7 +181,7 @@ TEST(PaperMinMax, FivePercentSpikesAreRejected) {
         plain.max = plain.max.cwiseMax(m);
         plain.min = plain.min.cwiseMin(m);
     }
-    const auto bad = paperCalibration(plain);
+    const auto bad = paperCalibration(plain).value();
     std::printf("plain min/max with spikes: S = (%.3f %.3f %.3f)\n", bad.scale[0], bad.scale[1],
                 bad.scale[2]);
 }

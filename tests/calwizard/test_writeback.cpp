@@ -39,7 +39,7 @@ struct Harness {
     }
     unsigned start() {
         link.now = t;
-        return writeback.start(kNewS, kNewB, t);
+        return writeback.start({kNewS, kNewB}, t);
     }
     bool holds(const std::map<std::string, float>& set, bool wantNew) const {
         for (std::size_t i = 0; i < kMagCalParamCount; ++i) {
@@ -120,7 +120,7 @@ TEST(Writeback, StaleEchoDoesNotCompleteANewAttempt) {
     // Attempt 1 writes other values, then is abandoned while its echoes are still to come.
     h.link.now = h.t;
     const unsigned first =
-        h.writeback.start(Eigen::Vector3d(1.5, 1.5, 1.5), Eigen::Vector3d(50, 50, 50), h.t);
+        h.writeback.start({Eigen::Vector3d(1.5, 1.5, 1.5), Eigen::Vector3d(50, 50, 50)}, h.t);
     h.run(0.1);  // abandoned half way
     const unsigned second = h.start();
     EXPECT_NE(first, second);
@@ -223,7 +223,7 @@ TEST(Writeback, LinkDyingMidWriteReportsExactlyWhatIsKnown) {
 TEST(Writeback, OutOfRangeValuesAreRefusedBeforeSending) {
     Harness h(8, 0.0);
     h.link.now = 0;
-    h.writeback.start(Eigen::Vector3d(1, 2.5, 1), Eigen::Vector3d::Zero(), 0);
+    h.writeback.start({Eigen::Vector3d(1, 2.5, 1), Eigen::Vector3d::Zero()}, 0);
     const auto& o = h.writeback.outcome();
     EXPECT_TRUE(o.finished);
     EXPECT_EQ(o.state, DeviceCalibrationState::Unchanged);

@@ -93,7 +93,7 @@ TEST(WritebackSitl, TumbleCalibrationWrittenStoredAndSurvivesARestart) {
 
         TcpTransport transport(c);
         vehicle::CalibrationWriteback writeback(transport);
-        writeback.start(chosen.scale, chosen.offset, vehicle::monotonicSeconds());
+        writeback.start(chosen, vehicle::monotonicSeconds());
         c.readUntil(20s, [&](const mavlink::Frame& f) {
             feed(writeback, f);
             return !writeback.busy();
