@@ -100,7 +100,7 @@ int writeBack(LiveLink& link, const cal::ScaleBias& sb) {
     feed.skipCurrent(link.vehicle().state().snapshot());
     std::printf("writing S = %.4f %.4f %.4f, B = %.2f %.2f %.2f uT\n", sb.scale.x(), sb.scale.y(),
                 sb.scale.z(), sb.offset.x(), sb.offset.y(), sb.offset.z());
-    writeback.start(sb.scale, sb.offset, veh::monotonicSeconds());
+    writeback.start(sb, veh::monotonicSeconds());
     veh::WritebackPhase shown = veh::WritebackPhase::Idle;
     while (writeback.busy()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -215,11 +215,7 @@ int runCalibrate(const std::vector<std::string>& argv) {
     const cal::MagCalReport report = session.finish();
     printMagCalReport(report, settings.expected, 0);
     const cal::ScaleBiasChoice choice = cal::chooseByQuality(report, settings.quality);
-    std::printf("\noptions (predicted heading error over a level turn, as written):\n");
-    for (const auto& o : choice.options)
-        std::printf("  %-16s %.2f deg RMS  %s\n", cal::toString(o.source),
-                    o.headingErrorRmsRad * kDeg, o.passes ? "passes" : "does not pass");
-    std::printf("%s\n", choice.why.c_str());
+    printScaleBiasChoice(choice);
     const cal::ScaleBiasSource chosen = forced.value_or(choice.preselected);
 
     cal::CalibrationFile file = cal::makeCalibrationFile(report, session.samples(), chosen);

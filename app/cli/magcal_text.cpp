@@ -64,7 +64,7 @@ void printMagCalReport(const cal::MagCalReport& r,
         std::printf("paper min/max       (eq. 1: M_hc = S * M_do + B; eq. 2 as printed, eq. 3)\n");
         std::printf("  max               %s uT\n", vec(r.extremes.max, "%.3f").c_str());
         std::printf("  min               %s uT\n", vec(r.extremes.min, "%.3f").c_str());
-        if (r.paper.valid) {
+        if (r.paperValid) {
             std::printf("  S                 %s\n", vec(r.paper.scale).c_str());
             std::printf("  B                 %s uT\n", vec(r.paper.offset, "%.3f").c_str());
             if (!r.paper.scale.isApprox(r.paperSymmetric.scale, 1e-9))
@@ -104,6 +104,14 @@ void printMagCalReport(const cal::MagCalReport& r,
     for (const auto& issue : r.issues)
         std::printf("  %s: %s\n    what to do: %s\n", cal::toString(issue.verdict),
                     issue.reason.c_str(), issue.hint.c_str());
+}
+
+void printScaleBiasChoice(const cal::ScaleBiasChoice& choice) {
+    std::printf("\noptions (predicted heading error over a level turn, as written):\n");
+    for (const auto& o : choice.options)
+        std::printf("  %-16s %.2f deg RMS  %s\n", cal::toString(o.source),
+                    o.headingErrorRmsRad * kDeg, o.passes ? "passes" : "does not pass");
+    std::printf("%s\n", choice.why.c_str());
 }
 
 int expectedFieldFromArgs(Args& args, const std::optional<std::string>& defaultDate,
