@@ -7,6 +7,7 @@
 #include "app/params.hpp"
 #include "app/sensor_frontend.hpp"
 #include "estimation/cycle_estimator.hpp"
+#include "math/units.hpp"
 
 namespace imu::fw::app {
 
@@ -21,10 +22,9 @@ class AttitudeFilter {
         e.biasRandomWalk = p.get(Param::EkfBiasRw);
         e.accelRejectThreshold = p.get(Param::EkfAccRej);
         estimator_.setParams(e);
-        constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
         MagneticSetup<float> m;
-        m.declinationRad = p.get(Param::MagDec) * kDegToRad;
-        m.inclinationRad = p.get(Param::MagInc) * kDegToRad;
+        m.declinationRad = p.get(Param::MagDec) * units::radPerDeg<float>;
+        m.inclinationRad = p.get(Param::MagInc) * units::radPerDeg<float>;
         m.fieldUt = p.get(Param::MagF);
         estimator_.setMagnetic(m);
         const Param sb[6] = {Param::MagSx, Param::MagSy, Param::MagSz,

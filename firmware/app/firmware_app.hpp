@@ -21,6 +21,7 @@
 #include "hal/nvm.hpp"
 #include "hal/uart.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "protocol/enums.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_command.hpp"
@@ -260,7 +261,7 @@ class FirmwareApp {
     mavlink::msg::ScaledImu scaledImu(uint64_t nowUs) const {
         mavlink::msg::ScaledImu m;
         m.timeBootMs = static_cast<uint32_t>(nowUs / 1000);
-        const float mgPerMs2 = 1000.0f / 9.80665f;
+        const float mgPerMs2 = float(units::kMilliGPerG) / units::standardGravity<float>;
         m.xacc = clamp16(sample_.accel[0] * mgPerMs2);
         m.yacc = clamp16(sample_.accel[1] * mgPerMs2);
         m.zacc = clamp16(sample_.accel[2] * mgPerMs2);
@@ -293,9 +294,8 @@ class FirmwareApp {
         m.epv = f.vdopValid && hasFix ? saturate16(static_cast<uint32_t>(f.vdop * 100.0f)) : 0xFFFF;
         m.vel = f.speedValid && hasFix ? saturate16(static_cast<uint32_t>(f.speedMps * 100.0f))
                                        : 0xFFFF;
-        constexpr float kRadToCdeg = 18000.0f / 3.14159265358979323846f;
         m.cog = f.courseValid && hasFix
-                    ? saturate16(static_cast<uint32_t>(f.courseRad * kRadToCdeg))
+                    ? saturate16(static_cast<uint32_t>(f.courseRad * units::centidegPerRad<float>))
                     : 0xFFFF;
         m.satellitesVisible = f.satellitesUsed;
         return m;

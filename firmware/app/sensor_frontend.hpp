@@ -57,7 +57,7 @@ class SensorFrontend {
         const auto magStatus = mag_.read(m);
         out.magOk = magStatus == drivers::ReadStatus::Ok;
         if (magStatus == drivers::ReadStatus::Ok || magStatus == drivers::ReadStatus::Invalid)
-            out.magCounts = bodyFromChipCounts(mounting_.mag, m.raw, drivers::hmc5883l::kOverflow);
+            out.magCounts = bodyFromChipCounts(mounting_.mag, m.raw, gy85::hmc5883l::kOverflow);
         if (out.magOk) {
             out.magRaw = bodyFromChip(mounting_.mag, m.field);
             const quat::Vec3<float> s(params.get(Param::MagSx), params.get(Param::MagSy),

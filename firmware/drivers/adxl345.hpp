@@ -6,6 +6,7 @@
 #include "drivers/sensor_lifecycle.hpp"
 #include "hal/i2c.hpp"
 #include "math/quaternion.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::drivers {
 
@@ -19,7 +20,6 @@ inline constexpr uint8_t kDataX0 = 0x32;
 inline constexpr uint8_t kDevIdValue = 0xE5;
 inline constexpr uint8_t kMeasure = 0x08;
 inline constexpr uint8_t kFullResolution = 0x08;
-inline constexpr double kLsbPerG = 256.0;  // full resolution: 3.9 mg/LSB at any range
 }  // namespace adxl345
 
 struct Adxl345Config {
@@ -71,7 +71,7 @@ class Adxl345 {
     }
 
     static void scale(AccelSample<T>& sample) {
-        const T perCount = T(9.80665 / adxl345::kLsbPerG);
+        const T perCount = gy85::adxl345::kMetresPerSecond2PerLsb<T>;  // full resolution
         for (int axis = 0; axis < 3; ++axis) sample.accel[axis] = T(sample.raw[axis]) * perCount;
     }
 

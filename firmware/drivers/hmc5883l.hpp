@@ -8,6 +8,7 @@
 #include "drivers/sensor_lifecycle.hpp"
 #include "hal/i2c.hpp"
 #include "math/quaternion.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::drivers {
 
@@ -24,15 +25,11 @@ inline constexpr uint8_t kStatus = 0x09;
 inline constexpr uint8_t kIdA = 0x0A;
 inline constexpr uint8_t kModeContinuous = 0x00;
 inline constexpr uint8_t kModeSingle = 0x01;
-inline constexpr int16_t kOverflow = -4096;
-// CRB gain GN0..GN7, LSB per gauss.
-inline constexpr uint16_t kLsbPerGauss[8] = {1370, 1090, 820, 660, 440, 390, 330, 230};
-inline constexpr double kMicroteslaPerGauss = 100.0;
 }  // namespace hmc5883l
 
 struct Hmc5883lConfig {
     uint8_t cra{0x18};  // 1 sample averaged, 75 Hz (used in continuous mode), normal measurement
-    uint8_t gain{1};    // GN1: +-1.3 Ga, 1090 LSB/Ga
+    uint8_t gain{gy85::hmc5883l::kDefaultGain};  // GN1: +-1.3 Ga, 1090 LSB/Ga
     // Single-measurement mode: each read() triggers the next conversion (~6 ms), so a 100 Hz
     // loop gets a fresh sample every cycle; continuous mode tops out at 75 Hz.
     bool singleMeasurement{true};
@@ -95,8 +92,9 @@ class Hmc5883l {
         out.raw[0] = int16FromBigEndian(bytes);      // X
         out.raw[2] = int16FromBigEndian(bytes + 2);  // Z
         out.raw[1] = int16FromBigEndian(bytes + 4);  // Y
-        out.overflow = out.raw[0] == hmc5883l::kOverflow || out.raw[1] == hmc5883l::kOverflow ||
-                       out.raw[2] == hmc5883l::kOverflow;
+        constexpr int16_t kOverflow = gy85::hmc5883l::kOverflow;
+        out.overflow =
+            out.raw[0] == kOverflow || out.raw[1] == kOverflow || out.raw[2] == kOverflow;
         scale(out, config_.gain);
         if (config_.singleMeasurement) {
             status = withRetries(life_.policy(), life_.health(), [&] {
@@ -109,18 +107,9 @@ class Hmc5883l {
     }
 
     static void scale(MagSample<T>& sample, uint8_t gain) {
-        // uT per count for each gain, computed in double at compile time: the same values as
-        // dividing at run time, without double arithmetic on a part that has no FPU.
-        static constexpr T kPerCount[8] = {
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[0]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[1]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[2]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[3]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[4]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[5]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[6]),
-            T(hmc5883l::kMicroteslaPerGauss / hmc5883l::kLsbPerGauss[7])};
-        const T perCount = kPerCount[gain & 0x07];
+        // uT per count for the gain, computed in double at compile time (gy85.hpp): the same
+        // values as dividing at run time, without double arithmetic on a part that has no FPU.
+        const T perCount = gy85::hmc5883l::kMicroTeslaPerLsb<T>[gain & 0x07];
         for (int axis = 0; axis < 3; ++axis) sample.field[axis] = T(sample.raw[axis]) * perCount;
     }
 

@@ -6,6 +6,7 @@
 #include "drivers/sensor_lifecycle.hpp"
 #include "hal/i2c.hpp"
 #include "math/quaternion.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::drivers {
 
@@ -21,7 +22,6 @@ inline constexpr uint8_t kPwrMgm = 0x3E;
 inline constexpr uint8_t kWhoAmIValue = 0x34;     // bits 6:1 of WHO_AM_I
 inline constexpr uint8_t kFsSel2000 = 0x03 << 3;  // FS_SEL must be 3
 inline constexpr uint8_t kClockPllX = 0x01;
-inline constexpr double kLsbPerDegPerSecond = 14.375;
 }  // namespace itg3205
 
 struct Itg3205Config {
@@ -78,9 +78,11 @@ class Itg3205 {
     }
 
     static void scale(GyroSample<T>& sample) {
-        const T radPerCount = T(3.14159265358979323846 / 180.0 / itg3205::kLsbPerDegPerSecond);
+        const T radPerCount = gy85::itg3205::kRadPerSecondPerLsb<T>;
         for (int axis = 0; axis < 3; ++axis) sample.rate[axis] = T(sample.raw[axis]) * radPerCount;
-        sample.temperatureC = T(35) + (T(sample.rawTemperature) + T(13200)) / T(280);
+        sample.temperatureC = T(gy85::itg3205::kTempOffsetC) +
+                              (T(sample.rawTemperature) + T(gy85::itg3205::kTempRawOffset)) /
+                                  T(gy85::itg3205::kTempLsbPerC);
     }
 
     const SensorHealth& health() const { return life_.health(); }

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "gps/nmea_fields.hpp"
+#include "math/units.hpp"
 
 namespace imu::fw::gps {
 
@@ -393,9 +394,8 @@ class NmeaParser {
         if (fix_.speedValid) fix_.speedMps = speedMps;
         fix_.courseValid = valid && haveCourse && haveSpeed;
         if (fix_.courseValid) {
-            constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
             // The parsers accept [0, 360] only: 360 is north.
-            fix_.courseRad = (courseDeg >= 360.0f ? 0.0f : courseDeg) * kDegToRad;
+            fix_.courseRad = (courseDeg >= 360.0f ? 0.0f : courseDeg) * units::radPerDeg<float>;
         }
     }
 

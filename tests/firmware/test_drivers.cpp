@@ -9,6 +9,7 @@
 #include "drivers/adxl345.hpp"
 #include "drivers/hmc5883l.hpp"
 #include "drivers/itg3205.hpp"
+#include "math/units.hpp"
 #include "port/host/sim_adxl345.hpp"
 #include "port/host/sim_hmc5883l.hpp"
 #include "port/host/sim_i2c_bus.hpp"
@@ -18,7 +19,8 @@ namespace {
 
 using namespace imu::fw;
 using drivers::ReadStatus;
-constexpr double kPi = 3.14159265358979323846;
+namespace units = imu::units;
+constexpr double kG = units::kStandardGravity;
 
 struct Board {
     host::SimClock clock;
@@ -61,13 +63,13 @@ TEST(Itg3205Driver, ScalesKnownCountsToRadiansPerSecondAndCelsius) {
     EXPECT_EQ(sample.raw[0], 1438);
     EXPECT_EQ(sample.raw[1], -14375);
     EXPECT_EQ(sample.rawTemperature, -13200);
-    EXPECT_NEAR(sample.rate.x(), 1438 / 14.375 * kPi / 180, 1e-12);
-    EXPECT_NEAR(sample.rate.y(), -1000 * kPi / 180, 1e-12);
+    EXPECT_NEAR(sample.rate.x(), units::degToRad(1438 / 14.375), 1e-12);
+    EXPECT_NEAR(sample.rate.y(), units::degToRad(-1000.0), 1e-12);
     EXPECT_DOUBLE_EQ(sample.rate.z(), 0.0);
     EXPECT_DOUBLE_EQ(sample.temperatureC, 35.0);
     board.itg.setTruth({0.5, -0.25, 2.0}, 42.0);
     ASSERT_EQ(gyro.read(sample), ReadStatus::Ok);
-    const double lsb = kPi / 180 / 14.375;
+    const double lsb = units::degToRad(1 / 14.375);
     EXPECT_NEAR(sample.rate.x(), 0.5, lsb);
     EXPECT_NEAR(sample.rate.y(), -0.25, lsb);
     EXPECT_NEAR(sample.rate.z(), 2.0, lsb);
@@ -98,11 +100,11 @@ TEST(Adxl345Driver, IdentityConfigurationAndLittleEndianScaling) {
     EXPECT_EQ(sample.raw[0], 256);
     EXPECT_EQ(sample.raw[1], -512);
     EXPECT_EQ(sample.raw[2], 0x1234);
-    EXPECT_NEAR(sample.accel.x(), 9.80665, 1e-12);
-    EXPECT_NEAR(sample.accel.y(), -2 * 9.80665, 1e-12);
-    board.adxl.setTruth({0.0, 0.0, 9.80665 * 15.0});  // 15 g fits in +-16 g full resolution
+    EXPECT_NEAR(sample.accel.x(), kG, 1e-12);
+    EXPECT_NEAR(sample.accel.y(), -2 * kG, 1e-12);
+    board.adxl.setTruth({0.0, 0.0, kG * 15.0});  // 15 g fits in +-16 g full resolution
     ASSERT_EQ(accel.read(sample), ReadStatus::Ok);
-    EXPECT_NEAR(sample.accel.z(), 9.80665 * 15.0, 9.80665 / 256);
+    EXPECT_NEAR(sample.accel.z(), kG * 15.0, kG / 256);
 }
 
 TEST(Hmc5883lDriver, ConfigurationAndXZYOrder) {

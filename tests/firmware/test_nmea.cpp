@@ -7,12 +7,12 @@
 #include <string>
 
 #include "gps/nmea.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 using imu::fw::gps::FixType;
 using imu::fw::gps::NmeaParser;
-constexpr double kPi = 3.14159265358979323846;
 
 // A u-blox 5 epoch at 9600 baud, near Hanoi (21.0285 N, 105.8542 E).
 const char* const kEpoch[] = {
@@ -81,7 +81,7 @@ TEST(NmeaParser, UbloxEpochFillsTheFix) {
     EXPECT_FLOAT_EQ(fix.vdop, 1.39f);
     EXPECT_TRUE(fix.hdopValid && fix.pdopValid && fix.vdopValid);
     EXPECT_NEAR(fix.speedMps, 0.008 / 3.6, 1e-6);
-    EXPECT_NEAR(fix.courseRad, 77.52 * kPi / 180, 1e-6);
+    EXPECT_NEAR(fix.courseRad, imu::units::degToRad(77.52), 1e-6);
     EXPECT_TRUE(fix.timeValid && fix.dateValid);
     EXPECT_EQ(fix.time.hour, 9);
     EXPECT_EQ(fix.time.minute, 27);
@@ -152,7 +152,7 @@ TEST(NmeaParser, GnTalkerAndNmea410Fields) {
     EXPECT_EQ(fix.satellitesUsed, 12);
     EXPECT_EQ(fix.satellitesVisible, 10);  // 7 GPS + 3 GLONASS
     EXPECT_NEAR(fix.speedMps, 1.944 * 0.514444, 1e-5);
-    EXPECT_NEAR(fix.courseRad, kPi / 2, 1e-6);
+    EXPECT_NEAR(fix.courseRad, imu::units::degToRad(90.0), 1e-6);
     EXPECT_EQ(fix.fixType, FixType::Fix3D);
     EXPECT_EQ(parser.counters().good, 7u);
 }

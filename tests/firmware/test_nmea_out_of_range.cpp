@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gps/nmea.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -83,7 +84,7 @@ TEST(NmeaOutOfRange, LargestPlausibleValuesAreKept) {
     EXPECT_FLOAT_EQ(parser.fix().hdop, 99.99f);
     EXPECT_TRUE(feedText(parser, withChecksum("GPVTG,359.99,T,,M,1000.0,N,1852.0,K,A")));
     EXPECT_NEAR(parser.fix().speedMps, 514.444f, 0.01f);
-    EXPECT_NEAR(parser.fix().courseRad, 359.99 * M_PI / 180, 1e-5);
+    EXPECT_NEAR(parser.fix().courseRad, imu::units::degToRad(359.99), 1e-5);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "math/units.hpp"
+
 namespace imu::fw::host {
 namespace {
 
@@ -79,11 +81,10 @@ std::string NmeaGenerator::dateField(double t) const {
 }
 
 std::string NmeaGenerator::epoch(const sim::GpsFix& fix) {
-    constexpr double kPi = 3.14159265358979323846;
     const bool valid = fix.valid();
     const std::string time = timeField(fix.t);
     const double knots = fix.speedMps / 0.514444;
-    const std::string course = format("%.2f", fix.courseRad * 180.0 / kPi);
+    const std::string course = format("%.2f", units::radToDeg(fix.courseRad));
     const std::string lat = coordinate(fix.latDeg, 2, 'N', 'S');
     const std::string lon = coordinate(fix.lonDeg, 3, 'E', 'W');
     std::string out;

@@ -6,7 +6,9 @@
 #include <cstdint>
 
 #include "math/quaternion.hpp"
+#include "math/units.hpp"
 #include "port/host/sim_i2c_device.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::host {
 
@@ -26,12 +28,13 @@ class SimAdxl345 final : public SimI2cDevice {
         const uint8_t format = registers_[kDataFormat];
         const int range = format & 0x03;
         const bool fullResolution = (format & 0x08) != 0;
-        const double lsbPerG = fullResolution ? 256.0 : 256.0 / (1 << range);
-        const long limit = fullResolution ? (512L << range) - 1 : 511L;  // 10..13 bits
+        const double lsbPerG = gy85::adxl345::lsbPerG(range, fullResolution);
+        const long limit = gy85::adxl345::maxCount(range, fullResolution);  // 10..13 bits
         int16_t counts[3];
         for (int axis = 0; axis < 3; ++axis)
-            counts[axis] = static_cast<int16_t>(std::clamp(
-                std::lround(specificForce[axis] / 9.80665 * lsbPerG), -limit - 1, limit));
+            counts[axis] = static_cast<int16_t>(
+                std::clamp(std::lround(specificForce[axis] / units::kStandardGravity * lsbPerG),
+                           -limit - 1, limit));
         setRaw(counts[0], counts[1], counts[2]);
     }
 

@@ -7,7 +7,9 @@
 #include <cstdint>
 
 #include "math/quaternion.hpp"
+#include "math/units.hpp"
 #include "port/host/sim_i2c_device.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::host {
 
@@ -15,7 +17,6 @@ class SimHmc5883l final : public SimI2cDevice {
   public:
     static constexpr uint8_t kCra = 0x00, kCrb = 0x01, kMode = 0x02, kDataXMsb = 0x03,
                              kStatus = 0x09, kIdA = 0x0A;
-    static constexpr uint16_t kLsbPerGauss[8] = {1370, 1090, 820, 660, 440, 390, 330, 230};
 
     SimHmc5883l() {
         registers_[kCra] = 0x10;
@@ -73,8 +74,11 @@ class SimHmc5883l final : public SimI2cDevice {
                 counts[axis] = raw_[axis];
                 continue;
             }
-            const long value = std::lround(truth_[axis] / 100.0 * kLsbPerGauss[gain() & 0x07]);
-            counts[axis] = (value < -2048 || value > 2047) ? int16_t(-4096) : int16_t(value);
+            const long value = std::lround(truth_[axis] / units::kMicroTeslaPerGauss *
+                                           gy85::hmc5883l::kLsbPerGauss[gain() & 0x07]);
+            counts[axis] = (value < gy85::hmc5883l::kMinCount || value > gy85::hmc5883l::kMaxCount)
+                               ? gy85::hmc5883l::kOverflow
+                               : int16_t(value);
         }
         putBigEndian(kDataXMsb, counts[0]);
         putBigEndian(kDataXMsb + 2, counts[2]);  // Z before Y

@@ -7,6 +7,7 @@
 
 #include "math/quaternion.hpp"
 #include "port/host/sim_i2c_device.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::host {
 
@@ -24,8 +25,9 @@ class SimItg3205 final : public SimI2cDevice {
 
     // True rate (rad/s, chip axes) and die temperature (deg C): latched as the next sample.
     void setTruth(const quat::Vec3<double>& rateRadPerSec, double temperatureC) {
-        const double countsPerRad = 14.375 * 180.0 / 3.14159265358979323846;
-        setRaw(toCounts((temperatureC - 35.0) * 280.0 - 13200.0),
+        using namespace gy85::itg3205;
+        const double countsPerRad = kLsbPerRadPerSecond;
+        setRaw(toCounts((temperatureC - kTempOffsetC) * kTempLsbPerC - kTempRawOffset),
                toCounts(rateRadPerSec.x() * countsPerRad),
                toCounts(rateRadPerSec.y() * countsPerRad),
                toCounts(rateRadPerSec.z() * countsPerRad));
@@ -74,7 +76,8 @@ class SimItg3205 final : public SimI2cDevice {
 
   private:
     static int16_t toCounts(double value) {
-        return static_cast<int16_t>(std::clamp(std::lround(value), -32768L, 32767L));
+        return static_cast<int16_t>(std::clamp(std::lround(value), long(gy85::itg3205::kMinCount),
+                                               long(gy85::itg3205::kMaxCount)));
     }
 };
 

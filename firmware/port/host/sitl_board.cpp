@@ -74,7 +74,7 @@ void SitlBoard::feedSimulation() {
         accel_.setRaw(a[0], a[1], a[2]);
         if (step.counts.magNew) {
             const auto h =
-                app::chipFromBodyCounts(m.mag, step.counts.mag, drivers::hmc5883l::kOverflow);
+                app::chipFromBodyCounts(m.mag, step.counts.mag, gy85::hmc5883l::kOverflow);
             mag_.setRaw(h[0], h[1], h[2]);
         }
         if (step.gps && options_.gpsNmeaPath.empty()) gpsFeed_.push(nmea_.epoch(*step.gps), 4096);

@@ -172,7 +172,7 @@ struct SimBoard {
             gyro.setRaw(c.gyroTemperature, g[0], g[1], g[2]);
             const auto a = app::chipFromBodyCounts(m.accel, c.accel);
             accel.setRaw(a[0], a[1], a[2]);
-            const auto h = app::chipFromBodyCounts(m.mag, c.mag, drivers::hmc5883l::kOverflow);
+            const auto h = app::chipFromBodyCounts(m.mag, c.mag, gy85::hmc5883l::kOverflow);
             mag.setRaw(h[0], h[1], h[2]);
         }
         gps.advance(nowUs);

@@ -8,6 +8,8 @@
 #include <cstdint>
 
 #include "math/quaternion.hpp"
+#include "math/units.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fw::qemu {
 
@@ -23,12 +25,11 @@ struct BodyCounts {
 class SimMotion {
   public:
     static constexpr float kDt = 0.01f;
-    static constexpr float kG = 9.80665f;
-    static constexpr float kPi = 3.14159265358979f;
+    static constexpr float kG = units::standardGravity<float>;
 
     SimMotion(Motion motion, uint32_t seed) : motion_(motion), rng_(seed * 2654435761u + 1u) {
         // Start tilted a little (roll 2 deg, pitch -1 deg, yaw 30 deg), Z-Y-X.
-        q_ = fromEuler(2.0f * kPi / 180.0f, -1.0f * kPi / 180.0f, 30.0f * kPi / 180.0f);
+        q_ = fromEuler(units::degToRad(2.0f), units::degToRad(-1.0f), units::degToRad(30.0f));
     }
 
     // One 10 ms step; returns the counts the chips hold for it.
@@ -48,15 +49,17 @@ class SimMotion {
             quat::rotateEarthToBody(q_, quat::Vec3<float>(0.0f, 0.0f, -kG));
         const quat::Vec3<float> field = quat::rotateEarthToBody(q_, fieldNed_);
         BodyCounts c;
-        constexpr float kGyroLsbPerRad = 14.375f * 180.0f / kPi;
-        constexpr float kAccelLsbPerMs2 = 256.0f / kG;
-        constexpr float kMagLsbPerUt = 1090.0f / 100.0f;
+        constexpr float kGyroLsbPerRad = float(gy85::itg3205::kLsbPerRadPerSecond);
+        constexpr float kAccelLsbPerMs2 = float(gy85::adxl345::kLsbPerG / units::kStandardGravity);
+        constexpr float kMagLsbPerUt = float(gy85::hmc5883l::kLsbPerMicroTesla);
         for (int i = 0; i < 3; ++i) {
             c.gyro[size_t(i)] = counts((w[i] + bias_[i]) * kGyroLsbPerRad + noise(3.0f));
             c.accel[size_t(i)] = counts(specificForce[i] * kAccelLsbPerMs2 + noise(0.8f));
             c.mag[size_t(i)] = counts(field[i] * kMagLsbPerUt + noise(2.2f));
         }
-        c.gyroTemperature = counts((30.0f - 35.0f) * 280.0f - 13200.0f);
+        using namespace gy85::itg3205;
+        c.gyroTemperature =
+            counts((30.0f - float(kTempOffsetC)) * float(kTempLsbPerC) - float(kTempRawOffset));
         return c;
     }
 
@@ -68,7 +71,7 @@ class SimMotion {
         switch (motion_) {
             case Motion::RateTable: {
                 // 30 deg/s about body down after 2 s at rest.
-                return quat::Vec3<float>(0.0f, 0.0f, t < 2.0f ? 0.0f : 30.0f * kPi / 180.0f);
+                return quat::Vec3<float>(0.0f, 0.0f, t < 2.0f ? 0.0f : units::degToRad(30.0f));
             }
             case Motion::Tumble:
                 return quat::Vec3<float>(1.5f * std::sin(0.70f * t),
