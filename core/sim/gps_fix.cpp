@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "math/units.hpp"
+
 namespace imu::sim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -41,12 +43,12 @@ GpsFix GpsSimulator::fix(const TruthState& truth) {
             return f;
         }
     }
-    const double lat = truth.latDeg * kPi / 180.0;
+    const double lat = units::degToRad(truth.latDeg);
     const double w = std::sqrt(1 - kEccentricitySq * std::sin(lat) * std::sin(lat));
     const double meridianM = kSemiMajorM * (1 - kEccentricitySq) / (w * w * w) + truth.altM;
     const double primeM = kSemiMajorM / w + truth.altM;
-    f.latDeg = truth.latDeg + errNorth_ / meridianM * 180.0 / kPi;
-    f.lonDeg = truth.lonDeg + errEast_ / (primeM * std::cos(lat)) * 180.0 / kPi;
+    f.latDeg = truth.latDeg + units::radToDeg(errNorth_ / meridianM);
+    f.lonDeg = truth.lonDeg + units::radToDeg(errEast_ / (primeM * std::cos(lat)));
     f.altM = truth.altM - errDown_;
     const double vn = truth.velocityNed[0] + speedNoiseN, ve = truth.velocityNed[1] + speedNoiseE;
     f.speedMps = std::hypot(vn, ve);

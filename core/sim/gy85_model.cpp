@@ -53,11 +53,11 @@ Gy85Config Gy85Config::ideal() {
 
 Gy85Config Gy85Config::datasheetWorstCase() {
     Gy85Config c;
-    c.gyroBiasMaxRadS = kItgBiasMaxDegS * kDegToRad;
-    c.gyroScaleErrorMax = kItgScaleTolerance;
-    c.gyroCrossAxisMax = kItgCrossAxis;
-    c.accelOffsetMaxXY = kAdxlOffsetMaxXYG * kStandardGravity;
-    c.accelOffsetMaxZ = kAdxlOffsetMaxZG * kStandardGravity;
+    c.gyroBiasMaxRadS = gy85::itg3205::kBiasMaxDegS * units::kRadPerDeg;
+    c.gyroScaleErrorMax = gy85::itg3205::kScaleTolerance;
+    c.gyroCrossAxisMax = gy85::itg3205::kCrossAxis;
+    c.accelOffsetMaxXY = gy85::adxl345::kOffsetMaxXYG * units::kStandardGravity;
+    c.accelOffsetMaxZ = gy85::adxl345::kOffsetMaxZG * units::kStandardGravity;
     return c;
 }
 
@@ -101,23 +101,25 @@ RawCounts Gy85Model::sample(const TruthState& truth, double dt) {
     const Vec3 gyro = distortion_.gyroMisalignment * truth.bodyRate + gyroBias_;
     for (int i = 0; i < 3; ++i) {
         const double radS = gyro[i] + gyroRng_.gaussian(gyroSigma);
-        c.gyro[i] = clampCount(radS / kDegToRad * kItgLsbPerDegS, -32768, 32767);
+        c.gyro[i] = clampCount(radS / units::kRadPerDeg * gy85::itg3205::kLsbPerDegPerSecond,
+                               gy85::itg3205::kMinCount, gy85::itg3205::kMaxCount);
     }
-    c.gyroTemperature =
-        clampCount((config_.temperatureC - kItgTempOffsetC) * kItgTempLsbPerC - kItgTempRawOffset,
-                   -32768, 32767);
+    c.gyroTemperature = clampCount(
+        (config_.temperatureC - gy85::itg3205::kTempOffsetC) * gy85::itg3205::kTempLsbPerC -
+            gy85::itg3205::kTempRawOffset,
+        gy85::itg3205::kMinCount, gy85::itg3205::kMaxCount);
 
     // ADXL345: specific force f = R^T (a - g), g = (0, 0, +g) NED; noise figures are at 100 Hz.
     const quat::Mat3<double> rT = quat::toRotationMatrix(truth.attitude).transpose();
-    const Vec3 specificForce = rT * (truth.linearAccelNed - Vec3(0, 0, kStandardGravity));
+    const Vec3 specificForce = rT * (truth.linearAccelNed - Vec3(0, 0, units::kStandardGravity));
     const Vec3 accel = distortion_.accelMisalignment * specificForce + distortion_.accelOffset;
     const double noiseScale = std::sqrt(rateHz / 100.0);
     for (int i = 0; i < 3; ++i) {
         const double sigmaLsb =
             (i == 2 ? config_.accelNoiseLsbZ : config_.accelNoiseLsbXY) * noiseScale;
-        const double lsb =
-            accel[i] / kStandardGravity * kAdxlLsbPerG + accelRng_.gaussian(sigmaLsb);
-        c.accel[i] = clampCount(lsb, kAdxlMinCount, kAdxlMaxCount);
+        const double lsb = accel[i] / units::kStandardGravity * gy85::adxl345::kLsbPerG +
+                           accelRng_.gaussian(sigmaLsb);
+        c.accel[i] = clampCount(lsb, gy85::adxl345::kMinCount, gy85::adxl345::kMaxCount);
     }
 
     // HMC5883L: A (R^T (m_earth + disturbance)) + b; an axis beyond its range reads -4096.
@@ -129,11 +131,11 @@ RawCounts Gy85Model::sample(const TruthState& truth, double dt) {
             field += magDisturbanceWeight(d, truth.t) * d.fieldNedUt;
         lastMagTrue_ = distortion_.magSoftIron * (rT * field) + distortion_.magHardIronUt;
         for (int i = 0; i < 3; ++i) {
-            const double lsb =
-                (lastMagTrue_[i] + magRng_.gaussian(config_.magNoiseUt)) * kHmcLsbPerUt;
+            const double lsb = (lastMagTrue_[i] + magRng_.gaussian(config_.magNoiseUt)) *
+                               gy85::hmc5883l::kLsbPerMicroTesla;
             const double r = std::nearbyint(lsb);
-            c.mag[i] = (r < kHmcMinCount || r > kHmcMaxCount || !(r == r))
-                           ? kHmcOverflow
+            c.mag[i] = (r < gy85::hmc5883l::kMinCount || r > gy85::hmc5883l::kMaxCount || !(r == r))
+                           ? gy85::hmc5883l::kOverflow
                            : static_cast<std::int16_t>(r);
         }
         lastMag_ = c.mag;
@@ -148,9 +150,9 @@ ImuSample<double> Gy85Model::toSi(double t, const RawCounts& counts) {
     ImuSample<double> s;
     s.t = t;
     for (int i = 0; i < 3; ++i) {
-        s.gyro[i] = counts.gyro[i] / kItgLsbPerDegS * kDegToRad;
-        s.accel[i] = counts.accel[i] / kAdxlLsbPerG * kStandardGravity;
-        s.mag[i] = counts.mag[i] / kHmcLsbPerUt;
+        s.gyro[i] = counts.gyro[i] / gy85::itg3205::kLsbPerDegPerSecond * units::kRadPerDeg;
+        s.accel[i] = counts.accel[i] / gy85::adxl345::kLsbPerG * units::kStandardGravity;
+        s.mag[i] = counts.mag[i] / gy85::hmc5883l::kLsbPerMicroTesla;
     }
     s.gyroValid = true;
     s.accelValid = true;

@@ -1,13 +1,14 @@
 #pragma once
 // GY-85 sensor model: ITG-3205 gyro, ADXL345 accelerometer, HMC5883L magnetometer. Turns a true
 // state into the integer register counts the chips would give, then into SI units (scale only,
-// no calibration). Datasheet figures are in gy85_datasheet.hpp.
+// no calibration). Datasheet figures are in sensors/gy85.hpp.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "estimation/imu_sample.hpp"
-#include "sim/gy85_datasheet.hpp"
+#include "math/units.hpp"
+#include "sensors/gy85.hpp"
 #include "sim/mag_disturbance.hpp"
 #include "sim/rng.hpp"
 #include "sim/truth_state.hpp"
@@ -24,34 +25,36 @@ struct RawCounts {
     std::array<std::int16_t, 3> mag{};    // HMC5883L, -4096 on an overflowing axis
     bool magNew = true;                   // a new magnetometer reading in this sample
     bool magOverflow() const {
-        return mag[0] == kHmcOverflow || mag[1] == kHmcOverflow || mag[2] == kHmcOverflow;
+        return mag[0] == gy85::hmc5883l::kOverflow || mag[1] == gy85::hmc5883l::kOverflow ||
+               mag[2] == gy85::hmc5883l::kOverflow;
     }
 };
 
 // What to draw at turn-on. Each random error is uniform in [-max, +max] per element.
 struct Gy85Config {
     // ITG-3205
-    double gyroBiasMaxRadS = 3.0 * kDegToRad;               // datasheet allows up to 40 deg/s
-    double gyroBiasRandomWalk = 0.002 * kDegToRad;          // rad/s per sqrt(s)
-    double gyroNoiseDensity = kItgNoiseDensityRadSPerRtHz;  // white noise, rad/s/sqrt(Hz)
-    double gyroScaleErrorMax = 0.0;                         // datasheet +-0.06
-    double gyroCrossAxisMax = 0.0;                          // datasheet 0.02
+    double gyroBiasMaxRadS = 3.0 * units::kRadPerDeg;       // datasheet allows up to 40 deg/s
+    double gyroBiasRandomWalk = 0.002 * units::kRadPerDeg;  // rad/s per sqrt(s)
+    double gyroNoiseDensity =
+        gy85::itg3205::kNoiseDensityRadSPerRtHz;  // white noise, rad/s/sqrt(Hz)
+    double gyroScaleErrorMax = 0.0;               // datasheet +-0.06
+    double gyroCrossAxisMax = 0.0;                // datasheet 0.02
     double temperatureC = 25.0;
 
     // ADXL345 (full resolution, +-16 g)
-    double accelOffsetMaxXY = 0.0;             // m/s^2; datasheet +-150 mg
-    double accelOffsetMaxZ = 0.0;              // m/s^2; datasheet +-250 mg
-    double accelNoiseLsbXY = kAdxlNoiseLsbXY;  // rms at 100 Hz
-    double accelNoiseLsbZ = kAdxlNoiseLsbZ;
+    double accelOffsetMaxXY = 0.0;                        // m/s^2; datasheet +-150 mg
+    double accelOffsetMaxZ = 0.0;                         // m/s^2; datasheet +-250 mg
+    double accelNoiseLsbXY = gy85::adxl345::kNoiseLsbXY;  // rms at 100 Hz
+    double accelNoiseLsbZ = gy85::adxl345::kNoiseLsbZ;
     double accelScaleErrorMax = 0.0;
 
     // HMC5883L (gain GN1): measured = A (R^T m_earth) + b + noise
     double magHardIronMaxUt = 15.0;
-    double magSoftIronDiagMax = 0.05;             // A(i,i) in 1 +- this
-    double magSoftIronOffDiagMax = 0.03;          // A(i,j) = A(j,i) in +- this
-    double magNoiseUt = kHmcNoiseUt;              // rms per axis
-    int magEvery = 1;                             // a new reading every N samples
-    std::vector<MagDisturbance> magDisturbances;  // earth frame, see mag_disturbance.hpp
+    double magSoftIronDiagMax = 0.05;                      // A(i,i) in 1 +- this
+    double magSoftIronOffDiagMax = 0.03;                   // A(i,j) = A(j,i) in +- this
+    double magNoiseUt = gy85::hmc5883l::kNoiseMicroTesla;  // rms per axis
+    int magEvery = 1;                                      // a new reading every N samples
+    std::vector<MagDisturbance> magDisturbances;           // earth frame, see mag_disturbance.hpp
 
     // All errors and noise off: counts are the quantised truth (for tests).
     static Gy85Config ideal();

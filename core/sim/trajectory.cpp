@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "sim/motion_jet.hpp"
 #include "sim/trajectory_profiles.hpp"
 
@@ -104,9 +105,9 @@ class TumbleTrajectory final : public Trajectory {
 
   private:
     static constexpr double kRollRate = 2 * kPi / 5.0;  // rad/s
-    static constexpr double kPitchAmp = 85.0 * kPi / 180.0;
+    static constexpr double kPitchAmp = units::degToRad(85.0);
     static constexpr double kPitchOmega = 2 * kPi / 13.0;
-    static constexpr double kYawAmp = 60.0 * kPi / 180.0;
+    static constexpr double kYawAmp = units::degToRad(60.0);
     static constexpr double kYawOmega = 2 * kPi / 17.0;
     static constexpr double kYawTurnRate = 2 * kPi / 40.0;
 

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "math/units.hpp"
 #include "sim/mag_disturbance.hpp"
 #include "sim/truth_state.hpp"
 
@@ -49,8 +50,8 @@ struct ProfileOptions {
     double rollRad = 0, pitchRad = 0, yawRad = 0;
 
     // ratetable (paper section V): yaw(t) = yaw0 + A (1 - cos(w t)), from 0 to 2A, peak rate A w.
-    double rateTableSpanRad = 60.0 * 3.14159265358979323846 / 180.0;       // 2A
-    double rateTablePeakRateRadS = 10.0 * 3.14159265358979323846 / 180.0;  // A w
+    double rateTableSpanRad = units::degToRad(60.0);       // 2A
+    double rateTablePeakRateRadS = units::degToRad(10.0);  // A w
 
     // tumble: Euler angles roll = wr t, pitch = P sin(wp t), yaw = Y sin(wy t) + wy2 t; see .cpp.
     // speedScale multiplies every rate (1 = a dance of up to ~100 deg/s: roll 72 deg/s, pitch +-85
@@ -60,7 +61,7 @@ struct ProfileOptions {
     // oneaxis: constant rate about one body axis (0 = x, 1 = y, 2 = z) starting from the
     // roll/pitch/yaw above; rotates full turns (a level 360 deg turn with axis 2).
     int oneAxisIndex = 2;
-    double oneAxisRateRadS = 30.0 * 3.14159265358979323846 / 180.0;
+    double oneAxisRateRadS = units::degToRad(30.0);
 
     // drive: a square loop with rounded corners, level, heading = course. Each side: a straight at
     // cruise speed, then a 90 deg turn (yaw rate a raised cosine) at turn speed. Stands still for
@@ -75,8 +76,8 @@ struct ProfileOptions {
     double driveStartDelayS = 3.0;  // at rest (engine running) before pulling away
     double driveStartRampS = 2.4;   // 0 -> cruise speed; > 2 driveStartJerkS
     double driveStartJerkS = 0.4;
-    double driveStartPitchPerAccel = 0.5 * 3.14159265358979323846 / 180.0;  // rad per m/s^2
-    double driveInitialCourseRad = 0;                                       // 0 = north
+    double driveStartPitchPerAccel = units::degToRad(0.5);  // rad per m/s^2
+    double driveInitialCourseRad = 0;                       // 0 = north
     bool driveTurnRight = true;
 
     // fastrotation: the sensor sits this far along body +x from the pivot (the hand), so swings

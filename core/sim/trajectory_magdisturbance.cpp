@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "math/units.hpp"
 #include "sim/motion_jet.hpp"
 #include "sim/trajectory_profiles.hpp"
 
@@ -12,7 +13,6 @@ namespace imu::sim {
 namespace {
 
 using Vec3 = quat::Vec3<double>;
-constexpr double kDeg = kJetPi / 180.0;
 constexpr double kCycleS = 60.0;
 
 struct Episode {
@@ -26,13 +26,13 @@ struct Episode {
 // and the disturbed field at a dip of 32 deg (Hanoi): 12, 24, 35, 17, 10 deg.
 constexpr double kRampS = 1.0;
 constexpr std::array<Episode, 5> kEpisodes = {{
-    {5.0, 12.0, 1.40, 10 * kDeg, 8 * kDeg},
-    {15.0, 21.0, 0.70, -20 * kDeg, 15 * kDeg},
-    {25.0, 31.0, 1.60, 25 * kDeg, -35 * kDeg},
+    {5.0, 12.0, 1.40, units::degToRad(10), units::degToRad(8)},
+    {15.0, 21.0, 0.70, units::degToRad(-20), units::degToRad(15)},
+    {25.0, 31.0, 1.60, units::degToRad(25), units::degToRad(-35)},
     // The hard case: the strength stays within 3 % (and within 5 % on the ramps) and the dip
     // within 3 deg, under the EKF's 10 % / 5 deg gates; only the innovation shows it.
-    {35.0, 43.0, 1.03, 3 * kDeg, 20 * kDeg},
-    {47.0, 53.0, 0.80, -5 * kDeg, -10 * kDeg},
+    {35.0, 43.0, 1.03, units::degToRad(3), units::degToRad(20)},
+    {47.0, 53.0, 0.80, units::degToRad(-5), units::degToRad(-10)},
 }};
 
 // The field of strength F, dip I and azimuth D (from north towards east), NED.
@@ -49,9 +49,9 @@ class MagDisturbanceTrajectory final : public Trajectory {
         TruthState s;
         s.t = t;
         // Gentle, incommensurate swings: up to 5.7, 7.2 and 11 deg/s.
-        const Jet roll = Jet{o_.rollRad, 0, 0} + (10 * kDeg) * sinWave(t, 0, 1 / 11.0);
-        const Jet pitch = Jet{o_.pitchRad, 0, 0} + (8 * kDeg) * sinWave(t, 0, 1 / 7.0, 1.0);
-        const Jet yaw = Jet{o_.yawRad, 0, 0} + (40 * kDeg) * sinWave(t, 0, 1 / 23.0);
+        const Jet roll = Jet{o_.rollRad, 0, 0} + units::degToRad(10) * sinWave(t, 0, 1 / 11.0);
+        const Jet pitch = Jet{o_.pitchRad, 0, 0} + units::degToRad(8) * sinWave(t, 0, 1 / 7.0, 1.0);
+        const Jet yaw = Jet{o_.yawRad, 0, 0} + units::degToRad(40) * sinWave(t, 0, 1 / 23.0);
         const EulerKinematics k = eulerKinematics(roll, pitch, yaw);
         s.attitude = k.attitude;
         s.bodyRate = k.bodyRate;

@@ -3,7 +3,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
 
-#include "sim/gy85_datasheet.hpp"
+#include "math/units.hpp"
 #include "sim/motion_jet.hpp"
 #include "sim/trajectory_profiles.hpp"
 
@@ -11,8 +11,7 @@ namespace imu::sim {
 namespace {
 
 using Vec3 = quat::Vec3<double>;
-constexpr double kG = kStandardGravity;
-constexpr double kDeg = kJetPi / 180.0;
+constexpr double kG = units::kStandardGravity;
 constexpr double kCycleS = 60.0;
 
 // Displacement amplitude of a sinusoid of peak acceleration a at f Hz.
@@ -48,14 +47,14 @@ class TranslationTrajectory final : public Trajectory {
 
         // Attitude: the base orientation with a slow wobble, plus a tilt wobble at the shaking
         // frequency while shaking (a hand does not hold the board perfectly still).
-        Jet roll = Jet{o_.rollRad, 0, 0} + (1.0 * kDeg) * sinWave(t, 0, 0.37, 0.3);
-        Jet pitch = Jet{o_.pitchRad, 0, 0} + (1.0 * kDeg) * sinWave(t, 0, 0.29, 1.1);
-        Jet yaw = Jet{o_.yawRad, 0, 0} + (2.0 * kDeg) * sinWave(t, 0, 0.11, 2.0);
-        roll += (2.0 * kDeg) * (smoothBurst(u, 3, 6) * sinWave(u, 3, 2.5, 0.7));
-        pitch += (2.5 * kDeg) * (smoothBurst(u, 11, 5) * sinWave(u, 11, 3.0, 0.4));
-        roll += (1.5 * kDeg) * (smoothBurst(u, 18, 8) * sinWave(u, 18, 3.1, 1.3));
-        pitch += (2.0 * kDeg) * (smoothBurst(u, 36, 6) * sinWave(u, 36, 1.8, 0.2));
-        yaw += (2.0 * kDeg) * (smoothBurst(u, 45, 7) * sinWave(u, 45, 2.2, 0.9));
+        Jet roll = Jet{o_.rollRad, 0, 0} + units::degToRad(1.0) * sinWave(t, 0, 0.37, 0.3);
+        Jet pitch = Jet{o_.pitchRad, 0, 0} + units::degToRad(1.0) * sinWave(t, 0, 0.29, 1.1);
+        Jet yaw = Jet{o_.yawRad, 0, 0} + units::degToRad(2.0) * sinWave(t, 0, 0.11, 2.0);
+        roll += units::degToRad(2.0) * (smoothBurst(u, 3, 6) * sinWave(u, 3, 2.5, 0.7));
+        pitch += units::degToRad(2.5) * (smoothBurst(u, 11, 5) * sinWave(u, 11, 3.0, 0.4));
+        roll += units::degToRad(1.5) * (smoothBurst(u, 18, 8) * sinWave(u, 18, 3.1, 1.3));
+        pitch += units::degToRad(2.0) * (smoothBurst(u, 36, 6) * sinWave(u, 36, 1.8, 0.2));
+        yaw += units::degToRad(2.0) * (smoothBurst(u, 45, 7) * sinWave(u, 45, 2.2, 0.9));
         const EulerKinematics k = eulerKinematics(roll, pitch, yaw);
         s.attitude = k.attitude;
         s.bodyRate = k.bodyRate;
@@ -94,7 +93,7 @@ class TranslationTrajectory final : public Trajectory {
             const Jet w = smoothBurst(u, 45, 7) * sinWave(u, 45, 2.2);
             const double a = amplitudeFor(2.5 * kG, 2.2);
             const Jet phi = Jet{kJetPi * (u - 45) / 7, kJetPi / 7, 0};
-            const double ct = std::cos(30 * kDeg), st = std::sin(30 * kDeg);
+            const double ct = std::cos(units::degToRad(30)), st = std::sin(units::degToRad(30));
             p += Jet3{(a * ct) * (w * cos(phi)), (a * ct) * (w * sin(phi)), (a * st) * w};
         }
         // 53-55.4 s: a longer, softer push east and slightly up (0.5 g for 1.2 s, 0.3 s ramps:

@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-#include "sim/gy85_datasheet.hpp"
+#include "math/units.hpp"
 #include "sim/motion_jet.hpp"
 #include "sim/trajectory_profiles.hpp"
 
@@ -14,8 +14,7 @@ namespace imu::sim {
 namespace {
 
 using Vec3 = quat::Vec3<double>;
-constexpr double kG = kStandardGravity;
-constexpr double kDeg = kJetPi / 180.0;
+constexpr double kG = units::kStandardGravity;
 constexpr double kCycleS = 60.0;
 
 // A tap: a smooth knock of `peakG` lasting `durationS` along `dir` (earth frame), with an angular
@@ -26,18 +25,18 @@ struct Tap {
     double jolt;
 };
 constexpr std::array<Tap, 12> kTaps = {{
-    {33.0, 0.020, 5.0, {0, 0, 1}, 0.3 * kDeg},   // knocks on the table: vertical
-    {34.3, 0.012, 8.0, {0, 0, -1}, 0.2 * kDeg},  // 12 ms, 8 g
-    {35.5, 0.030, 3.0, {1, 0, 0}, 0.4 * kDeg},   // sideways flick
-    {36.9, 0.015, 6.0, {0, 0, 1}, 0.3 * kDeg},
-    {38.1, 0.025, 4.0, {0, 1, 0}, -0.3 * kDeg},
-    {39.4, 0.010, 7.0, {0.5, 0.5, 0.7}, 0.2 * kDeg},  // 10 ms, 7 g
-    {40.2, 0.020, 5.0, {0, 0, 1}, -0.2 * kDeg},       // a double tap
-    {40.4, 0.020, 4.0, {0, 0, 1}, 0.2 * kDeg},
-    {42.0, 0.030, 3.5, {-1, 0.3, 0}, 0.4 * kDeg},
-    {43.6, 0.015, 6.0, {0, -0.6, 0.8}, -0.3 * kDeg},
-    {45.0, 0.020, 5.0, {0, 0, -1}, 0.3 * kDeg},
-    {46.7, 0.012, 8.0, {0.7, 0, 0.7}, -0.2 * kDeg},
+    {33.0, 0.020, 5.0, {0, 0, 1}, units::degToRad(0.3)},   // knocks on the table: vertical
+    {34.3, 0.012, 8.0, {0, 0, -1}, units::degToRad(0.2)},  // 12 ms, 8 g
+    {35.5, 0.030, 3.0, {1, 0, 0}, units::degToRad(0.4)},   // sideways flick
+    {36.9, 0.015, 6.0, {0, 0, 1}, units::degToRad(0.3)},
+    {38.1, 0.025, 4.0, {0, 1, 0}, units::degToRad(-0.3)},
+    {39.4, 0.010, 7.0, {0.5, 0.5, 0.7}, units::degToRad(0.2)},  // 10 ms, 7 g
+    {40.2, 0.020, 5.0, {0, 0, 1}, units::degToRad(-0.2)},       // a double tap
+    {40.4, 0.020, 4.0, {0, 0, 1}, units::degToRad(0.2)},
+    {42.0, 0.030, 3.5, {-1, 0.3, 0}, units::degToRad(0.4)},
+    {43.6, 0.015, 6.0, {0, -0.6, 0.8}, units::degToRad(-0.3)},
+    {45.0, 0.020, 5.0, {0, 0, -1}, units::degToRad(0.3)},
+    {46.7, 0.012, 8.0, {0.7, 0, 0.7}, units::degToRad(-0.2)},
 }};
 
 // A linear chirp from f0 to f1 Hz over [t0, t0 + T): its phase jet.
@@ -63,16 +62,18 @@ class VibrationTrajectory final : public Trajectory {
         const double u = t - kCycleS * std::floor(t / kCycleS);
         Jet3 p;
         // Level-ish and almost still: 3 deg roll, -2 deg pitch, yaw drifting +-10 deg.
-        Jet roll = Jet{o_.rollRad + 3 * kDeg, 0, 0} + (0.5 * kDeg) * sinWave(t, 0, 0.05);
-        Jet pitch = Jet{o_.pitchRad - 2 * kDeg, 0, 0} + (0.5 * kDeg) * sinWave(t, 0, 0.07, 1);
-        Jet yaw = Jet{o_.yawRad, 0, 0} + (10 * kDeg) * sinWave(t, 0, 1 / 40.0);
+        Jet roll =
+            Jet{o_.rollRad + units::degToRad(3), 0, 0} + units::degToRad(0.5) * sinWave(t, 0, 0.05);
+        Jet pitch = Jet{o_.pitchRad - units::degToRad(2), 0, 0} +
+                    units::degToRad(0.5) * sinWave(t, 0, 0.07, 1);
+        Jet yaw = Jet{o_.yawRad, 0, 0} + units::degToRad(10) * sinWave(t, 0, 1 / 40.0);
 
         // 4-16 s: vertical sweep 20 -> 40 Hz at a constant 0.31 mm (0.5 -> 2 g), 1 s ramps.
         {
             const Jet env = flatTop(u, 4, 16, 1.0);
             const Jet ph = chirpPhase(u, 4, 12, 20, 40);
             p.z += amplitudeFor(0.5 * kG, 20) * (env * sin(ph));
-            roll += (0.1 * kDeg) * (env * sin(Jet{ph.v + 0.5, ph.d, ph.dd}));
+            roll += units::degToRad(0.1) * (env * sin(Jet{ph.v + 0.5, ph.d, ph.dd}));
         }
         // 18-30 s: horizontal 33 Hz at 1.2 g and vertical 27 Hz at 0.8 g, with 45 Hz at 0.5 g
         // along a diagonal; 0.15 and 0.1 deg of angular vibration at 33 and 27 Hz.
@@ -83,8 +84,8 @@ class VibrationTrajectory final : public Trajectory {
             const Jet d45 = amplitudeFor(0.5 * kG, 45) * (env * sinWave(u, 18, 45, 1.1));
             p.x += 0.6 * d45;
             p.y += 0.8 * d45;
-            pitch += (0.15 * kDeg) * (env * sinWave(u, 18, 33, 0.9));
-            roll += (0.1 * kDeg) * (env * sinWave(u, 18, 27, 2.0));
+            pitch += units::degToRad(0.15) * (env * sinWave(u, 18, 33, 0.9));
+            roll += units::degToRad(0.1) * (env * sinWave(u, 18, 27, 2.0));
         }
         // 33-47 s: taps.
         for (const Tap& k : kTaps) {

@@ -51,7 +51,7 @@ std::string truthJson(const Simulator& sim) {
     j += "  \"mag_soft_iron\": " + mat(d.magSoftIron) + ",\n";
     j += "  \"mag_soft_iron_inverse\": " + mat(d.magSoftIron.inverse()) + ",\n";
     j += "  \"mag_noise_ut\": " + num(c.sensor.magNoiseUt) + ",\n";
-    j += "  \"mag_lsb_per_ut\": " + num(kHmcLsbPerUt) + ",\n";
+    j += "  \"mag_lsb_per_ut\": " + num(gy85::hmc5883l::kLsbPerMicroTesla) + ",\n";
     j += "  \"mag_disturbances\": [";
     for (size_t i = 0; i < c.sensor.magDisturbances.size(); ++i) {
         const auto& m = c.sensor.magDisturbances[i];

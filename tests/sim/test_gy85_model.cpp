@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "sim/gy85_model.hpp"
 #include "sim/simulator.hpp"
 
@@ -16,7 +17,6 @@ using Vec3 = quat::Vec3<double>;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const Vec3 kField(38.77, -1.18, 24.15);
 
 struct Stats {
@@ -62,30 +62,34 @@ TEST(Gy85Noise, MatchesTheDatasheetFiguresAt100Hz) {
     const Stats m = statsOf(model, level, n, dt, [](const RawCounts& c) {
         return std::array<double, 3>{double(c.mag[0]), double(c.mag[1]), double(c.mag[2])};
     });
-    const double gyroSigma = kItgNoiseDensityRadSPerRtHz * std::sqrt(50.0) / kDeg * kItgLsbPerDegS;
-    const double magSigma = kHmcNoiseUt * kHmcLsbPerUt;
+    const double gyroSigma = gy85::itg3205::kNoiseDensityRadSPerRtHz * std::sqrt(50.0) /
+                             units::kRadPerDeg * gy85::itg3205::kLsbPerDegPerSecond;
+    const double magSigma = gy85::hmc5883l::kNoiseMicroTesla * gy85::hmc5883l::kLsbPerMicroTesla;
     std::printf(
         "gyro  rms counts %.3f %.3f %.3f (= %.3f deg/s), model %.3f (datasheet 0.2 deg/s "
         "= %.2f LSB + quantisation)\n",
-        g.rms[0], g.rms[1], g.rms[2], g.rms[0] / kItgLsbPerDegS, quantisedSigma(gyroSigma),
-        0.2 * kItgLsbPerDegS);
+        g.rms[0], g.rms[1], g.rms[2], g.rms[0] / gy85::itg3205::kLsbPerDegPerSecond,
+        quantisedSigma(gyroSigma), 0.2 * gy85::itg3205::kLsbPerDegPerSecond);
     std::printf("accel rms counts %.3f %.3f %.3f, model %.3f X/Y %.3f Z (datasheet 0.75 LSB X/Y)\n",
-                a.rms[0], a.rms[1], a.rms[2], quantisedSigma(kAdxlNoiseLsbXY),
-                quantisedSigma(kAdxlNoiseLsbZ));
+                a.rms[0], a.rms[1], a.rms[2], quantisedSigma(gy85::adxl345::kNoiseLsbXY),
+                quantisedSigma(gy85::adxl345::kNoiseLsbZ));
     std::printf(
         "mag   rms counts %.3f %.3f %.3f (= %.3f uT), model %.3f (datasheet 2 mG = 0.2 uT)\n",
-        m.rms[0], m.rms[1], m.rms[2], m.rms[0] / kHmcLsbPerUt, quantisedSigma(magSigma));
+        m.rms[0], m.rms[1], m.rms[2], m.rms[0] / gy85::hmc5883l::kLsbPerMicroTesla,
+        quantisedSigma(magSigma));
     for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(g.rms[i], quantisedSigma(gyroSigma), 0.03 * quantisedSigma(gyroSigma));
-        const double az = quantisedSigma(i == 2 ? kAdxlNoiseLsbZ : kAdxlNoiseLsbXY);
+        const double az =
+            quantisedSigma(i == 2 ? gy85::adxl345::kNoiseLsbZ : gy85::adxl345::kNoiseLsbXY);
         EXPECT_NEAR(a.rms[i], az, 0.03 * az);
         EXPECT_NEAR(m.rms[i], quantisedSigma(magSigma), 0.03 * quantisedSigma(magSigma));
     }
     // Per-sample gyro noise about 0.2 deg/s at 100 Hz.
-    EXPECT_NEAR(g.rms[0] / kItgLsbPerDegS, 0.2, 0.03);
+    EXPECT_NEAR(g.rms[0] / gy85::itg3205::kLsbPerDegPerSecond, 0.2, 0.03);
     // Mean of the gyro is its turn-on bias.
     for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(g.mean[i] / kItgLsbPerDegS * kDeg, model.distortion().gyroBiasRadS[i], 2e-4);
+        EXPECT_NEAR(g.mean[i] / gy85::itg3205::kLsbPerDegPerSecond * units::kRadPerDeg,
+                    model.distortion().gyroBiasRadS[i], 2e-4);
 }
 
 TEST(Gy85Quantisation, IdealSensorGivesTheRoundedTruth) {
@@ -94,20 +98,24 @@ TEST(Gy85Quantisation, IdealSensorGivesTheRoundedTruth) {
     s.attitude = quat::fromEuler(0.3, -0.2, 1.1);
     s.bodyRate = Vec3(0.1, -0.7, 2.5);
     const RawCounts c = model.sample(s, 0.01);
-    const Vec3 f = quat::rotateEarthToBody(s.attitude, Vec3(0, 0, -kStandardGravity));
+    const Vec3 f = quat::rotateEarthToBody(s.attitude, Vec3(0, 0, -units::kStandardGravity));
     const Vec3 m = quat::rotateEarthToBody(s.attitude, kField);
     for (int i = 0; i < 3; ++i) {
-        EXPECT_EQ(c.gyro[i], std::lround(s.bodyRate[i] / kDeg * kItgLsbPerDegS));
-        EXPECT_EQ(c.accel[i], std::lround(f[i] / kStandardGravity * kAdxlLsbPerG));
-        EXPECT_EQ(c.mag[i], std::lround(m[i] * kHmcLsbPerUt));
+        EXPECT_EQ(c.gyro[i], std::lround(s.bodyRate[i] / units::kRadPerDeg *
+                                         gy85::itg3205::kLsbPerDegPerSecond));
+        EXPECT_EQ(c.accel[i],
+                  std::lround(f[i] / units::kStandardGravity * gy85::adxl345::kLsbPerG));
+        EXPECT_EQ(c.mag[i], std::lround(m[i] * gy85::hmc5883l::kLsbPerMicroTesla));
     }
     const ImuSample<double> si = Gy85Model::toSi(0, c);
     for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(si.gyro[i], s.bodyRate[i], 0.5 / kItgLsbPerDegS * kDeg + 1e-15);
-        EXPECT_NEAR(si.accel[i], f[i], 0.5 / kAdxlLsbPerG * kStandardGravity + 1e-12);
-        EXPECT_NEAR(si.mag[i], m[i], 0.5 / kHmcLsbPerUt + 1e-12);
+        EXPECT_NEAR(si.gyro[i], s.bodyRate[i],
+                    0.5 / gy85::itg3205::kLsbPerDegPerSecond * units::kRadPerDeg + 1e-15);
+        EXPECT_NEAR(si.accel[i], f[i],
+                    0.5 / gy85::adxl345::kLsbPerG * units::kStandardGravity + 1e-12);
+        EXPECT_NEAR(si.mag[i], m[i], 0.5 / gy85::hmc5883l::kLsbPerMicroTesla + 1e-12);
         // SI values are whole multiples of one LSB.
-        const double lsbs = si.mag[i] * kHmcLsbPerUt;
+        const double lsbs = si.mag[i] * gy85::hmc5883l::kLsbPerMicroTesla;
         EXPECT_NEAR(lsbs, std::round(lsbs), 1e-9);
     }
     EXPECT_TRUE(si.magValid);
@@ -119,32 +127,32 @@ TEST(Gy85Quantisation, LevelAtRestReadsMinusG) {
     EXPECT_EQ(c.accel[0], 0);
     EXPECT_EQ(c.accel[1], 0);
     EXPECT_EQ(c.accel[2], -256);
-    EXPECT_NEAR(Gy85Model::toSi(0, c).accel[2], -kStandardGravity, 1e-12);
+    EXPECT_NEAR(Gy85Model::toSi(0, c).accel[2], -units::kStandardGravity, 1e-12);
 }
 
 TEST(Gy85Range, MagnetometerOverflowReadsMinus4096) {
     // 300 uT north is 3270 counts on X: beyond 2047.
     Gy85Model model(Gy85Config::ideal(), Vec3(300, 0, 20), 1);
     const RawCounts c = model.sample(TruthState{}, 0.01);
-    EXPECT_EQ(c.mag[0], kHmcOverflow);
-    EXPECT_NE(c.mag[2], kHmcOverflow);
+    EXPECT_EQ(c.mag[0], gy85::hmc5883l::kOverflow);
+    EXPECT_NE(c.mag[2], gy85::hmc5883l::kOverflow);
     EXPECT_TRUE(c.magOverflow());
     EXPECT_FALSE(Gy85Model::toSi(0, c).magValid);
     // Negative overflow too.
     Gy85Model neg(Gy85Config::ideal(), Vec3(0, -200, 20), 1);
-    EXPECT_EQ(neg.sample(TruthState{}, 0.01).mag[1], kHmcOverflow);
+    EXPECT_EQ(neg.sample(TruthState{}, 0.01).mag[1], gy85::hmc5883l::kOverflow);
 }
 
 TEST(Gy85Range, GyroAndAccelerometerSaturate) {
     Gy85Model model(Gy85Config::ideal(), kField, 1);
     TruthState s;
-    s.bodyRate = Vec3(3000 * kDeg, -3000 * kDeg, 0);
+    s.bodyRate = Vec3(units::degToRad(3000), units::degToRad(-3000), 0);
     s.linearAccelNed = Vec3(200, -200, 0);  // 20 g
     const RawCounts c = model.sample(s, 0.01);
     EXPECT_EQ(c.gyro[0], 32767);
     EXPECT_EQ(c.gyro[1], -32768);
-    EXPECT_EQ(c.accel[0], kAdxlMaxCount);
-    EXPECT_EQ(c.accel[1], kAdxlMinCount);
+    EXPECT_EQ(c.accel[0], gy85::adxl345::kMaxCount);
+    EXPECT_EQ(c.accel[1], gy85::adxl345::kMinCount);
 }
 
 TEST(Gy85Distortion, IronRemovalWithTheTruthRecoversTheField) {
@@ -170,7 +178,7 @@ TEST(Gy85Distortion, DatasheetWorstCaseStaysInsideTheLimits) {
         Gy85Model model(Gy85Config::datasheetWorstCase(), kField, seed);
         const Gy85Distortion& d = model.distortion();
         for (int i = 0; i < 3; ++i) {
-            EXPECT_LE(std::abs(d.gyroBiasRadS[i]), 40 * kDeg);
+            EXPECT_LE(std::abs(d.gyroBiasRadS[i]), units::degToRad(40));
             EXPECT_LE(std::abs(d.gyroMisalignment(i, i) - 1), 0.06);
             for (int j = 0; j < 3; ++j) {
                 if (i != j) {
@@ -178,8 +186,8 @@ TEST(Gy85Distortion, DatasheetWorstCaseStaysInsideTheLimits) {
                 }
             }
         }
-        EXPECT_LE(std::abs(d.accelOffset[0]), 0.150 * kStandardGravity);
-        EXPECT_LE(std::abs(d.accelOffset[2]), 0.250 * kStandardGravity);
+        EXPECT_LE(std::abs(d.accelOffset[0]), 0.150 * units::kStandardGravity);
+        EXPECT_LE(std::abs(d.accelOffset[2]), 0.250 * units::kStandardGravity);
     }
 }
 
@@ -195,7 +203,7 @@ TEST(Gy85Distortion, DisturbanceEpisodeAddsAFieldOnlyInItsWindow) {
     s.t = 3.0;
     const RawCounts after = model.sample(s, 0.01);
     EXPECT_EQ(before.mag, after.mag);
-    EXPECT_NEAR((during.mag[1] - before.mag[1]) / kHmcLsbPerUt, 30, 0.1);
+    EXPECT_NEAR((during.mag[1] - before.mag[1]) / gy85::hmc5883l::kLsbPerMicroTesla, 30, 0.1);
 }
 
 TEST(Gy85Distortion, DisturbanceRampFadesInAndOut) {
@@ -218,7 +226,7 @@ TEST(Gy85Distortion, DisturbanceRampFadesInAndOut) {
 
 TEST(Gy85Bias, RandomWalkDriftsAtTheConfiguredRate) {
     Gy85Config cfg;
-    cfg.gyroBiasRandomWalk = 0.01 * kDeg;
+    cfg.gyroBiasRandomWalk = units::degToRad(0.01);
     double sq = 0;
     const int runs = 200, steps = 1000;  // 10 s at 100 Hz
     for (int r = 0; r < runs; ++r) {
@@ -227,9 +235,10 @@ TEST(Gy85Bias, RandomWalkDriftsAtTheConfiguredRate) {
         for (int k = 0; k < steps; ++k) model.sample(TruthState{}, 0.01);
         sq += (model.currentGyroBias() - b0).squaredNorm() / 3;
     }
-    const double measured = std::sqrt(sq / runs), expected = 0.01 * kDeg * std::sqrt(9.99);
-    std::printf("bias random walk after 10 s: %.5f deg/s rms (expected %.5f)\n", measured / kDeg,
-                expected / kDeg);
+    const double measured = std::sqrt(sq / runs),
+                 expected = units::degToRad(0.01) * std::sqrt(9.99);
+    std::printf("bias random walk after 10 s: %.5f deg/s rms (expected %.5f)\n",
+                measured / units::kRadPerDeg, expected / units::kRadPerDeg);
     EXPECT_NEAR(measured, expected, 0.1 * expected);
 }
 

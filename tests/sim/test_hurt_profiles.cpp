@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "sim/simulator.hpp"
 #include "sim/trajectory.hpp"
 
@@ -18,8 +19,7 @@ using Vec3 = quat::Vec3<double>;
 using Quat = quat::Quat<double>;
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kG = kStandardGravity;
+constexpr double kG = units::kStandardGravity;
 
 Quat kinematics(const Quat& q, const Vec3& w) {
     return 0.5 * quat::multiply(q, Quat(0, w[0], w[1], w[2]));
@@ -43,9 +43,9 @@ class HurtProfiles : public ::testing::TestWithParam<ProfileKind> {};
 // of the order of the quantity itself) and above the difference quotients' own error.
 TEST_P(HurtProfiles, DerivativesAreExactOverTheCycle) {
     ProfileOptions o;
-    o.rollRad = 20 * kDeg;
-    o.pitchRad = -35 * kDeg;
-    o.yawRad = 100 * kDeg;
+    o.rollRad = units::degToRad(20);
+    o.pitchRad = units::degToRad(-35);
+    o.yawRad = units::degToRad(100);
     const auto traj = makeTrajectory(GetParam(), o);
     GeographicLib::LocalCartesian lc(o.site.latDeg, o.site.lonDeg, o.site.altM);
     auto ned = [&](const TruthState& s) {
@@ -170,12 +170,12 @@ TEST(TranslationProfile, SustainedLinearAccelerationAtNearlyConstantAttitude) {
     std::printf(
         "translation: max |a_lin| %.2f g, %.1f s of 60 at >= 0.5 g, longest push at >= 0.5 g "
         "%.2f s, attitude within %.1f deg of the start, position within %.1f m\n",
-        maxA / kG, above05, longestPush, maxTilt / kDeg, maxPos);
+        maxA / kG, above05, longestPush, maxTilt / units::kRadPerDeg, maxPos);
     EXPECT_GE(maxA, 2.5 * kG);
     EXPECT_LE(maxA, 3.5 * kG);  // the ADXL345's +-16 g is far away even with gravity
     EXPECT_GE(above05, 10.0);
     EXPECT_GE(longestPush, 0.5);
-    EXPECT_LT(maxTilt, 6 * kDeg);  // "a small wobble of a few degrees"
+    EXPECT_LT(maxTilt, units::degToRad(6));  // "a small wobble of a few degrees"
     EXPECT_LT(maxPos, 10.0);
 }
 
@@ -195,7 +195,7 @@ TEST(FastRotationProfile, FastSwingsAboutChangingAxesWithRestsBetween) {
             const Vec3 d = s.bodyRate / w;
             bool known = false;
             for (const Vec3& k : fastAxes)
-                known = known || std::abs(k.dot(d)) > std::cos(30 * kDeg);
+                known = known || std::abs(k.dot(d)) > std::cos(units::degToRad(30));
             if (!known) fastAxes.push_back(d);
         }
     }
@@ -231,18 +231,19 @@ TEST(MagDisturbanceProfile, IronVisitsChangeStrengthAndDirection) {
         std::printf(
             "magdisturbance %4.1f-%4.1f s (ramp %.1f s): strength %.0f..%.0f %%, direction %.1f "
             "deg, dip %.1f deg\n",
-            d.startS, d.endS, d.rampS, 100 * minRatio, 100 * maxRatio, maxAngle / kDeg,
-            maxDip / kDeg);
+            d.startS, d.endS, d.rampS, 100 * minRatio, 100 * maxRatio, maxAngle / units::kRadPerDeg,
+            maxDip / units::kRadPerDeg);
         EXPECT_GE(d.endS - d.startS, 5.0);
         EXPECT_NEAR(d.rampS, 1.0, 1e-12);
         EXPECT_EQ(d.periodS, 60.0);  // again in every cycle
         EXPECT_EQ(magDisturbanceWeight(d, d.startS + 3 + 600),
                   magDisturbanceWeight(d, d.startS + 3));
-        EXPECT_GE(maxAngle, 9.5 * kDeg);
-        EXPECT_LE(maxAngle, 40 * kDeg);
+        EXPECT_GE(maxAngle, units::degToRad(9.5));
+        EXPECT_LE(maxAngle, units::degToRad(40));
         const double change = std::max(maxRatio - 1, 1 - minRatio);
         if (change >= 0.2 && change <= 0.6 + 1e-9) ++strongChanges;
-        if (change <= 0.05 && maxAngle >= 15 * kDeg && maxDip < 5 * kDeg) ++hardCases;
+        if (change <= 0.05 && maxAngle >= units::degToRad(15) && maxDip < units::degToRad(5))
+            ++hardCases;
     }
     EXPECT_EQ(strongChanges, 4);
     EXPECT_EQ(hardCases, 1);
@@ -250,7 +251,7 @@ TEST(MagDisturbanceProfile, IronVisitsChangeStrengthAndDirection) {
     // The rotations are gentle.
     double maxW = 0;
     for (double t = 0; t < 60; t += 0.01) maxW = std::max(maxW, traj->at(t).bodyRate.norm());
-    EXPECT_LT(maxW, 15 * kDeg);
+    EXPECT_LT(maxW, units::degToRad(15));
 
     // The Simulator applies them: the magnetometer's strength follows (ideal sensor).
     SimConfig cfg;
@@ -309,7 +310,8 @@ TEST(VibrationProfile, HighFrequencyVibrationAndTapsOnALevelishBoard) {
     std::printf(
         "vibration: sweep %.1f Hz at 6 s, %.1f Hz at 14.5 s, envelope %.2f..%.2f g, taps up to "
         "%.1f g, %.1f s at >= 0.5 g, tilt <= %.1f deg, |w| <= %.2f rad/s\n",
-        fEarly, fLate, sweepMin / kG, sweepMax / kG, tapMax / kG, above05, maxTilt / kDeg, maxW);
+        fEarly, fLate, sweepMin / kG, sweepMax / kG, tapMax / kG, above05,
+        maxTilt / units::kRadPerDeg, maxW);
     EXPECT_NEAR(fEarly, 20 + 20 * 2.0 / 12, 1.0);  // 23.3 Hz at 6 s (20 -> 40 Hz over 4-16 s)
     EXPECT_NEAR(fLate, 20 + 20 * 10.5 / 12, 1.0);  // 37.5 Hz at 14.5 s
     EXPECT_GE(sweepMin, 0.45 * kG);
@@ -317,8 +319,8 @@ TEST(VibrationProfile, HighFrequencyVibrationAndTapsOnALevelishBoard) {
     EXPECT_GE(tapMax, 7.5 * kG);
     EXPECT_LE(tapMax, 14 * kG);  // the ADXL345 saturates at 16 g (gravity included)
     EXPECT_GE(above05, 10.0);
-    EXPECT_LT(maxTilt, 5 * kDeg);  // level-ish
-    EXPECT_LT(maxW, 3.0);          // small angular vibration and jolts
+    EXPECT_LT(maxTilt, units::degToRad(5));  // level-ish
+    EXPECT_LT(maxW, 3.0);                    // small angular vibration and jolts
 }
 
 }  // namespace

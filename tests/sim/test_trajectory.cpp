@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "sim/trajectory.hpp"
 
 using namespace imu;
@@ -15,7 +16,6 @@ using Vec3 = quat::Vec3<double>;
 using Quat = quat::Quat<double>;
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 Quat rateQuat(const Vec3& w) {
     return Quat(0, w[0], w[1], w[2]);
@@ -35,9 +35,9 @@ class AllProfiles : public ::testing::TestWithParam<ProfileKind> {};
 
 TEST_P(AllProfiles, QuaternionDerivativeMatchesBodyRate) {
     ProfileOptions o;
-    o.rollRad = 20 * kDeg;
-    o.pitchRad = -35 * kDeg;
-    o.yawRad = 100 * kDeg;
+    o.rollRad = units::degToRad(20);
+    o.pitchRad = units::degToRad(-35);
+    o.yawRad = units::degToRad(100);
     const auto traj = makeTrajectory(GetParam(), o);
     const double h = 1e-5;
     double worst = 0;
@@ -96,9 +96,9 @@ INSTANTIATE_TEST_SUITE_P(Profiles, AllProfiles,
 
 TEST(StaticProfile, HoldsTheGivenOrientation) {
     ProfileOptions o;
-    o.rollRad = 10 * kDeg;
-    o.pitchRad = 80 * kDeg;
-    o.yawRad = -120 * kDeg;
+    o.rollRad = units::degToRad(10);
+    o.pitchRad = units::degToRad(80);
+    o.yawRad = units::degToRad(-120);
     const auto traj = makeTrajectory(ProfileKind::Static, o);
     const Euler<double> e = quat::toEuler(traj->at(42).attitude);
     EXPECT_NEAR(e.roll, o.rollRad, 1e-9);
@@ -119,11 +119,11 @@ TEST(RateTableProfile, SwingsFromZeroToSixtyDegreesAtTenDegreesPerSecond) {
         maxRate = std::max(maxRate, s.bodyRate.norm());
         maxTilt = std::max(maxTilt, std::abs(e.roll) + std::abs(e.pitch));
     }
-    std::printf("ratetable: yaw %.4f..%.4f deg, peak rate %.4f deg/s\n", minYaw / kDeg,
-                maxYaw / kDeg, maxRate / kDeg);
+    std::printf("ratetable: yaw %.4f..%.4f deg, peak rate %.4f deg/s\n", minYaw / units::kRadPerDeg,
+                maxYaw / units::kRadPerDeg, maxRate / units::kRadPerDeg);
     EXPECT_NEAR(minYaw, 0.0, 1e-9);
-    EXPECT_NEAR(maxYaw, 60 * kDeg, 1e-4);
-    EXPECT_NEAR(maxRate, 10 * kDeg, 1e-5);
+    EXPECT_NEAR(maxYaw, units::degToRad(60), 1e-4);
+    EXPECT_NEAR(maxRate, units::degToRad(10), 1e-5);
     EXPECT_LT(maxTilt, 1e-12);
 }
 
@@ -218,7 +218,7 @@ TEST(DriveProfile, KinematicsAreConsistentAndTheLoopCloses) {
     std::printf(
         "drive: lap %.0f s, max speed %.2f m/s, max accel %.2f m/s^2, max yaw rate %.1f "
         "deg/s, loop closure %.2e m\n",
-        lap, maxSpeed, maxAccel, maxRate / kDeg, travelled.norm());
+        lap, maxSpeed, maxAccel, maxRate / units::kRadPerDeg, travelled.norm());
     EXPECT_LT((p1 - p2).norm(), 1e-6);
     EXPECT_NEAR(maxSpeed, o.driveCruiseSpeedMps, 1e-9);
     EXPECT_GT(maxAccel, 0.5);
@@ -247,11 +247,11 @@ TEST(DriveProfile, PullsAwayLikeACar) {
     std::printf(
         "drive start: max %.2f m/s^2, %.2f s at >= 2.9 m/s^2, pitch up to %.2f deg, "
         "%.3f m/s at %.1f s\n",
-        maxAccel, above29, maxPitch / kDeg, atCruise.velocityNed.norm(),
+        maxAccel, above29, maxPitch / units::kRadPerDeg, atCruise.velocityNed.norm(),
         o.driveStartDelayS + o.driveStartRampS);
     EXPECT_NEAR(maxAccel, 3.0, 1e-9);
     EXPECT_GE(above29, 1.5);
-    EXPECT_NEAR(maxPitch, 1.5 * kDeg, 1e-9);
+    EXPECT_NEAR(maxPitch, units::degToRad(1.5), 1e-9);
     EXPECT_NEAR(atCruise.velocityNed.norm(), o.driveCruiseSpeedMps, 1e-9);
     EXPECT_LT(atCruise.bodyRate.norm(), 1e-9);
 }
