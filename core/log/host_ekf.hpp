@@ -25,14 +25,12 @@
 #include "estimation/cycle_estimator.hpp"
 #include "estimation/ekf_params.hpp"
 #include "math/quaternion.hpp"
+#include "math/units.hpp"
 #include "protocol/msg_sensor.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::log {
 
-inline constexpr double kGyroLsbPerDegS = 14.375;  // ITG-3205
-inline constexpr double kAccelLsbPerG = 256.0;     // ADXL345 full resolution
-inline constexpr double kMagLsbPerUt = 10.9;       // HMC5883L at GN1 (1090 LSB/G)
-inline constexpr std::int16_t kMagOverflowCount = -4096;
 inline constexpr std::uint64_t kFirmwareCycleUs = 10000;  // 100 Hz
 
 // The firmware's calibration and filter parameters as far as the host EKF needs them.
@@ -114,7 +112,7 @@ struct RawImuSample {
     std::uint64_t timeUs = 0;  // RAW_IMU time_usec (the firmware's cycle time)
     std::array<std::int16_t, 3> gyro{};
     std::array<std::int16_t, 3> accel{};
-    std::array<std::int16_t, 3> mag{};  // kMagOverflowCount on an overflowing axis
+    std::array<std::int16_t, 3> mag{};  // gy85::hmc5883l::kOverflow on an overflowing axis
 
     static RawImuSample from(const mavlink::msg::RawImu& r) {
         return {r.timeUsec,
@@ -123,8 +121,8 @@ struct RawImuSample {
                 {r.xmag, r.ymag, r.zmag}};
     }
     bool magOverflow() const {
-        return mag[0] == kMagOverflowCount || mag[1] == kMagOverflowCount ||
-               mag[2] == kMagOverflowCount;
+        constexpr std::int16_t kOverflow = gy85::hmc5883l::kOverflow;
+        return mag[0] == kOverflow || mag[1] == kOverflow || mag[2] == kOverflow;
     }
 };
 
@@ -158,9 +156,8 @@ class HostEkf {
         setNoise(HostEkfNoise::from(p.ekf));
         MagneticSetup<float> m;
         // Degrees to radians in float, like the firmware's parameter path.
-        constexpr float kDegToRadF = 3.14159265358979323846f / 180.0f;
-        m.declinationRad = float(p.declinationDeg) * kDegToRadF;
-        m.inclinationRad = float(p.inclinationDeg) * kDegToRadF;
+        m.declinationRad = float(p.declinationDeg) * units::radPerDeg<float>;
+        m.inclinationRad = float(p.inclinationDeg) * units::radPerDeg<float>;
         m.fieldUt = float(p.fieldUt);
         estimator_.setMagnetic(m);
         if (calibrationChanged) estimator_.calibrationChanged();
@@ -223,9 +220,10 @@ class HostEkf {
   private:
     CycleSample<float> sample(const RawImuSample& r) {
         // The firmware drivers' scale factors, in float.
-        const float gyroScale = float(3.14159265358979323846 / 180.0 / kGyroLsbPerDegS);
-        const float accelScale = float(9.80665 / kAccelLsbPerG);
-        const float magScale = float(100.0 / 1090.0);
+        const float gyroScale = gy85::itg3205::kRadPerSecondPerLsb<float>;
+        const float accelScale = gy85::adxl345::kMetresPerSecond2PerLsb<float>;
+        const float magScale =
+            gy85::hmc5883l::kMicroTeslaPerLsb<float>[gy85::hmc5883l::kDefaultGain];
         CycleSample<float> c;
         for (int i = 0; i < 3; ++i) {
             c.gyro[i] = float(r.gyro[i]) * gyroScale;

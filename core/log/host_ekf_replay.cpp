@@ -6,6 +6,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "math/units.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
@@ -14,12 +15,9 @@ namespace imu::log {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-
 double angleDeg(const quat::Quat<double>& a, const quat::Quat<double>& b) {
     const double dot = std::min(1.0, std::abs(a.dot(b)));
-    return 2.0 * std::acos(dot) / kDegToRad;
+    return 2.0 * std::acos(dot) / units::kRadPerDeg;
 }
 
 void accumulate(AttitudeDifference& d, double deg, double& sumSq) {

@@ -8,17 +8,18 @@
 #include "log/host_ekf_replay.hpp"
 #include "log/tlog_format.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "protocol/encoder.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
 #include "protocol/msg_system.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::log {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 
 std::int16_t count(double v) {
     return static_cast<std::int16_t>(std::lround(std::clamp(v, -32768.0, 32767.0)));
@@ -26,7 +27,7 @@ std::int16_t count(double v) {
 }  // namespace
 
 quat::Quat<double> syntheticAttitude(const SyntheticTlogOptions& o, double t) {
-    const double yaw = std::remainder(o.yawRateDegS * kDegToRad * t, 2 * kPi);
+    const double yaw = std::remainder(units::degToRad(o.yawRateDegS) * t, 2 * kPi);
     return quat::Quat<double>(std::cos(yaw / 2), 0, 0, std::sin(yaw / 2));
 }
 
@@ -57,7 +58,7 @@ SyntheticTlogCounts generateSyntheticTlog(const SyntheticTlogOptions& o, const R
         }
     }
     const long cycles = std::lround(o.seconds * 100.0);
-    const double rate = o.yawRateDegS * kDegToRad;
+    const double rate = units::degToRad(o.yawRateDegS);
     for (long k = 0; k < cycles; ++k) {
         const double t = double(k) * 0.01;
         const std::uint64_t bootUs = static_cast<std::uint64_t>(k) * 10000 + 1'000'000;
@@ -96,11 +97,11 @@ SyntheticTlogCounts generateSyntheticTlog(const SyntheticTlogOptions& o, const R
         raw.timeUsec = bootUs;
         raw.xacc = 0;
         raw.yacc = 0;
-        raw.zacc = count(-kAccelLsbPerG);
-        raw.zgyro = count(rate / kDegToRad * kGyroLsbPerDegS);
-        raw.xmag = count(magBody[0] * kMagLsbPerUt);
-        raw.ymag = count(magBody[1] * kMagLsbPerUt);
-        raw.zmag = count(magBody[2] * kMagLsbPerUt);
+        raw.zacc = count(-gy85::adxl345::kLsbPerG);
+        raw.zgyro = count(rate / units::kRadPerDeg * gy85::itg3205::kLsbPerDegPerSecond);
+        raw.xmag = count(magBody[0] * gy85::hmc5883l::kLsbPerMicroTesla);
+        raw.ymag = count(magBody[1] * gy85::hmc5883l::kLsbPerMicroTesla);
+        raw.zmag = count(magBody[2] * gy85::hmc5883l::kLsbPerMicroTesla);
         raw.temperature = 2500;
         emit(raw);
         mavlink::msg::ScaledImu si;
@@ -117,9 +118,10 @@ SyntheticTlogCounts generateSyntheticTlog(const SyntheticTlogOptions& o, const R
             gps.timeUsec = bootUs;
             const double east = 5.0 * t;  // m
             gps.lat = static_cast<std::int32_t>(std::lround(o.latDeg * 1e7));
-            gps.lon = static_cast<std::int32_t>(std::lround(
-                (o.lonDeg + east / (6378137.0 * std::cos(o.latDeg * kDegToRad)) / kDegToRad) *
-                1e7));
+            gps.lon = static_cast<std::int32_t>(
+                std::lround((o.lonDeg + east / (6378137.0 * std::cos(units::degToRad(o.latDeg))) /
+                                            units::kRadPerDeg) *
+                            1e7));
             gps.alt = 12345;
             gps.eph = 120;
             gps.epv = 180;

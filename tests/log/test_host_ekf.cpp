@@ -5,6 +5,7 @@
 #include "log/host_ekf_replay.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "log_test_util.hpp"
+#include "sensors/gy85.hpp"
 
 namespace {
 
@@ -84,7 +85,7 @@ TEST(HostEkf, IncrementalStepNoiseChangeGapsAndTimeReset) {
     ekf.reset();
     EXPECT_FALSE(ekf.initialised());
     RawImuSample overflow = levelSample(20000);
-    overflow.mag[1] = kMagOverflowCount;
+    overflow.mag[1] = imu::gy85::hmc5883l::kOverflow;
     EXPECT_TRUE(ekf.step(overflow));
     EXPECT_EQ(ekf.counters().magOverflows, 1u);
 }

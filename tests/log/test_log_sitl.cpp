@@ -20,6 +20,7 @@
 #include "log/tlog_reader.hpp"
 #include "log/tlog_recorder.hpp"
 #include "log_test_util.hpp"
+#include "math/units.hpp"
 #include "protocol/encoder.hpp"
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
@@ -185,7 +186,8 @@ TEST(LogSitl, RecordedLogHoldsWhatArrivedAndExports) {
 imu::quat::Vec3<double> simulatedField(const imu::test::TempDir& dir) {
     const std::string truth = dir.file("truth.json");
     const std::string cmd = std::string(IMU_SITL_PATH) +
-                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth + " > /dev/null";
+                            " --tcp 0 --no-pty --duration 0.01 --truth-out " + truth +
+                            " > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     const std::string json = imu::test::readText(truth);
     const auto at = json.find('[', json.find("\"earth_field_ned_ut\""));
@@ -212,7 +214,7 @@ TEST(LogSitl, HostEkfAgreesWithTheFirmwareOnTheDemoMotions) {
     const auto field = simulatedField(fieldDir);
     const double fieldUt = field.norm();
     const double inclinationDeg =
-        std::atan2(field[2], std::hypot(field[0], field[1])) * 180.0 / M_PI;
+        imu::units::radToDeg(std::atan2(field[2], std::hypot(field[0], field[1])));
     std::printf("simulated field %.2f uT, inclination %.2f deg\n", fieldUt, inclinationDeg);
     ASSERT_GT(fieldUt, 10.0);
     const std::vector<ParamToSet> sets{{"MAG_INC", float(inclinationDeg)},
