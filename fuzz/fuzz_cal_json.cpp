@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     const CalibrationFile& f = *r;
-    FUZZ_CHECK(f.magGain >= 0 && f.magGain < kHmc5883lGainCount);
+    FUZZ_CHECK(f.magGain >= 0 && f.magGain < imu::gy85::hmc5883l::kGainCount);
     FUZZ_CHECK(f.chosen.scale.allFinite() && f.chosen.offset.allFinite());
     FUZZ_CHECK(f.result.coverageCells >= 0);
     FUZZ_CHECK(f.samples.mag.size() == f.samples.magValid.size());

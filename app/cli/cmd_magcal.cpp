@@ -171,7 +171,7 @@ int runMagcal(const std::vector<std::string>& argv) {
     const long gain = args.integer("gain", 1);
     if (!args.ok()) return fail(kExitUsage, args.error());
     if (args.has("gain") && !counts) return fail(kExitUsage, "--gain needs --counts");
-    if (counts && cal::hmc5883lLsbPerGauss(static_cast<int>(gain)) == 0)
+    if (counts && imu::gy85::hmc5883l::lsbPerGauss(static_cast<int>(gain)) == 0)
         return fail(kExitUsage,
                     "--gain " + std::to_string(gain) + " is not an HMC5883L gain (0..7)");
 

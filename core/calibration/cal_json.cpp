@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "calibration/hmc5883l_scale.hpp"
+#include "math/units.hpp"
 
 namespace imu::calibration {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr int kMaxDepth = 32;
 
 // ---- A small JSON value and parser (RFC 8259; numbers as double). ----
@@ -323,8 +323,8 @@ std::string quality(const QualitySummary& q) {
                     ",\"residual_rms_ut\":" + num(q.residualRmsMicroTesla) +
                     ",\"residual_rms_percent\":" + num(100 * q.residualRmsRelative);
     if (q.fieldDeviation) s += ",\"field_deviation_percent\":" + num(100 * *q.fieldDeviation);
-    return s + ",\"predicted_heading_error_rms_deg\":" + num(q.predictedHeadingErrorRmsRad * kDeg) +
-           "}";
+    return s + ",\"predicted_heading_error_rms_deg\":" +
+           num(units::radToDeg(q.predictedHeadingErrorRmsRad)) + "}";
 }
 std::string scaleBias(const ScaleBias& sb) {
     return "\"S\":" + vec(sb.scale) + ",\"B_ut\":" + vec(sb.offset);
@@ -432,7 +432,8 @@ class Reader {
         q.residualRmsMicroTesla = number(*m, p, "residual_rms_ut");
         q.residualRmsRelative = number(*m, p, "residual_rms_percent") / 100;
         if (auto d = optionalNumber(*m, p, "field_deviation_percent")) q.fieldDeviation = *d / 100;
-        q.predictedHeadingErrorRmsRad = number(*m, p, "predicted_heading_error_rms_deg") / kDeg;
+        q.predictedHeadingErrorRmsRad =
+            number(*m, p, "predicted_heading_error_rms_deg") / units::kDegPerRad;
         return q;
     }
     // A whole number in [0, max]; checked before the cast (1e300 is no size_t).
@@ -531,7 +532,7 @@ std::string writeCalibrationJson(const CalibrationFile& f) {
                     : "null";
     s += ",\"wmm\":";
     s += f.wmm ? "{\"field_ut\":" + num(f.wmm->totalMicroTesla) +
-                     ",\"inclination_deg\":" + num(f.wmm->inclinationRad * kDeg) + "}"
+                     ",\"inclination_deg\":" + num(units::radToDeg(f.wmm->inclinationRad)) + "}"
                : "null";
     s += ",\"gain\":" + std::to_string(f.magGain);
     s += ",\n\"chosen\":{\"source\":" + jsonString(toString(f.chosenSource)) + "," +
@@ -598,8 +599,8 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
                                          rd.number(*loc, "$.location", "alt_m")};
     if (const Json* w = rd.member(root, "$", "wmm"); w && w->kind != Json::Kind::Null)
         f.wmm = ExpectedField{rd.number(*w, "$.wmm", "field_ut"),
-                              rd.number(*w, "$.wmm", "inclination_deg") / kDeg};
-    f.magGain = static_cast<int>(rd.count(root, "$", "gain", kHmc5883lGainCount - 1));
+                              rd.number(*w, "$.wmm", "inclination_deg") / units::kDegPerRad};
+    f.magGain = static_cast<int>(rd.count(root, "$", "gain", gy85::hmc5883l::kGainCount - 1));
     if (const Json* c = rd.member(root, "$", "chosen")) {
         const std::string source = rd.string(*c, "$.chosen", "source");
         if (rd.ok()) {

@@ -100,7 +100,8 @@ void LiveCalibrationSession::addRawImu(double t, const std::array<std::int16_t, 
     const Vector3d counts(magCounts[0], magCounts[1], magCounts[2]);
     Vector3d mag = Vector3d::Constant(NAN);
     bool valid = hmc5883lCountsToMicroTesla(counts, settings_.magGain, mag);
-    if (!valid && !hmc5883lIsOverflow(counts) && hmc5883lLsbPerGauss(settings_.magGain) == 0)
+    if (!valid && !hmc5883lIsOverflow(counts) &&
+        gy85::hmc5883l::lsbPerGauss(settings_.magGain) == 0)
         ++invalidGain_;
     if (!hmc5883lIsOverflow(counts)) {
         for (std::int16_t c : magCounts)

@@ -7,12 +7,12 @@
 #include <numbers>
 
 #include "estimation/imu_sample.hpp"
+#include "math/units.hpp"
 
 namespace imu::calibration {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string format(const char* fmt, double a, double b = 0, double c = 0) {
     char buf[256];
@@ -191,22 +191,24 @@ void judge(MagCalReport& r, const MagCalInput& input, const MagQualitySettings& 
             add(MagVerdict::DipInconsistent,
                 format(
                     "the dip angle against the accelerometer varies by %.1f deg (limit %.1f deg)",
-                    q.dip->spreadRad * kDeg, s.maxDipSpreadRad * kDeg),
+                    units::radToDeg(q.dip->spreadRad), units::radToDeg(s.maxDipSpreadRad)),
                 "the soft-iron distortion is not captured or the accelerometer is not aligned with "
                 "the magnetometer; hold still between movements and avoid metal nearby");
         if (input.expected &&
             std::abs(q.dip->medianRad - input.expected->inclinationRad) > s.maxDipErrorRad)
             add(MagVerdict::DipInconsistent,
                 format("measured dip %.1f deg, the WMM inclination is %.1f deg (limit %.1f deg)",
-                       q.dip->medianRad * kDeg, input.expected->inclinationRad * kDeg,
-                       s.maxDipErrorRad * kDeg),
+                       units::radToDeg(q.dip->medianRad),
+                       units::radToDeg(input.expected->inclinationRad),
+                       units::radToDeg(s.maxDipErrorRad)),
                 "local disturbance (metal, magnets) or a wrong location; check the axis order "
                 "and signs of magnetometer and accelerometer");
     }
     if (r.usedSamples > 0 && q.predictedHeadingError.rmsRad > s.maxPredictedHeadingErrorRad)
         add(MagVerdict::HeadingErrorTooHigh,
             format("predicted heading error %.2f deg RMS over a level turn (limit %.2f deg)",
-                   q.predictedHeadingError.rmsRad * kDeg, s.maxPredictedHeadingErrorRad * kDeg),
+                   units::radToDeg(q.predictedHeadingError.rmsRad),
+                   units::radToDeg(s.maxPredictedHeadingErrorRad)),
             r.method == MagCalMethod::MinMax
                 ? "use the ellipsoid calibration (full soft iron), or remove the magnetic parts "
                   "near the sensor"

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "calibration/heading_error.hpp"
+#include "math/units.hpp"
 
 namespace imu::calibration {
 
@@ -29,7 +30,6 @@ const char* describe(ScaleBiasSource source) {
 }
 
 ScaleBiasChoice chooseByQuality(const MagCalReport& r, const MagQualitySettings& limits) {
-    constexpr double kDeg = 180.0 / 3.14159265358979323846;
     bool dataGatesPass = true;
     for (const auto& issue : r.issues)
         if (!methodIssue(issue.verdict)) dataGatesPass = false;
@@ -72,7 +72,7 @@ ScaleBiasChoice chooseByQuality(const MagCalReport& r, const MagQualitySettings&
         std::snprintf(buf, sizeof buf,
                       "Preselected: %s, the lowest predicted heading error (%.2f deg RMS) of the "
                       "options that pass.",
-                      describe(best->source), best->headingErrorRmsRad * kDeg);
+                      describe(best->source), units::radToDeg(best->headingErrorRmsRad));
     } else {
         const ScaleBiasOption* lowest = &c.options[0];
         for (const auto& o : c.options)
@@ -81,7 +81,7 @@ ScaleBiasChoice chooseByQuality(const MagCalReport& r, const MagQualitySettings&
         std::snprintf(buf, sizeof buf,
                       "No option passes; preselected %s, the lowest predicted heading error "
                       "(%.2f deg RMS). Collect again before writing.",
-                      describe(lowest->source), lowest->headingErrorRmsRad * kDeg);
+                      describe(lowest->source), units::radToDeg(lowest->headingErrorRmsRad));
     }
     c.why = buf;
     return c;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../support/run_cli.hpp"
+#include "math/units.hpp"
 #include "synthetic_mag.hpp"
 
 namespace imu::calibration {
@@ -38,7 +39,7 @@ class MagcalCli : public ::testing::Test {
     fs::path dir_;
 };
 
-constexpr double kDip = 31.9 * 3.14159265358979 / 180;
+const double kDip = imu::units::degToRad(31.9);
 
 TEST_F(MagcalCli, GoodTumbleFullLayoutIsGoodAndPrintsThePaperParameters) {
     const auto t = testing::tumble(3000, 45.7, kDip, testing::fullSoftIron(), 0.2);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "calibration/sphere_coverage.hpp"
+#include "math/units.hpp"
 #include "synthetic_mag.hpp"
 
 namespace imu::calibration {
@@ -40,7 +41,8 @@ TEST(Coverage, FullSphereIsCovered) {
 
 TEST(Coverage, HalfSphereNamesTheMissingFaces) {
     // Directions with z >= 0: the field was never seen along the top (-z).
-    const auto report = computeCoverage(testing::spiralDirections(3000, 0.5), {}, 31.9 / 57.2958);
+    const auto report =
+        computeCoverage(testing::spiralDirections(3000, 0.5), {}, units::degToRad(31.9));
     std::printf("half sphere: %.1f %% covered, missing:\n", 100 * report.coveredFraction);
     for (const auto& m : report.missing)
         std::printf("  %s %.0f %%: %s\n", toString(m.face), 100 * m.missingFraction,

@@ -7,6 +7,7 @@
 
 #include "calibration/ellipsoid_fit.hpp"
 #include "calibration/heading_error.hpp"
+#include "math/units.hpp"
 #include "synthetic_mag.hpp"
 
 namespace imu::calibration {
@@ -15,7 +16,6 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 constexpr double kField = 45.7;  // uT
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct Errors {
     double softIron;  // relative Frobenius error of W
@@ -98,7 +98,7 @@ TEST(EllipsoidFit, FivePercentSpikesAreRejectedAsOutliers) {
 
 TEST(EllipsoidFit, HeadingErrorAfterCalibrationOverALevelTurn) {
     const auto d = testing::fullSoftIron();
-    const double inclination = 31.9 / kDeg;
+    const double inclination = units::degToRad(31.9);
     const auto dance = testing::tumble(4000, kField, inclination, d, 0.2);
     const auto fit = fitEllipsoid(dance.mag);
     ASSERT_TRUE(fit.diagnostics.ok());
@@ -119,9 +119,9 @@ TEST(EllipsoidFit, HeadingErrorAfterCalibrationOverALevelTurn) {
         sumSq += e * e;
         sumSqRaw += eRaw * eRaw;
     }
-    const double rms = std::sqrt(sumSq / steps) * kDeg;
+    const double rms = std::sqrt(sumSq / steps) * units::kDegPerRad;
     std::printf("level turn heading error: %.3f deg RMS calibrated, %.2f deg RMS raw\n", rms,
-                std::sqrt(sumSqRaw / steps) * kDeg);
+                std::sqrt(sumSqRaw / steps) * units::kDegPerRad);
     EXPECT_LT(rms, 0.5);
 }
 
@@ -156,16 +156,20 @@ TEST(DiagonalFit, CostOfDroppingTheOffDiagonalTerms) {
     ASSERT_TRUE(diag.diagnostics.ok());
     for (double dipDeg : {0.0, 31.9, 60.0}) {
         const auto fullErr = levelTurnHeadingError(
-            full.model, [&](const Vector3d& m) { return full.model.apply(m); }, dipDeg / kDeg);
+            full.model, [&](const Vector3d& m) { return full.model.apply(m); },
+            units::degToRad(dipDeg));
         const auto diagErr = levelTurnHeadingError(
-            full.model, [&](const Vector3d& m) { return diag.model.apply(m); }, dipDeg / kDeg);
+            full.model, [&](const Vector3d& m) { return diag.model.apply(m); },
+            units::degToRad(dipDeg));
         std::printf(
             "dip %4.1f deg: heading error full %.4f deg RMS, diagonal %.3f deg RMS "
             "(max %.3f deg); residual diagonal %.2f %% vs full %.2f %%\n",
-            dipDeg, fullErr.rmsRad * kDeg, diagErr.rmsRad * kDeg, diagErr.maxAbsRad * kDeg,
-            100 * diag.diagnostics.residualRmsRelative, 100 * full.diagnostics.residualRmsRelative);
-        EXPECT_LT(fullErr.rmsRad * kDeg, 1e-6);
-        EXPECT_GT(diagErr.rmsRad * kDeg, 0.5);  // 6 % off-diagonal soft iron costs degrees
+            dipDeg, units::radToDeg(fullErr.rmsRad), units::radToDeg(diagErr.rmsRad),
+            units::radToDeg(diagErr.maxAbsRad), 100 * diag.diagnostics.residualRmsRelative,
+            100 * full.diagnostics.residualRmsRelative);
+        EXPECT_LT(units::radToDeg(fullErr.rmsRad), 1e-6);
+        EXPECT_GT(units::radToDeg(diagErr.rmsRad),
+                  0.5);  // 6 % off-diagonal soft iron costs degrees
     }
 }
 

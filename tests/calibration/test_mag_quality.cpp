@@ -5,14 +5,14 @@
 #include <numbers>
 
 #include "calibration/mag_calibration.hpp"
+#include "math/units.hpp"
 #include "synthetic_mag.hpp"
 
 namespace imu::calibration {
 namespace {
 
 constexpr double kField = 45.7;  // uT (WMM2025 near Hanoi)
-constexpr double kDip = 31.9 * std::numbers::pi / 180;
-constexpr double kDeg = 180.0 / std::numbers::pi;
+const double kDip = units::degToRad(31.9);
 
 void print(const char* label, const MagCalReport& r) {
     const MagQuality& q = r.quality();
@@ -22,7 +22,7 @@ void print(const char* label, const MagCalReport& r) {
         label, toString(r.verdict), r.usedSamples, r.totalSamples, r.spikeSamples,
         r.overflowSamples, 100 * r.coverage.coveredFraction, q.residualRmsMicroTesla,
         100 * q.residualRmsRelative, q.fieldStrengthMicroTesla,
-        q.predictedHeadingError.rmsRad * kDeg);
+        units::radToDeg(q.predictedHeadingError.rmsRad));
     for (const auto& issue : r.issues)
         std::printf("    %s: %s -> %s\n", toString(issue.verdict), issue.reason.c_str(),
                     issue.hint.c_str());
@@ -50,11 +50,12 @@ TEST(MagQuality, GoodDanceIsGood) {
     EXPECT_TRUE(r.issues.empty());
     ASSERT_TRUE(r.ellipsoidQuality.dip.has_value());
     std::printf("dip %.2f deg (WMM %.2f), spread %.3f deg over %zu static samples\n",
-                r.ellipsoidQuality.dip->medianRad * kDeg, kDip * kDeg,
-                r.ellipsoidQuality.dip->spreadRad * kDeg, r.ellipsoidQuality.dip->samples);
-    EXPECT_NEAR(r.ellipsoidQuality.dip->medianRad, kDip, 0.2 / kDeg);
+                units::radToDeg(r.ellipsoidQuality.dip->medianRad), units::radToDeg(kDip),
+                units::radToDeg(r.ellipsoidQuality.dip->spreadRad),
+                r.ellipsoidQuality.dip->samples);
+    EXPECT_NEAR(r.ellipsoidQuality.dip->medianRad, kDip, units::degToRad(0.2));
     std::printf("diagonal model costs %.2f deg RMS heading (max %.2f)\n",
-                r.diagonalCost.rmsRad * kDeg, r.diagonalCost.maxAbsRad * kDeg);
+                units::radToDeg(r.diagonalCost.rmsRad), units::radToDeg(r.diagonalCost.maxAbsRad));
 }
 
 TEST(MagQuality, MinMaxOnFullSoftIronIsNotGood) {
@@ -123,7 +124,7 @@ TEST(MagQuality, FieldFarFromTheModel) {
 
 TEST(MagQuality, DipFarFromTheModel) {
     MagCalInput in = tumbleInput(testing::fullSoftIron());
-    in.expected = ExpectedField{kField, 50 / kDeg};
+    in.expected = ExpectedField{kField, units::degToRad(50)};
     const auto r = calibrateMagnetometer(in);
     print("expected dip 50 deg", r);
     EXPECT_EQ(r.verdict, MagVerdict::DipInconsistent);

@@ -208,8 +208,8 @@ TEST(Hmc5883l, CountsToMicroTeslaAndOverflow) {
     EXPECT_NEAR(out[1], -50.0, 1e-12);
     EXPECT_FALSE(hmc5883lCountsToMicroTesla(Vec3(10, -4096, 3), 1, out));
     EXPECT_FALSE(hmc5883lCountsToMicroTesla(Vec3(10, 1, 3), 8, out));
-    EXPECT_EQ(hmc5883lLsbPerGauss(0), 1370);
-    EXPECT_EQ(hmc5883lLsbPerGauss(7), 230);
+    EXPECT_EQ(gy85::hmc5883l::lsbPerGauss(0), 1370);
+    EXPECT_EQ(gy85::hmc5883l::lsbPerGauss(7), 230);
 }
 
 }  // namespace

@@ -8,12 +8,11 @@
 
 #include "../support/sim_magcal_input.hpp"
 #include "calibration/mag_calibration.hpp"
+#include "math/units.hpp"
 #include "sim/simulator.hpp"
 
 namespace imu::calibration {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 TEST(SimEndToEnd, TumbleCalibratesAgainstTheSimulatorsTruth) {
     sim::SimConfig config;
@@ -41,12 +40,12 @@ TEST(SimEndToEnd, TumbleCalibratesAgainstTheSimulatorsTruth) {
         "error %.3f %%, offset error %.3f %% of F, heading %.3f deg RMS\n",
         toString(r.verdict), 100 * r.coverage.coveredFraction,
         r.ellipsoidQuality.residualRmsMicroTesla, 100 * softErr, 100 * offErr,
-        heading.rmsRad * kDeg);
+        units::radToDeg(heading.rmsRad));
     for (const auto& i : r.issues)
         std::printf("    %s: %s\n", toString(i.verdict), i.reason.c_str());
     EXPECT_LT(softErr, 0.005);
     EXPECT_LT(offErr, 0.005);
-    EXPECT_LT(heading.rmsRad * kDeg, 0.5);
+    EXPECT_LT(units::radToDeg(heading.rmsRad), 0.5);
 }
 
 TEST(SimEndToEnd, OneAxisProfileIsNotGood) {

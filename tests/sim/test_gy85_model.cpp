@@ -238,7 +238,7 @@ TEST(Gy85Bias, RandomWalkDriftsAtTheConfiguredRate) {
     const double measured = std::sqrt(sq / runs),
                  expected = units::degToRad(0.01) * std::sqrt(9.99);
     std::printf("bias random walk after 10 s: %.5f deg/s rms (expected %.5f)\n",
-                measured / units::kRadPerDeg, expected / units::kRadPerDeg);
+                units::radToDeg(measured), units::radToDeg(expected));
     EXPECT_NEAR(measured, expected, 0.1 * expected);
 }
 

@@ -170,7 +170,7 @@ TEST(TranslationProfile, SustainedLinearAccelerationAtNearlyConstantAttitude) {
     std::printf(
         "translation: max |a_lin| %.2f g, %.1f s of 60 at >= 0.5 g, longest push at >= 0.5 g "
         "%.2f s, attitude within %.1f deg of the start, position within %.1f m\n",
-        maxA / kG, above05, longestPush, maxTilt / units::kRadPerDeg, maxPos);
+        maxA / kG, above05, longestPush, units::radToDeg(maxTilt), maxPos);
     EXPECT_GE(maxA, 2.5 * kG);
     EXPECT_LE(maxA, 3.5 * kG);  // the ADXL345's +-16 g is far away even with gravity
     EXPECT_GE(above05, 10.0);
@@ -231,8 +231,8 @@ TEST(MagDisturbanceProfile, IronVisitsChangeStrengthAndDirection) {
         std::printf(
             "magdisturbance %4.1f-%4.1f s (ramp %.1f s): strength %.0f..%.0f %%, direction %.1f "
             "deg, dip %.1f deg\n",
-            d.startS, d.endS, d.rampS, 100 * minRatio, 100 * maxRatio, maxAngle / units::kRadPerDeg,
-            maxDip / units::kRadPerDeg);
+            d.startS, d.endS, d.rampS, 100 * minRatio, 100 * maxRatio, units::radToDeg(maxAngle),
+            units::radToDeg(maxDip));
         EXPECT_GE(d.endS - d.startS, 5.0);
         EXPECT_NEAR(d.rampS, 1.0, 1e-12);
         EXPECT_EQ(d.periodS, 60.0);  // again in every cycle
@@ -310,8 +310,8 @@ TEST(VibrationProfile, HighFrequencyVibrationAndTapsOnALevelishBoard) {
     std::printf(
         "vibration: sweep %.1f Hz at 6 s, %.1f Hz at 14.5 s, envelope %.2f..%.2f g, taps up to "
         "%.1f g, %.1f s at >= 0.5 g, tilt <= %.1f deg, |w| <= %.2f rad/s\n",
-        fEarly, fLate, sweepMin / kG, sweepMax / kG, tapMax / kG, above05,
-        maxTilt / units::kRadPerDeg, maxW);
+        fEarly, fLate, sweepMin / kG, sweepMax / kG, tapMax / kG, above05, units::radToDeg(maxTilt),
+        maxW);
     EXPECT_NEAR(fEarly, 20 + 20 * 2.0 / 12, 1.0);  // 23.3 Hz at 6 s (20 -> 40 Hz over 4-16 s)
     EXPECT_NEAR(fLate, 20 + 20 * 10.5 / 12, 1.0);  // 37.5 Hz at 14.5 s
     EXPECT_GE(sweepMin, 0.45 * kG);

@@ -119,8 +119,8 @@ TEST(RateTableProfile, SwingsFromZeroToSixtyDegreesAtTenDegreesPerSecond) {
         maxRate = std::max(maxRate, s.bodyRate.norm());
         maxTilt = std::max(maxTilt, std::abs(e.roll) + std::abs(e.pitch));
     }
-    std::printf("ratetable: yaw %.4f..%.4f deg, peak rate %.4f deg/s\n", minYaw / units::kRadPerDeg,
-                maxYaw / units::kRadPerDeg, maxRate / units::kRadPerDeg);
+    std::printf("ratetable: yaw %.4f..%.4f deg, peak rate %.4f deg/s\n", units::radToDeg(minYaw),
+                units::radToDeg(maxYaw), units::radToDeg(maxRate));
     EXPECT_NEAR(minYaw, 0.0, 1e-9);
     EXPECT_NEAR(maxYaw, units::degToRad(60), 1e-4);
     EXPECT_NEAR(maxRate, units::degToRad(10), 1e-5);
@@ -218,7 +218,7 @@ TEST(DriveProfile, KinematicsAreConsistentAndTheLoopCloses) {
     std::printf(
         "drive: lap %.0f s, max speed %.2f m/s, max accel %.2f m/s^2, max yaw rate %.1f "
         "deg/s, loop closure %.2e m\n",
-        lap, maxSpeed, maxAccel, maxRate / units::kRadPerDeg, travelled.norm());
+        lap, maxSpeed, maxAccel, units::radToDeg(maxRate), travelled.norm());
     EXPECT_LT((p1 - p2).norm(), 1e-6);
     EXPECT_NEAR(maxSpeed, o.driveCruiseSpeedMps, 1e-9);
     EXPECT_GT(maxAccel, 0.5);
@@ -247,7 +247,7 @@ TEST(DriveProfile, PullsAwayLikeACar) {
     std::printf(
         "drive start: max %.2f m/s^2, %.2f s at >= 2.9 m/s^2, pitch up to %.2f deg, "
         "%.3f m/s at %.1f s\n",
-        maxAccel, above29, maxPitch / units::kRadPerDeg, atCruise.velocityNed.norm(),
+        maxAccel, above29, units::radToDeg(maxPitch), atCruise.velocityNed.norm(),
         o.driveStartDelayS + o.driveStartRampS);
     EXPECT_NEAR(maxAccel, 3.0, 1e-9);
     EXPECT_GE(above29, 1.5);
