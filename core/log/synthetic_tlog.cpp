@@ -108,9 +108,9 @@ SyntheticTlogCounts generateSyntheticTlog(const SyntheticTlogOptions& o, const R
         si.timeBootMs = aq.timeBootMs;
         si.zacc = -1000;
         si.zgyro = count(rate * 1000);
-        si.xmag = count(magBody[0] * 10);
-        si.ymag = count(magBody[1] * 10);
-        si.zmag = count(magBody[2] * 10);
+        si.xmag = count(magBody[0] * units::kMilliGaussPerMicroTesla);
+        si.ymag = count(magBody[1] * units::kMilliGaussPerMicroTesla);
+        si.zmag = count(magBody[2] * units::kMilliGaussPerMicroTesla);
         si.temperature = 2500;
         emit(si);
         if (k % 20 == 0) {

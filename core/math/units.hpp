@@ -49,10 +49,13 @@ inline constexpr double kStandardGravity = 9.80665;
 template <std::floating_point T>
 inline constexpr T standardGravity = T(kStandardGravity);
 inline constexpr double kMilliGPerG = 1000.0;
+inline constexpr double kMetresPerSecond2PerMilliG = kStandardGravity / kMilliGPerG;
 
 // Magnetic field: SI inside is the microtesla; the HMC5883L counts in gauss, the WMM in nT.
 inline constexpr double kMicroTeslaPerGauss = 100.0;
 inline constexpr double kNanoTeslaPerMicroTesla = 1000.0;
 inline constexpr double kMicroTeslaPerNanoTesla = 1e-3;
+// MAVLink SCALED_IMU counts the field in milligauss: 1 uT = 10 mG.
+inline constexpr double kMilliGaussPerMicroTesla = 10.0;
 
 }  // namespace imu::units

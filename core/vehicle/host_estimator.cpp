@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include "math/units.hpp"
 
 namespace imu::vehicle {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 // Host estimates older than this behind the newest are no longer matched (the vehicle keeps
 // the last VehicleState::kAttitudeHistory firmware attitudes).
 constexpr double kPendingS = 1.0;
@@ -127,11 +127,11 @@ void HostEstimator::matchPending() {
     for (std::size_t i = 0; i < pending_.size(); ++i) {
         const Pending& p = pending_[i];
         if (const auto fw = vehicle_.state().attitudeAt(p.timeBootS)) {
-            const double deg = quat::angleBetween(p.q, quat::normalized(fw->q)) * kRadToDeg;
+            const double deg = units::radToDeg(quat::angleBetween(p.q, quat::normalized(fw->q)));
             status_.differenceDeg = deg;
             ++status_.compared;
             window_.push_back({p.timeBootS, deg});
-            vehicle_.series().append(series::kHostDifference, p.now, deg / kRadToDeg);
+            vehicle_.series().append(series::kHostDifference, p.now, deg / units::kDegPerRad);
             continue;
         }
         if (newest - p.timeBootS > kPendingS) continue;

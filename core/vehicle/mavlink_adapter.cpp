@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "math/units.hpp"
 #include "protocol/inspect.hpp"
 #include "protocol/registry.hpp"
 #include "protocol/text.hpp"
@@ -10,8 +11,6 @@
 namespace imu::vehicle {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr uint8_t kMavTypeGcs = 6;
 constexpr uint16_t kUnknown16 = 0xFFFF;
 
@@ -45,9 +44,9 @@ AttitudeInput toInput(const mavlink::msg::AttitudeQuaternion& m) {
 ScaledImuInput toInput(const mavlink::msg::ScaledImu& m) {
     ScaledImuInput s;
     s.timeBootS = m.timeBootMs * 1e-3;
-    s.accel = Vec3(m.xacc, m.yacc, m.zacc) * (kG * 1e-3);  // mG
-    s.gyro = Vec3(m.xgyro, m.ygyro, m.zgyro) * 1e-3;       // mrad/s
-    s.mag = Vec3(m.xmag, m.ymag, m.zmag) * 0.1;            // mgauss: 1 uT = 10 mgauss
+    s.accel = Vec3(m.xacc, m.yacc, m.zacc) * units::kMetresPerSecond2PerMilliG;
+    s.gyro = Vec3(m.xgyro, m.ygyro, m.zgyro) * 1e-3;                               // mrad/s
+    s.mag = Vec3(m.xmag, m.ymag, m.zmag) * (1 / units::kMilliGaussPerMicroTesla);  // mgauss
     return s;
 }
 
@@ -70,7 +69,7 @@ GpsInput toInput(const mavlink::msg::GpsRawInt& m) {
     g.lonDeg = m.lon * 1e-7;
     g.altM = m.alt * 1e-3;
     g.speedMps = m.vel == kUnknown16 ? 0.0 : m.vel / 100.0;
-    g.courseRad = m.cog == kUnknown16 ? 0.0 : m.cog / 100.0 * kDegToRad;
+    g.courseRad = m.cog == kUnknown16 ? 0.0 : units::degToRad(m.cog / 100.0);
     return g;
 }
 

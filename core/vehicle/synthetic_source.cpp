@@ -5,20 +5,21 @@
 
 #include "io/thread_name.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
+#include "sensors/gy85.hpp"
 #include "vehicle/clock.hpp"
 
 namespace imu::vehicle {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 // Earth field at the default origin, NED, uT (WMM2025 at Hanoi, 2026, rounded).
 const Vec3 kFieldNedUt(38.8, -1.2, 24.1);
 constexpr double kDeclinationDeg = -1.74;
 // Counts per unit of the GY-85 parts: ADXL345 full resolution 256 LSB/g, ITG-3205 14.375
 // LSB/(deg/s), HMC5883L gain 1090 LSB/gauss (10.9 LSB/uT).
-constexpr double kAccelLsbPerMps2 = 256.0 / 9.80665;
-constexpr double kGyroLsbPerRadps = 14.375 / kDeg;
-constexpr double kMagLsbPerUt = 10.9;
+constexpr double kAccelLsbPerMps2 = gy85::adxl345::kLsbPerG / units::kStandardGravity;
+constexpr double kGyroLsbPerRadps = gy85::itg3205::kLsbPerRadPerSecond;
+constexpr double kMagLsbPerUt = gy85::hmc5883l::kLsbPerMicroTesla;
 const Vec3 kHardIronUt(12.0, -7.0, 4.0);
 
 // Approximate frame sizes (header + checksum + payload) for the link figures.
@@ -100,11 +101,11 @@ void SyntheticSource::stop() {
 AttitudeInput SyntheticSource::attitudeAt(double t) {
     // Roll and pitch swing, yaw turns slowly; rates from the Euler rates (inverse of eq. 7).
     const double wr = 2 * M_PI * 0.20, wp = 2 * M_PI * 0.13, yawRate = 0.25;
-    const double roll = 25 * kDeg * std::sin(wr * t);
-    const double pitch = 15 * kDeg * std::sin(wp * t + 0.5);
+    const double roll = units::degToRad(25) * std::sin(wr * t);
+    const double pitch = units::degToRad(15) * std::sin(wp * t + 0.5);
     const double yaw = wrapPi(yawRate * t);
-    const double rollDot = 25 * kDeg * wr * std::cos(wr * t);
-    const double pitchDot = 15 * kDeg * wp * std::cos(wp * t + 0.5);
+    const double rollDot = units::degToRad(25) * wr * std::cos(wr * t);
+    const double pitchDot = units::degToRad(15) * wp * std::cos(wp * t + 0.5);
     AttitudeInput a;
     a.timeBootS = t;
     a.q = quat::fromEuler(roll, pitch, yaw);
@@ -148,7 +149,7 @@ void SyntheticSource::step(double t, double now) {
     const quat::Mat3<double> earthToBody = quat::toRotationMatrix(a.q).transpose();
     ScaledImuInput s;
     s.timeBootS = t;
-    s.accel = earthToBody * Vec3(0, 0, -9.80665);
+    s.accel = earthToBody * Vec3(0, 0, -units::kStandardGravity);
     s.gyro = a.bodyRate;
     s.mag = earthToBody * kFieldNedUt;
     for (int i = 0; i < 3; ++i) {
@@ -158,15 +159,15 @@ void SyntheticSource::step(double t, double now) {
     }
     vehicle_.ingest(s, now);
     const MessageField imuFields[] = {{"time_boot_ms", std::round(t * 1000)},
-                                      {"xacc", s.accel[0] / 9.80665e-3},
-                                      {"yacc", s.accel[1] / 9.80665e-3},
-                                      {"zacc", s.accel[2] / 9.80665e-3},
+                                      {"xacc", s.accel[0] / units::kMetresPerSecond2PerMilliG},
+                                      {"yacc", s.accel[1] / units::kMetresPerSecond2PerMilliG},
+                                      {"zacc", s.accel[2] / units::kMetresPerSecond2PerMilliG},
                                       {"xgyro", s.gyro[0] * 1e3},
                                       {"ygyro", s.gyro[1] * 1e3},
                                       {"zgyro", s.gyro[2] * 1e3},
-                                      {"xmag", s.mag[0] * 10},
-                                      {"ymag", s.mag[1] * 10},
-                                      {"zmag", s.mag[2] * 10}};
+                                      {"xmag", s.mag[0] * units::kMilliGaussPerMicroTesla},
+                                      {"ymag", s.mag[1] * units::kMilliGaussPerMicroTesla},
+                                      {"zmag", s.mag[2] * units::kMilliGaussPerMicroTesla}};
     vehicle_.messages().record(msgid::kScaledImu, "SCALED_IMU", now, imuFields, 10);
 
     RawImuInput r;
@@ -208,21 +209,22 @@ void SyntheticSource::step(double t, double now) {
             const double mPerDegLat = 111132.0;
             g.latDeg = settings_.originLatDeg + north / mPerDegLat;
             g.lonDeg = settings_.originLonDeg +
-                       east / (mPerDegLat * std::cos(settings_.originLatDeg * kDeg));
+                       east / (mPerDegLat * std::cos(units::degToRad(settings_.originLatDeg)));
             g.altM = settings_.originAltM + 0.5 * std::sin(0.1 * t);
             g.speedMps = 1.5;
             g.courseRad = std::atan2(std::sin(w * t), std::cos(w * t));
             if (g.courseRad < 0) g.courseRad += 2 * M_PI;
         }
         vehicle_.ingest(g, now);
-        const MessageField gpsFields[] = {{"lat", std::round(g.latDeg * 1e7)},
-                                          {"lon", std::round(g.lonDeg * 1e7)},
-                                          {"alt", std::round(g.altM * 1e3)},
-                                          {"eph", g.hdop < 0 ? 65535 : std::round(g.hdop * 100)},
-                                          {"vel", std::round(g.speedMps * 100)},
-                                          {"cog", std::round(g.courseRad / kDeg * 100)},
-                                          {"fix_type", double(g.fixType)},
-                                          {"satellites_visible", double(g.satellites)}};
+        const MessageField gpsFields[] = {
+            {"lat", std::round(g.latDeg * 1e7)},
+            {"lon", std::round(g.lonDeg * 1e7)},
+            {"alt", std::round(g.altM * 1e3)},
+            {"eph", g.hdop < 0 ? 65535 : std::round(g.hdop * 100)},
+            {"vel", std::round(g.speedMps * 100)},
+            {"cog", std::round(g.courseRad / units::kRadPerDeg * 100)},
+            {"fix_type", double(g.fixType)},
+            {"satellites_visible", double(g.satellites)}};
         vehicle_.messages().record(msgid::kGpsRawInt, "GPS_RAW_INT", now, gpsFields, 8);
         ++messagesSent_;
         ++windowFrames_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "log/synthetic_tlog.hpp"
+#include "math/units.hpp"
 #include "protocol/parser.hpp"
 #include "vehicle/host_estimator.hpp"
 #include "vehicle/mavlink_adapter.hpp"
@@ -49,7 +50,7 @@ void play(const std::vector<Record>& records, vehicle::Vehicle& v, Tick&& tick) 
 }
 
 double angleDeg(const vehicle::Quat& a, const vehicle::Quat& b) {
-    return quat::angleBetween(a, b) * 180.0 / M_PI;
+    return units::radToDeg(quat::angleBetween(a, b));
 }
 
 }  // namespace

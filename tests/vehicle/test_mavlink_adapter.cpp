@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "protocol/mavlink.hpp"
 #include "vehicle/mavlink_adapter.hpp"
 
@@ -106,7 +107,7 @@ TEST(MavlinkAdapter, ConvertsUnitsIntoTheVehicleState) {
     EXPECT_NEAR(snap.attitude.value.euler.yaw, 1.1, 1e-6);
     EXPECT_DOUBLE_EQ(snap.attitude.value.timeBootS, 1.5);
     EXPECT_NEAR(snap.attitude.value.bodyRate[0], 0.1, 1e-7);
-    EXPECT_NEAR(snap.scaledImu.value.accel[2], -9.80665, 1e-9);
+    EXPECT_NEAR(snap.scaledImu.value.accel[2], -units::kStandardGravity, 1e-9);
     EXPECT_NEAR(snap.scaledImu.value.gyro[0], 0.25, 1e-12);
     EXPECT_NEAR(snap.scaledImu.value.mag[0], 38.8, 1e-12);
     EXPECT_EQ(snap.rawImu.value.mag[0], -123);
