@@ -5,12 +5,11 @@
 #include <cstdio>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 
 namespace imu::estimation {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 quat::Quat<double> slerp(const quat::Quat<double>& a, quat::Quat<double> b, double f) {
     double d = a.dot(b);
@@ -116,7 +115,7 @@ AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
         const quat::Quat<double> turn(std::cos(h), 0, 0, std::sin(h));
         for (auto& p : pairs) p.truth = quat::normalized<double>(quat::multiply(turn, p.truth));
     }
-    const double gimbalLimit = 80.0 / kRadToDeg;
+    const double gimbalLimit = units::degToRad(80.0);
     Accumulator roll, pitch, yaw, total, headingErr, inclinationErr;
     for (const auto& p : pairs) {
         ++report.compared;
@@ -154,7 +153,7 @@ std::string formatAccuracyTable(const std::vector<AccuracyRow>& rows) {
     out += line;
     for (const auto& r : rows) {
         const auto& a = r.report;
-        const auto d = [](double rad) { return rad * kRadToDeg; };
+        const auto d = [](double rad) { return units::radToDeg(rad); };
         std::snprintf(line, sizeof line,
                       "%-22s %8.3f%8.3f%8.3f %8.3f%8.3f%8.3f %8.3f%8.3f%8.3f %8.3f%8.3f %8.3f "
                       "%8.3f%8.3f\n",

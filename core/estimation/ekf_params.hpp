@@ -3,6 +3,8 @@
 // Defaults are tuned on the simulated GY-85 at 100 Hz (ITG-3205, ADXL345, calibrated HMC5883L).
 #include <cmath>
 
+#include "math/units.hpp"
+
 namespace imu {
 
 template <typename T>
@@ -58,7 +60,7 @@ struct EkfParams {
     // Above this e (m/s^2) the accelerometer is skipped altogether.
     T accelRejectThreshold{T(4.0)};
     // Local gravity magnitude, m/s^2.
-    T gravity{T(9.80665)};
+    T gravity{units::standardGravity<T>};
 
     // --- Magnetometer rejection (nearby iron) ---
     // Skip the magnetometer when | |m| / |m_ref| - 1 | exceeds this, unitless.

@@ -8,7 +8,7 @@ imu_add_test(test_estimation_profiles SOURCES test_sim_profiles.cpp LIBS imucore
 imu_add_test(test_estimation_noalloc SOURCES test_no_alloc.cpp LIBS imucore_headers)
 # Runs the built imustation-cli (bad input, exit codes).
 if(TARGET imustation-cli)
-  imu_add_test(test_estimation_cli SOURCES test_cli_ekf.cpp)
+  imu_add_test(test_estimation_cli SOURCES test_cli_ekf.cpp LIBS imucore_headers)
   target_compile_definitions(test_estimation_cli PRIVATE IMU_CLI_PATH="$<TARGET_FILE:imustation-cli>")
   add_dependencies(test_estimation_cli imustation-cli)
 endif()

@@ -83,6 +83,4 @@ ImuSample<T> castSample(const ImuSample<double>& s) {
     return o;
 }
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 }  // namespace imu::test

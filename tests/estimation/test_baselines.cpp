@@ -4,12 +4,12 @@
 #include <cstdio>
 
 #include "estimation/accuracy.hpp"
+#include "math/units.hpp"
 #include "synthetic.hpp"
 
 namespace {
 
 using namespace imu;
-using test::kDeg;
 
 test::SyntheticRun rotatingRun() {
     test::SyntheticConfig c;
@@ -19,7 +19,7 @@ test::SyntheticRun rotatingRun() {
         return quat::Vec3<double>(0.3 * std::sin(0.7 * t), 0.25 * std::cos(0.5 * t),
                                   0.4 * std::sin(0.3 * t + 1.0));
     };
-    c.gyroBias = quat::Vec3<double>(0.5, -0.3, 0.2) * kDeg;
+    c.gyroBias = quat::Vec3<double>(0.5, -0.3, 0.2) * units::kRadPerDeg;
     return test::makeSynthetic(c);
 }
 
@@ -36,8 +36,8 @@ TEST_P(Baselines, TrackARotatingBody) {
     std::printf("%s", estimation::formatAccuracyTable(
                           {{std::string(estimation::filterName(o.kind)) + " rotating", rep}})
                           .c_str());
-    EXPECT_LT(rep.total.rms / kDeg, 2.0);
-    EXPECT_LT(rep.total.max / kDeg, 5.0);
+    EXPECT_LT(units::radToDeg(rep.total.rms), 2.0);
+    EXPECT_LT(units::radToDeg(rep.total.max), 5.0);
 }
 
 TEST_P(Baselines, WithoutReferenceYawIsMagnetic) {
@@ -48,8 +48,8 @@ TEST_P(Baselines, WithoutReferenceYawIsMagnetic) {
     o.kind = GetParam();
     const auto est = estimation::runFilter(run.samples, o);
     const double declination = std::atan2(c.earthField[1], c.earthField[0]);
-    EXPECT_NEAR(quat::toEuler(est.records.back().q).yaw, -declination, 0.5 * kDeg);
-    EXPECT_NEAR(quat::toEuler(est.records.back().q).roll, 0.0, 0.3 * kDeg);
+    EXPECT_NEAR(quat::toEuler(est.records.back().q).yaw, -declination, units::degToRad(0.5));
+    EXPECT_NEAR(quat::toEuler(est.records.back().q).roll, 0.0, units::degToRad(0.3));
 }
 
 INSTANTIATE_TEST_SUITE_P(Filters, Baselines,
@@ -69,22 +69,24 @@ TEST(Accuracy, KnownOffsetsAndInterpolation) {
     // Estimates between truth samples, 1 deg roll and 2 deg yaw off.
     for (int k = 0; k < 99; ++k) {
         const double t = k * 0.1 + 0.05;
-        est.push_back({t, quat::fromEuler(1 * kDeg, 0.0, 0.1 * t + 2 * kDeg)});
+        est.push_back({t, quat::fromEuler(units::degToRad(1), 0.0, 0.1 * t + units::degToRad(2))});
     }
     const auto rep = estimation::compareAttitudes(truth, est, 1.0);
     EXPECT_EQ(rep.compared, 89u);
-    EXPECT_NEAR(rep.roll.rms / kDeg, 1.0, 1e-6);
-    EXPECT_NEAR(rep.roll.mean / kDeg, 1.0, 1e-6);
-    EXPECT_NEAR(rep.yaw.mean / kDeg, 2.0, 1e-6);
-    EXPECT_NEAR(rep.pitch.max / kDeg, 0.0, 1e-6);
+    EXPECT_NEAR(units::radToDeg(rep.roll.rms), 1.0, 1e-6);
+    EXPECT_NEAR(units::radToDeg(rep.roll.mean), 1.0, 1e-6);
+    EXPECT_NEAR(units::radToDeg(rep.yaw.mean), 2.0, 1e-6);
+    EXPECT_NEAR(units::radToDeg(rep.pitch.max), 0.0, 1e-6);
 }
 
 TEST(Accuracy, YawErrorIsWrapped) {
-    std::vector<estimation::AttitudeRecord> truth{{0, quat::fromEuler(0.0, 0.0, 179 * kDeg)},
-                                                  {1, quat::fromEuler(0.0, 0.0, 179 * kDeg)}};
-    std::vector<estimation::AttitudeRecord> est{{0.5, quat::fromEuler(0.0, 0.0, -179 * kDeg)}};
+    std::vector<estimation::AttitudeRecord> truth{
+        {0, quat::fromEuler(0.0, 0.0, units::degToRad(179))},
+        {1, quat::fromEuler(0.0, 0.0, units::degToRad(179))}};
+    std::vector<estimation::AttitudeRecord> est{
+        {0.5, quat::fromEuler(0.0, 0.0, units::degToRad(-179))}};
     const auto rep = estimation::compareAttitudes(truth, est, 0.0);
-    EXPECT_NEAR(rep.yaw.mean / kDeg, 2.0, 1e-6);
+    EXPECT_NEAR(units::radToDeg(rep.yaw.mean), 2.0, 1e-6);
 }
 
 TEST(Accuracy, FilterNames) {

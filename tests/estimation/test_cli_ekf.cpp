@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "math/units.hpp"
 
 #ifndef IMU_CLI_PATH
 #error "IMU_CLI_PATH must name the imustation-cli executable"
@@ -108,8 +109,6 @@ TEST(CliCompare, BadTruthRowAndUsage) {
 // --- --body, heading/inclination split, --heading-free, --settle 0 ---
 
 using Quat = std::array<double, 4>;  // Hamilton [w x y z]
-
-constexpr double kDeg = M_PI / 180.0;
 
 Quat multiply(const Quat& a, const Quat& b) {
     return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
@@ -271,7 +270,7 @@ TEST(CliBody, FluInputGivesTheSameAttitudeAsFrd) {
     const auto rf = readNumbers(tempPath("body_att_frd_nedekf.csv"));
     EXPECT_GT(angleBetween({rw[0][1], rw[0][2], rw[0][3], rw[0][4]},
                            {rf[0][1], rf[0][2], rf[0][3], rf[0][4]}),
-              90 * kDeg);
+              imu::units::degToRad(90));
 
     // compare --in --body flu scores the FLU recording exactly as the FRD one.
     const Result ca = run("compare --truth " + truth.string() + " --in " + frd.string());
@@ -316,7 +315,7 @@ TEST(CliCompare, IdenticalFilesHaveZeroError) {
 
 TEST(CliCompare, ConstantHeadingOffsetIsRemovedByHeadingFree) {
     const auto truth = writeAttitudes("hf_truth.csv", 0, 100, {1, 0, 0, 0});
-    const auto est = writeAttitudes("hf_est.csv", 0, 100, axisAngle(3, 40 * kDeg));
+    const auto est = writeAttitudes("hf_est.csv", 0, 100, axisAngle(3, imu::units::degToRad(40)));
     const std::string base = "compare --truth " + truth.string() + " --att " + est.string();
 
     const Result absolute = run(base + " --settle 0");
@@ -343,7 +342,7 @@ TEST(CliCompare, ConstantHeadingOffsetIsRemovedByHeadingFree) {
 
 TEST(CliCompare, ConstantTiltAboutNorthIsInclination) {
     const auto truth = writeAttitudes("tilt_truth.csv", 0, 100, {1, 0, 0, 0});
-    const auto est = writeAttitudes("tilt_est.csv", 0, 100, axisAngle(1, 3 * kDeg));
+    const auto est = writeAttitudes("tilt_est.csv", 0, 100, axisAngle(1, imu::units::degToRad(3)));
     for (const char* extra : {"", " --heading-free"}) {
         const Result r = run("compare --truth " + truth.string() + " --att " + est.string() +
                              " --settle 0" + extra);

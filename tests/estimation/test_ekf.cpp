@@ -9,15 +9,15 @@
 #include "estimation/accuracy.hpp"
 #include "estimation/ekf.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "synthetic.hpp"
 
 namespace {
 
 using namespace imu;
-using test::kDeg;
 
 double attitudeErrorDeg(const quat::Quat<double>& a, const quat::Quat<double>& b) {
-    return quat::angleBetween(a, b) / kDeg;
+    return quat::angleBetween(a, b) / units::kRadPerDeg;
 }
 
 quat::Vec3<double> wobble(double t) {
@@ -48,7 +48,7 @@ TEST(Ekf, WithoutReferenceNorthIsMagneticNorth) {
     for (const auto& s : run.samples) ekf.step(s);
     const double declination = std::atan2(c.earthField[1], c.earthField[0]);
     // Truth yaw 0 relative to true north reads -declination relative to magnetic north.
-    EXPECT_NEAR(ekf.euler().yaw, -declination, 0.3 * kDeg);
+    EXPECT_NEAR(ekf.euler().yaw, -declination, units::degToRad(0.3));
     const quat::Vec3<double> ref = ekf.magneticReference();
     EXPECT_NEAR(ref[1], 0.0, 1e-9);
     EXPECT_NEAR(ref.norm(), c.earthField.norm(), 0.1);
@@ -67,7 +67,7 @@ TEST(Ekf, ConvergesFrom90DegreesWrongAttitude) {
         Ekf<double> ekf(p);
         ekf.setMagneticReference(c.earthField);
         const quat::Quat<double> wrong =
-            quat::multiply(c.initial, quat::fromRotationVector<double>(axis * (90 * kDeg)));
+            quat::multiply(c.initial, quat::fromRotationVector<double>(axis * units::degToRad(90)));
         ekf.initialise(wrong);
         double at5 = 0;
         for (std::size_t k = 0; k < run.samples.size(); ++k) {
@@ -85,12 +85,12 @@ TEST(Ekf, RecoversOneDegreePerSecondGyroBiasIn60sStatic) {
     test::SyntheticConfig c;
     c.initial = quat::fromEuler(0.1, -0.05, 1.0);
     c.durationS = 60;
-    c.gyroBias = quat::Vec3<double>(1.0, -1.0, 1.0) * kDeg;
+    c.gyroBias = quat::Vec3<double>(1.0, -1.0, 1.0) * units::kRadPerDeg;
     const auto run = test::makeSynthetic(c);
     Ekf<double> ekf;
     ekf.setMagneticReference(c.earthField);
     for (const auto& s : run.samples) ekf.step(s);
-    const quat::Vec3<double> err = (ekf.gyroBias() - c.gyroBias) / kDeg;
+    const quat::Vec3<double> err = (ekf.gyroBias() - c.gyroBias) / units::kRadPerDeg;
     std::printf("bias error after 60 s: %.4f %.4f %.4f deg/s\n", err[0], err[1], err[2]);
     EXPECT_LT(err.cwiseAbs().maxCoeff(), 0.05);
 }
@@ -100,7 +100,7 @@ TEST(Ekf, FloatAndDoubleAgreeOn60sRun) {
     c.initial = quat::fromEuler(0.3, 0.2, -1.0);
     c.durationS = 60;
     c.bodyRate = wobble;
-    c.gyroBias = quat::Vec3<double>(0.5, 0.2, -0.3) * kDeg;
+    c.gyroBias = quat::Vec3<double>(0.5, 0.2, -0.3) * units::kRadPerDeg;
     const auto run = test::makeSynthetic(c);
     Ekf<double> d;
     Ekf<float> f;
@@ -261,16 +261,16 @@ TEST(Ekf, StaticAccuracyOnSyntheticGy85) {
     test::SyntheticConfig c;
     c.initial = quat::fromEuler(0.05, -0.1, 0.7);
     c.durationS = 60;
-    c.gyroBias = quat::Vec3<double>(2.0, -1.5, 1.0) * kDeg;
+    c.gyroBias = quat::Vec3<double>(2.0, -1.5, 1.0) * units::kRadPerDeg;
     const auto run = test::makeSynthetic(c);
     estimation::RunOptions o;
     o.magneticReference = c.earthField;
     const auto est = estimation::runFilter(run.samples, o);
     const auto rep = estimation::compareAttitudes(run.truth, est.records, 20.0);
     std::printf("%s", estimation::formatAccuracyTable({{"ekf static synthetic", rep}}).c_str());
-    EXPECT_LT(rep.roll.rms / kDeg, 0.1);
-    EXPECT_LT(rep.pitch.rms / kDeg, 0.1);
-    EXPECT_LT(rep.yaw.rms / kDeg, 0.3);
+    EXPECT_LT(units::radToDeg(rep.roll.rms), 0.1);
+    EXPECT_LT(units::radToDeg(rep.pitch.rms), 0.1);
+    EXPECT_LT(units::radToDeg(rep.yaw.rms), 0.3);
 }
 
 // Paper eq. (7) against the quaternion kinematics: Euler angles from integrating q_dot agree

@@ -6,6 +6,7 @@
 #include "estimation/ekf_jacobians.hpp"
 #include "estimation/vector_observation.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -71,9 +72,12 @@ TEST(EkfJacobians, AccelAndMagMatchNumericalDifferentiation) {
     const quat::Vec3<double> field(38.77, -1.18, 24.15);
     for (int trial = 0; trial < 50; ++trial) {
         const StateVector<double> x = randomState(rng, 1.0);
-        const auto ha = ekf::vectorJacobian(x, quat::Vec3<double>(0, 0, -9.80665));
+        const auto ha = ekf::vectorJacobian(x, quat::Vec3<double>(0, 0, -units::kStandardGravity));
         const auto na = numericJacobian<3>(
-            [](const StateVector<double>& s) { return ekf::accelModel(s, 9.80665); }, x);
+            [](const StateVector<double>& s) {
+                return ekf::accelModel(s, units::kStandardGravity);
+            },
+            x);
         EXPECT_LT((ha - na).cwiseAbs().maxCoeff(), 1e-7);
         const auto hm = ekf::vectorJacobian(x, field);
         const auto nm = numericJacobian<3>(

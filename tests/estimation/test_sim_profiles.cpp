@@ -20,13 +20,13 @@
 
 #include "estimation/accuracy.hpp"
 #include "estimation/filter_runner.hpp"
+#include "math/units.hpp"
 #include "sim/simulator.hpp"
 
 using namespace imu;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kSettleS = 2.0;
 constexpr std::uint64_t kSeeds[] = {1, 2, 3};
 
@@ -53,7 +53,7 @@ Figures runEkf(sim::ProfileKind kind, double durationS, std::uint64_t seed) {
     const auto report = estimation::compareAttitudes(truth, run.records, kSettleS);
     EXPECT_GT(report.compared, static_cast<std::size_t>((durationS - kSettleS - 1) * 100))
         << sim::profileName(kind);
-    return {report.total.max / kDeg, report.total.rms / kDeg};
+    return {units::radToDeg(report.total.max), units::radToDeg(report.total.rms)};
 }
 
 // Runs every seed, prints and records the figures, checks the bounds on each seed.

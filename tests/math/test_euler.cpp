@@ -3,17 +3,18 @@
 #include <random>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 
 using namespace imu;
 using Q = quat::Quat<double>;
 using V = quat::Vec3<double>;
-constexpr double kDeg = M_PI / 180.0;
 
 TEST(Euler, RoundTripAwayFromGimbalLock) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < 500; ++i) {
-        const Euler<double> e{u(rng) * M_PI * 0.999, u(rng) * 89.0 * kDeg, u(rng) * M_PI * 0.999};
+        const Euler<double> e{u(rng) * M_PI * 0.999, u(rng) * units::degToRad(89.0),
+                              u(rng) * M_PI * 0.999};
         const Euler<double> back = quat::toEuler(quat::fromEuler(e));
         EXPECT_NEAR(back.roll, e.roll, 1e-9);
         EXPECT_NEAR(back.pitch, e.pitch, 1e-9);
@@ -24,7 +25,8 @@ TEST(Euler, RoundTripAwayFromGimbalLock) {
 TEST(Euler, NearNinetyDegreesPitchReproducesTheAttitude) {
     for (double pitch : {90.0, -90.0, 89.99999, -89.99999}) {
         for (double roll : {-170.0, -30.0, 0.0, 45.0}) {
-            const Q q = quat::fromEuler(roll * kDeg, pitch * kDeg, 20.0 * kDeg);
+            const Q q = quat::fromEuler(units::degToRad(roll), units::degToRad(pitch),
+                                        units::degToRad(20.0));
             const Euler<double> e = quat::toEuler(q);
             EXPECT_TRUE(std::isfinite(e.roll) && std::isfinite(e.yaw));
             EXPECT_NEAR(quat::angleBetween(quat::fromEuler(e), q), 0, 1e-5)

@@ -43,8 +43,9 @@ TEST(Quaternion, RotationVectorRoundTrip) {
         EXPECT_NEAR(quat::angleBetween(quat::fromRotationVector(quat::toRotationVector(q)), q), 0,
                     1e-9);
     }
-    EXPECT_NEAR(quat::angleBetween(quat::fromRotationVector(V(1e-10, 0, 0)), quat::identity<double>()),
-                0, 1e-9);
+    EXPECT_NEAR(
+        quat::angleBetween(quat::fromRotationVector(V(1e-10, 0, 0)), quat::identity<double>()), 0,
+        1e-9);
 }
 
 TEST(Quaternion, MatrixRoundTrip) {
