@@ -8,14 +8,13 @@
 #include <filesystem>
 #include <numbers>
 #include <system_error>
+#include "math/units.hpp"
 
 namespace imu::geo {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 fs::path executableDir() {
     std::error_code ec;
@@ -142,8 +141,8 @@ Result<MagneticField> WorldMagneticModel::field(const GeodeticPosition& where,
         double h = 0, f = 0, dDeg = 0, iDeg = 0;
         GeographicLib::MagneticModel::FieldComponents(east, north, up, h, f, dDeg, iDeg);
         MagneticField out;
-        out.declinationRad = dDeg * kDegToRad;
-        out.inclinationRad = iDeg * kDegToRad;
+        out.declinationRad = units::degToRad(dDeg);
+        out.inclinationRad = units::degToRad(iDeg);
         out.horizontalNt = h;
         out.northNt = north;
         out.eastNt = east;

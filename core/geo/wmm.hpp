@@ -9,6 +9,7 @@
 
 #include "geo/date.hpp"
 #include "geo/result.hpp"
+#include "math/units.hpp"
 
 namespace GeographicLib {
 class MagneticModel;
@@ -37,7 +38,9 @@ struct MagneticField {
     double totalNt = 0;         // F
 
     // The field vector in the NED earth frame, uT (the project's magnetometer unit).
-    Eigen::Vector3d nedUt() const { return Eigen::Vector3d(northNt, eastNt, downNt) * 1e-3; }
+    Eigen::Vector3d nedUt() const {
+        return Eigen::Vector3d(northNt, eastNt, downNt) * units::kMicroTeslaPerNanoTesla;
+    }
 };
 
 class WorldMagneticModel {

@@ -9,6 +9,7 @@
 
 #include "geo/cof.hpp"
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 
 namespace fs = std::filesystem;
 using imu::geo::GeodeticPosition;
@@ -127,11 +128,10 @@ TEST(WmmField, HanoiMatchesTheSensorNotes) {
     const auto field =
         imu::geo::magneticField(GeodeticPosition{21.0285, 105.8542, 10}, {2026, 12, 13});
     ASSERT_TRUE(field.ok()) << field.error();
-    constexpr double kRadToDeg = 180.0 / M_PI;
     EXPECT_NEAR(field->totalNt, 45700, 50);
-    EXPECT_NEAR(field->inclinationRad * kRadToDeg, 31.9, 0.05);
-    EXPECT_NEAR(field->declinationRad * kRadToDeg, -1.74, 0.01);
-    EXPECT_NEAR(field->nedUt().norm(), field->totalNt * 1e-3, 1e-9);
+    EXPECT_NEAR(imu::units::radToDeg(field->inclinationRad), 31.9, 0.05);
+    EXPECT_NEAR(imu::units::radToDeg(field->declinationRad), -1.74, 0.01);
+    EXPECT_NEAR(field->nedUt().norm(), field->totalNt * imu::units::kMicroTeslaPerNanoTesla, 1e-9);
     EXPECT_NEAR(std::hypot(field->northNt, field->eastNt), field->horizontalNt, 1e-6);
 }
 

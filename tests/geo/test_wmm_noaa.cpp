@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -36,14 +37,13 @@ TEST(WmmNoaa, AllHundredTestPointsMatch) {
     const auto points = readNoaaPoints();
     ASSERT_EQ(points.size(), 100u);
 
-    constexpr double kRadToDeg = 180.0 / std::numbers::pi;
     double maxD = 0, maxI = 0, maxComponent = 0;
     for (const auto& p : points) {
         const auto field =
             model->field(imu::geo::GeodeticPosition{p.latDeg, p.lonDeg, p.heightKm * 1000}, p.year);
         ASSERT_TRUE(field.ok()) << field.error();
-        const double dErr = std::abs(field->declinationRad * kRadToDeg - p.dDeg);
-        const double iErr = std::abs(field->inclinationRad * kRadToDeg - p.iDeg);
+        const double dErr = std::abs(imu::units::radToDeg(field->declinationRad) - p.dDeg);
+        const double iErr = std::abs(imu::units::radToDeg(field->inclinationRad) - p.iDeg);
         const double comps[5][2] = {{field->horizontalNt, p.h},
                                     {field->northNt, p.x},
                                     {field->eastNt, p.y},
