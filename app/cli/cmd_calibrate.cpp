@@ -19,6 +19,7 @@
 #include "geo/wmm.hpp"
 #include "live_link.hpp"
 #include "magcal_text.hpp"
+#include "math/units.hpp"
 #include "vehicle/calibration_writeback.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/mavlink_calibration_transport.hpp"
@@ -28,7 +29,6 @@ namespace {
 using namespace imu::cli;
 namespace cal = imu::calibration;
 namespace veh = imu::vehicle;
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr double kStaleS = 1.0;  // no RAW_IMU for this long: the link dropped, pause (as the GUI)
 
 const char* kUsage =
@@ -178,11 +178,13 @@ int runCalibrate(const std::vector<std::string>& argv) {
         const auto field = imu::geo::magneticField(
             imu::geo::GeodeticPosition{location->latDeg, location->lonDeg, location->altM}, *d);
         if (!field) return fail(kExitInput, "WMM: " + field.error());
-        settings.expected = cal::ExpectedField{field->totalNt * 1e-3, field->inclinationRad};
+        settings.expected = cal::ExpectedField{field->totalNt * imu::units::kMicroTeslaPerNanoTesla,
+                                               field->inclinationRad};
     }
     if (settings.expected)
         std::printf("expected field (WMM): F = %.1f uT, I = %.1f deg\n",
-                    settings.expected->totalMicroTesla, settings.expected->inclinationRad * kDeg);
+                    settings.expected->totalMicroTesla,
+                    imu::units::radToDeg(settings.expected->inclinationRad));
     std::printf("turn the board slowly through full rounds in every orientation\n");
     std::fflush(stdout);
 
@@ -227,7 +229,8 @@ int runCalibrate(const std::vector<std::string>& argv) {
     std::printf("\noptions (predicted heading error over a level turn, as written):\n");
     for (const auto& o : choice.options)
         std::printf("  %-16s %.2f deg RMS  %s\n", cal::toString(o.source),
-                    o.headingErrorRmsRad * kDeg, o.passes ? "passes" : "does not pass");
+                    imu::units::radToDeg(o.headingErrorRmsRad),
+                    o.passes ? "passes" : "does not pass");
     std::printf("%s\n", choice.why.c_str());
     const cal::ScaleBiasSource chosen = forced.value_or(choice.preselected);
 

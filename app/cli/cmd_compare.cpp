@@ -10,6 +10,7 @@
 #include "estimation/accuracy.hpp"
 #include "io/imu_csv.hpp"
 #include "math/frames.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -113,7 +114,7 @@ int runCompare(const std::vector<std::string>& argv) {
     if (headingRef == estimation::HeadingReference::Free) {
         for (const auto& r : rows)
             std::printf("%s: heading offset removed %.3f deg\n", r.label.c_str(),
-                        r.report.headingOffset * 180.0 / M_PI);
+                        units::radToDeg(r.report.headingOffset));
     }
     return kExitOk;
 }

@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "estimation/filter_runner.hpp"
 #include "io/imu_csv.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -126,7 +127,7 @@ int runEkf(const std::vector<std::string>& argv) {
                      c.accelRejected, c.magRejected, c.badTime, c.negativeDt, c.longDt,
                      c.recoveries);
     }
-    const quat::Vec3<double> b = result.finalGyroBias * (180.0 / M_PI);
+    const quat::Vec3<double> b = result.finalGyroBias * units::kDegPerRad;
     std::fprintf(stderr, "; gyro bias %.3f %.3f %.3f deg/s\n", b[0], b[1], b[2]);
     return kExitOk;
 }

@@ -13,12 +13,12 @@
 #include "command.hpp"
 #include "io/imu_csv.hpp"
 #include "magcal_text.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 namespace cal = imu::calibration;
 using Eigen::Vector3d;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 const char* kUsage =
     "usage: imustation-cli magcal --in FILE [--method minmax|ellipsoid|both]\n"
@@ -75,19 +75,20 @@ std::string jsonMat(const Eigen::Matrix3d& m) {
 }
 
 std::string jsonQuality(const cal::MagQuality& q) {
-    std::string s = "{\"field_ut\":" + jsonNumber(q.fieldStrengthMicroTesla) +
-                    ",\"residual_rms_ut\":" + jsonNumber(q.residualRmsMicroTesla) +
-                    ",\"residual_rms_percent\":" + jsonNumber(100 * q.residualRmsRelative) +
-                    ",\"predicted_heading_error_rms_deg\":" +
-                    jsonNumber(q.predictedHeadingError.rmsRad * kDeg) +
-                    ",\"predicted_heading_error_max_deg\":" +
-                    jsonNumber(q.predictedHeadingError.maxAbsRad * kDeg) +
-                    ",\"inclination_used_deg\":" + jsonNumber(q.inclinationUsedRad * kDeg);
+    std::string s =
+        "{\"field_ut\":" + jsonNumber(q.fieldStrengthMicroTesla) +
+        ",\"residual_rms_ut\":" + jsonNumber(q.residualRmsMicroTesla) +
+        ",\"residual_rms_percent\":" + jsonNumber(100 * q.residualRmsRelative) +
+        ",\"predicted_heading_error_rms_deg\":" +
+        jsonNumber(imu::units::radToDeg(q.predictedHeadingError.rmsRad)) +
+        ",\"predicted_heading_error_max_deg\":" +
+        jsonNumber(imu::units::radToDeg(q.predictedHeadingError.maxAbsRad)) +
+        ",\"inclination_used_deg\":" + jsonNumber(imu::units::radToDeg(q.inclinationUsedRad));
     if (q.fieldDeviation)
         s += ",\"field_deviation_percent\":" + jsonNumber(100 * *q.fieldDeviation);
     if (q.dip)
-        s += ",\"dip\":{\"median_deg\":" + jsonNumber(q.dip->medianRad * kDeg) +
-             ",\"spread_deg\":" + jsonNumber(q.dip->spreadRad * kDeg) +
+        s += ",\"dip\":{\"median_deg\":" + jsonNumber(imu::units::radToDeg(q.dip->medianRad)) +
+             ",\"spread_deg\":" + jsonNumber(imu::units::radToDeg(q.dip->spreadRad)) +
              ",\"samples\":" + std::to_string(q.dip->samples) + "}";
     return s + "}";
 }
@@ -111,7 +112,8 @@ void printJson(const cal::MagCalReport& r, const std::optional<cal::ExpectedFiel
          ",\"bad_rows\":" + std::to_string(badRows) + "}";
     if (expected)
         s += ",\"wmm\":{\"field_ut\":" + jsonNumber(expected->totalMicroTesla) +
-             ",\"inclination_deg\":" + jsonNumber(expected->inclinationRad * kDeg) + "}";
+             ",\"inclination_deg\":" + jsonNumber(imu::units::radToDeg(expected->inclinationRad)) +
+             "}";
     if (r.method != cal::MagCalMethod::Ellipsoid) {
         s += ",\"paper\":{\"max_ut\":" + jsonVec(r.extremes.max) +
              ",\"min_ut\":" + jsonVec(r.extremes.min) +
@@ -135,9 +137,10 @@ void printJson(const cal::MagCalReport& r, const std::optional<cal::ExpectedFiel
         s += ",\"diagonal\":{\"status\":" +
              jsonString(cal::toString(r.diagonal.diagnostics.status)) +
              ",\"S\":" + jsonVec(r.diagonal.model.scale) +
-             ",\"B_ut\":" + jsonVec(r.diagonal.model.offset) +
-             ",\"heading_cost_rms_deg\":" + jsonNumber(r.diagonalCost.rmsRad * kDeg) +
-             ",\"heading_cost_max_deg\":" + jsonNumber(r.diagonalCost.maxAbsRad * kDeg) + "}";
+             ",\"B_ut\":" + jsonVec(r.diagonal.model.offset) + ",\"heading_cost_rms_deg\":" +
+             jsonNumber(imu::units::radToDeg(r.diagonalCost.rmsRad)) +
+             ",\"heading_cost_max_deg\":" +
+             jsonNumber(imu::units::radToDeg(r.diagonalCost.maxAbsRad)) + "}";
     }
     s += ",\"coverage\":{\"percent\":" + jsonNumber(100 * r.coverage.coveredFraction) +
          ",\"cells\":" + std::to_string(r.coverage.cellCount) +

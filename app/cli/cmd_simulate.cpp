@@ -12,6 +12,7 @@
 #include "geo/wmm.hpp"
 #include "io/imu_csv.hpp"
 #include "io/sim_csv.hpp"
+#include "math/units.hpp"
 #include "sim/simulator.hpp"
 #include "sim/truth_json.hpp"
 
@@ -60,8 +61,6 @@ const char* kUsage =
     "                    and out over RAMP s (default 0: a step)\n"
     "  --ideal           no noise, bias or distortion (quantisation only)\n"
     "  --worst-case      the datasheet limits: bias 40 deg/s, scale 6%, cross-axis 2%, offsets\n";
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 int fail(int code, const std::string& message) {
     return imu::cli::fail("simulate", code, message);
@@ -140,16 +139,17 @@ int runSimulate(const std::vector<std::string>& argv) {
     cfg.rateHz = args.number("rate", 100);
     const long seed = args.integer("seed", 1);
     auto& p = cfg.profile;
-    p.rollRad = args.number("roll", 0) * kDeg;
-    p.pitchRad = args.number("pitch", 0) * kDeg;
-    p.yawRad = args.number("yaw", 0) * kDeg;
-    p.oneAxisRateRadS = args.number("axis-rate", 30) * kDeg;
+    p.rollRad = units::degToRad(args.number("roll", 0));
+    p.pitchRad = units::degToRad(args.number("pitch", 0));
+    p.yawRad = units::degToRad(args.number("yaw", 0));
+    p.oneAxisRateRadS = units::degToRad(args.number("axis-rate", 30));
     p.site.latDeg = args.number("lat", p.site.latDeg);
     p.site.lonDeg = args.number("lon", p.site.lonDeg);
     p.site.altM = args.number("alt", p.site.altM);
     cfg.gps.rateHz = args.number("gps-rate", 1);
     auto& s = cfg.sensor;
-    s.gyroBiasMaxRadS = args.number("gyro-bias", s.gyroBiasMaxRadS / kDeg) * kDeg;
+    s.gyroBiasMaxRadS =
+        units::degToRad(args.number("gyro-bias", s.gyroBiasMaxRadS / units::kRadPerDeg));
     s.magHardIronMaxUt = args.number("hard-iron", s.magHardIronMaxUt);
     if (args.has("soft-iron")) {
         s.magSoftIronDiagMax = args.number("soft-iron", 0.05);

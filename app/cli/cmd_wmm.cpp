@@ -6,6 +6,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -64,7 +65,6 @@ int runWmm(const std::vector<std::string>& argv) {
     const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, year);
     if (!field) return fail(kExitUsage, field.error());
 
-    constexpr double kRadToDeg = 180.0 / std::numbers::pi;
     const double h = field->horizontalNt;
     const char* compass = h < kUnreliableBelowNt ? "unreliable"
                           : h < kCautionBelowNt  ? "caution"
@@ -85,13 +85,14 @@ int runWmm(const std::vector<std::string>& argv) {
             "{\"declination_deg\":%.4f,\"inclination_deg\":%.4f,\"horizontal_nt\":%.1f,"
             "\"north_nt\":%.1f,\"east_nt\":%.1f,\"down_nt\":%.1f,\"total_nt\":%.1f,"
             "\"compass\":\"%s\",\"warning\":%s}\n",
-            field->declinationRad * kRadToDeg, field->inclinationRad * kRadToDeg, h, field->northNt,
-            field->eastNt, field->downNt, field->totalNt, compass,
+            imu::units::radToDeg(field->declinationRad),
+            imu::units::radToDeg(field->inclinationRad), h, field->northNt, field->eastNt,
+            field->downNt, field->totalNt, compass,
             warning.empty() ? "null" : ("\"" + warning + "\"").c_str());
         return kExitOk;
     }
-    std::printf("declination %.2f deg\n", field->declinationRad * kRadToDeg);
-    std::printf("inclination %.2f deg\n", field->inclinationRad * kRadToDeg);
+    std::printf("declination %.2f deg\n", imu::units::radToDeg(field->declinationRad));
+    std::printf("inclination %.2f deg\n", imu::units::radToDeg(field->inclinationRad));
     std::printf("horizontal %.1f nT\n", field->horizontalNt);
     std::printf("north %.1f nT\n", field->northNt);
     std::printf("east %.1f nT\n", field->eastNt);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 
 namespace imu::cli {
 
@@ -13,7 +14,6 @@ namespace cal = imu::calibration;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string vec(const Vector3d& v, const char* fmt = "%.4f") {
     std::string out;
@@ -34,15 +34,16 @@ void printQuality(const cal::MagQuality& q, const std::optional<cal::ExpectedFie
     std::printf("\n");
     if (q.dip) {
         std::printf("  dip               %.2f deg (spread %.2f deg over %zu static samples)",
-                    q.dip->medianRad * kDeg, q.dip->spreadRad * kDeg, q.dip->samples);
-        if (expected) std::printf(", WMM %.2f deg", expected->inclinationRad * kDeg);
+                    units::radToDeg(q.dip->medianRad), units::radToDeg(q.dip->spreadRad),
+                    q.dip->samples);
+        if (expected) std::printf(", WMM %.2f deg", units::radToDeg(expected->inclinationRad));
         std::printf("\n");
     }
     std::printf(
         "  heading           predicted %.2f deg RMS, %.2f deg max over a level turn "
         "(dip %.1f deg)\n",
-        q.predictedHeadingError.rmsRad * kDeg, q.predictedHeadingError.maxAbsRad * kDeg,
-        q.inclinationUsedRad * kDeg);
+        units::radToDeg(q.predictedHeadingError.rmsRad),
+        units::radToDeg(q.predictedHeadingError.maxAbsRad), units::radToDeg(q.inclinationUsedRad));
 }
 
 bool tooFewSamples(const cal::MagCalReport& r) {
@@ -93,7 +94,8 @@ void printMagCalReport(const cal::MagCalReport& r,
         std::printf("diagonal (eq. 1)    S %s, B %s uT\n", vec(r.diagonal.model.scale).c_str(),
                     vec(r.diagonal.model.offset, "%.3f").c_str());
         std::printf("  without W's off-diagonal terms: %.2f deg RMS, %.2f deg max heading error\n",
-                    r.diagonalCost.rmsRad * kDeg, r.diagonalCost.maxAbsRad * kDeg);
+                    units::radToDeg(r.diagonalCost.rmsRad),
+                    units::radToDeg(r.diagonalCost.maxAbsRad));
     }
     std::printf("coverage            %.0f %% of %d equal-area directions\n",
                 100 * r.coverage.coveredFraction, r.coverage.cellCount);
@@ -138,7 +140,8 @@ int expectedFieldFromArgs(Args& args, const std::optional<std::string>& defaultD
         error = field.error();
         return kExitUsage;
     }
-    expected = cal::ExpectedField{field->totalNt * 1e-3, field->inclinationRad};
+    expected =
+        cal::ExpectedField{field->totalNt * units::kMicroTeslaPerNanoTesla, field->inclinationRad};
     return kExitOk;
 }
 
