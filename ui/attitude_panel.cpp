@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "math/units.hpp"
 #include "ui/artificial_horizon.hpp"
 #include "ui/heading_indicator.hpp"
 #include "ui/live_label.hpp"
@@ -14,7 +15,6 @@
 namespace imu::ui {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 // Rates, quaternion and age are read, not watched: 10 times a second is plenty.
 constexpr double kDetailIntervalS = 0.1;
 const QColor kAlarm(0xd3, 0x33, 0x33);
@@ -43,7 +43,7 @@ double wrap360(double deg) {
 DeclinationChoice chooseDeclination(std::optional<double> magDecDeg,
                                     std::optional<double> wmmAtFixRad) {
     if (magDecDeg && *magDecDeg != 0)
-        return {*magDecDeg / kDeg, AttitudePanel::tr("MAG_DEC parameter")};
+        return {units::degToRad(*magDecDeg), AttitudePanel::tr("MAG_DEC parameter")};
     if (wmmAtFixRad)
         return {*wmmAtFixRad, magDecDeg
                                   ? AttitudePanel::tr("WMM at the GPS fix; MAG_DEC is 0, unset")
@@ -126,8 +126,9 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
     const auto& a = s.attitude.value;
     const bool knownDeclination = !std::isnan(declinationRad);
     const double trueHeading = a.euler.yaw + (knownDeclination ? declinationRad : 0);
-    displayed_ = {a.euler.roll * kDeg, a.euler.pitch * kDeg, wrap360(a.euler.yaw * kDeg),
-                  wrap360(trueHeading * kDeg), a.timeBootS};
+    displayed_ = {units::radToDeg(a.euler.roll), units::radToDeg(a.euler.pitch),
+                  wrap360(units::radToDeg(a.euler.yaw)), wrap360(units::radToDeg(trueHeading)),
+                  a.timeBootS};
     roll_->setText(QString::asprintf("%+.1f°", displayed_.rollDeg), valueColor);
     pitch_->setText(QString::asprintf("%+.1f°", displayed_.pitchDeg), valueColor);
     yaw_->setText(QString::asprintf("%.1f°", displayed_.yawDeg), valueColor);
@@ -143,13 +144,13 @@ void AttitudePanel::refresh(const vehicle::VehicleSnapshot& s, double now, doubl
     detailsFreshness_ = status.freshness;
     declination_->setText(knownDeclination
                               ? tr("Declination %1° (%2)")
-                                    .arg(declinationRad * kDeg, 0, 'f', 2)
+                                    .arg(units::radToDeg(declinationRad), 0, 'f', 2)
                                     .arg(declinationSource)
                               : tr("Declination unknown: no MAG_DEC parameter and no GPS fix"));
     rates_->setText(tr("Rates  p %1  q %2  r %3 °/s")
-                        .arg(a.bodyRate[0] * kDeg, 6, 'f', 1)
-                        .arg(a.bodyRate[1] * kDeg, 6, 'f', 1)
-                        .arg(a.bodyRate[2] * kDeg, 6, 'f', 1),
+                        .arg(units::radToDeg(a.bodyRate[0]), 6, 'f', 1)
+                        .arg(units::radToDeg(a.bodyRate[1]), 6, 'f', 1)
+                        .arg(units::radToDeg(a.bodyRate[2]), 6, 'f', 1),
                     valueColor);
     quaternion_->setText(tr("q  [%1  %2  %3  %4]")
                              .arg(a.q[0], 0, 'f', 4)

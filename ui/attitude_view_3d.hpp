@@ -13,6 +13,7 @@
 #include <QWidget>
 
 #include "math/quaternion.hpp"
+#include "math/units.hpp"
 #include "ui/attitude_freshness.hpp"
 
 class QLabel;
@@ -34,7 +35,7 @@ class AttitudeView3D : public QWidget {
     Q_OBJECT
   public:
     // Smaller turns than this (0.05 deg) are not worth a frame.
-    static constexpr double kMinTurnRad = 0.05 * 3.14159265358979323846 / 180.0;
+    static constexpr double kMinTurnRad = units::degToRad(0.05);
     // Frame pacing while the scene changes or the user moves the camera (about 60 Hz).
     static constexpr int kInputFrameIntervalMs = 16;
     // After the last mouse, wheel or key event, frames keep coming this long.

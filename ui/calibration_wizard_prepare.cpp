@@ -10,13 +10,13 @@
 #include <QVBoxLayout>
 
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 #include "ui/calibration_wizard_pages.hpp"
 #include "vehicle/clock.hpp"
 
 namespace imu::ui {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr double kFreshS = 2.0;  // RAW_IMU younger than this: the device is there
 }  // namespace
 
@@ -137,10 +137,11 @@ bool PreparePage::validatePage() {
         geo::magneticField(geo::GeodeticPosition{lat_->value(), lon_->value(), alt_->value()},
                            geo::CalendarDate{d.year(), d.month(), d.day()});
     if (field) {
-        ctx_.wmm = calibration::ExpectedField{field->totalNt * 1e-3, field->inclinationRad};
+        ctx_.wmm = calibration::ExpectedField{field->totalNt * units::kMicroTeslaPerNanoTesla,
+                                              field->inclinationRad};
         wmmLabel_->setText(tr("WMM: F = %1 uT, I = %2 deg")
-                               .arg(field->totalNt * 1e-3, 0, 'f', 1)
-                               .arg(field->inclinationRad * kDeg, 0, 'f', 1));
+                               .arg(field->totalNt * units::kMicroTeslaPerNanoTesla, 0, 'f', 1)
+                               .arg(units::radToDeg(field->inclinationRad), 0, 'f', 1));
     } else {
         wmmLabel_->setText(tr("WMM unavailable: %1").arg(QString::fromStdString(field.error())));
     }

@@ -9,12 +9,12 @@
 #include <QVBoxLayout>
 
 #include "calibration/scale_bias_choice.hpp"
+#include "math/units.hpp"
 #include "ui/calibration_wizard_pages.hpp"
 
 namespace imu::ui {
 
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 QString vec(const Eigen::Vector3d& v, int decimals) {
     return QStringLiteral("%1, %2, %3")
@@ -113,17 +113,19 @@ void ResultPage::initializePage() {
     row(tr("Field vs WMM"), wmmText(s.paperQuality.fieldDeviation),
         wmmText(s.ellipsoidQuality.fieldDeviation));
     row(tr("Predicted heading error RMS"),
-        QStringLiteral("%1 deg").arg(s.paperQuality.predictedHeadingErrorRmsRad * kDeg, 0, 'f', 2),
-        QStringLiteral("%1 deg").arg(s.ellipsoidQuality.predictedHeadingErrorRmsRad * kDeg, 0, 'f',
-                                     2));
+        QStringLiteral("%1 deg").arg(units::radToDeg(s.paperQuality.predictedHeadingErrorRmsRad), 0,
+                                     'f', 2),
+        QStringLiteral("%1 deg").arg(
+            units::radToDeg(s.ellipsoidQuality.predictedHeadingErrorRmsRad), 0, 'f', 2));
     row(tr("Fit status"), s.paperValid ? tr("valid") : tr("invalid"),
         QString::fromStdString(s.ellipsoidStatus));
     const calibration::ScaleBiasChoice choice =
         calibration::chooseByQuality(*ctx_.report, ctx_.sessionSettings.quality);
     row(tr("Heading error as written (per-axis S/B)"),
-        QStringLiteral("%1 deg").arg(choice.options[0].headingErrorRmsRad * kDeg, 0, 'f', 2),
+        QStringLiteral("%1 deg").arg(units::radToDeg(choice.options[0].headingErrorRmsRad), 0, 'f',
+                                     2),
         QStringLiteral("%1 deg (diagonal)")
-            .arg(choice.options[2].headingErrorRmsRad * kDeg, 0, 'f', 2));
+            .arg(units::radToDeg(choice.options[2].headingErrorRmsRad), 0, 'f', 2));
     summary_->setText(tr("Coverage %1 % of %2 cells, sample thickness %3; samples %4 used of %5 "
                          "(%6 spikes, %7 overflow).")
                           .arg(s.coverageFraction * 100, 0, 'f', 0)
@@ -137,7 +139,7 @@ void ResultPage::initializePage() {
         QAbstractButton* b = choice_->button(int(o.source));
         b->setText(baseText_[int(o.source)] +
                    QStringLiteral(": %1 deg, %2")
-                       .arg(o.headingErrorRmsRad * kDeg, 0, 'f', 2)
+                       .arg(units::radToDeg(o.headingErrorRmsRad), 0, 'f', 2)
                        .arg(o.passes ? tr("passes") : tr("does not pass")));
     }
     choice_->button(int(choice.preselected))->setChecked(true);

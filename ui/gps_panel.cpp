@@ -8,12 +8,12 @@
 
 #include "geo/date.hpp"
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 #include "ui/live_label.hpp"
 
 namespace imu::ui {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 constexpr int kMaxTrackPoints = 3000;
 constexpr double kTextIntervalS = 0.2;
 const QColor kFixColour(0x1a, 0x8a, 0x2a), kNoFixColour(0xcc, 0x22, 0x22);
@@ -126,7 +126,7 @@ void GpsPanel::refresh(const vehicle::VehicleSnapshot& s, double now, bool model
     altitude_->setText(QStringLiteral("%1 m").arg(f.altM, 0, 'f', 1));
     speed_->setText(QStringLiteral("%1 m/s  %2°")
                         .arg(f.speedMps, 0, 'f', 2)
-                        .arg(f.courseRad * kDeg, 0, 'f', 1));
+                        .arg(units::radToDeg(f.courseRad), 0, 'f', 1));
     const double age = now - s.lastFixAt;
     if (g.hasFix())
         age_->setText(tr("%1 s").arg(age, 0, 'f', 1));
@@ -155,8 +155,8 @@ void GpsPanel::updateField(const vehicle::GpsInput& fix, double now) {
     }
     field_ = FieldAtFix{field->declinationRad, field->inclinationRad, field->totalNt};
     wmm_->setText(tr("D %1°  I %2°  F %3 nT")
-                      .arg(field->declinationRad * kDeg, 0, 'f', 2)
-                      .arg(field->inclinationRad * kDeg, 0, 'f', 2)
+                      .arg(units::radToDeg(field->declinationRad), 0, 'f', 2)
+                      .arg(units::radToDeg(field->inclinationRad), 0, 'f', 2)
                       .arg(field->totalNt, 0, 'f', 0));
 }
 

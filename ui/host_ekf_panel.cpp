@@ -12,14 +12,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "math/units.hpp"
 #include "ui/attitude_view_3d.hpp"
 #include "ui/plot_panel.hpp"
 
 namespace imu::ui {
 
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // Noise settings span decades (bias walk 2e-5, rate walk 2): shown with 4 significant digits,
 // the arrows step by a factor of 1.25 instead of a fixed increment.
@@ -65,7 +64,7 @@ const NoiseDef kNoiseDefs[] = {
 };
 
 QString degText(double rad) {
-    return QStringLiteral("%1°").arg(rad * kDeg, 0, 'f', 1);
+    return QStringLiteral("%1°").arg(units::radToDeg(rad), 0, 'f', 1);
 }
 
 }  // namespace
@@ -121,7 +120,7 @@ HostEkfPanel::HostEkfPanel(vehicle::Vehicle& vehicle, AttitudeView3D* view, QWid
     layout->addWidget(noiseGroup);
 
     plot_ = new PlotPanel(
-        vehicle.series(), tr("deg"), kDeg,
+        vehicle.series(), tr("deg"), units::kDegPerRad,
         {{tr("host − firmware"), vehicle::series::kHostDifference, QColor(200, 90, 20)}}, this);
     plot_->setMinimumHeight(160);
     layout->addWidget(plot_, 1);

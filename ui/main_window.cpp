@@ -12,6 +12,7 @@
 
 #include "geo/wmm.hpp"
 #include "io/thread_name.hpp"
+#include "math/units.hpp"
 #include "ui/attitude_freshness.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/attitude_view_3d.hpp"
@@ -35,7 +36,6 @@
 namespace imu::ui {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 const QColor kRed(215, 40, 40), kGreen(30, 150, 50), kBlue(40, 80, 220);
 
 std::vector<PlotSeriesSpec> xyz(const char* x, const char* y, const char* z) {
@@ -185,11 +185,11 @@ void MainWindow::buildDocks() {
         {tr("Euler angles"),
          QStringLiteral("plotEuler"),
          tr("deg"),
-         kDeg,
+         units::kDegPerRad,
          {{tr("roll"), s::kRoll, kRed},
           {tr("pitch"), s::kPitch, kGreen},
           {tr("yaw"), s::kYaw, kBlue}}},
-        {tr("Body rates"), QStringLiteral("plotRates"), tr("deg/s"), kDeg,
+        {tr("Body rates"), QStringLiteral("plotRates"), tr("deg/s"), units::kDegPerRad,
          xyz(s::kRateX, s::kRateY, s::kRateZ)},
         {tr("Accelerometer"), QStringLiteral("plotAccel"), tr("m/s²"), 1.0,
          xyz(s::kAccelX, s::kAccelY, s::kAccelZ)},
@@ -197,7 +197,7 @@ void MainWindow::buildDocks() {
          xyz(s::kMagX, s::kMagY, s::kMagZ)},
         {tr("Magnetometer (raw)"), QStringLiteral("plotMagRaw"), tr("counts"), 1.0,
          xyz(s::kMagRawX, s::kMagRawY, s::kMagRawZ)},
-        {tr("Gyro bias (EKF)"), QStringLiteral("plotBias"), tr("deg/s"), kDeg,
+        {tr("Gyro bias (EKF)"), QStringLiteral("plotBias"), tr("deg/s"), units::kDegPerRad,
          xyz(s::kBiasX, s::kBiasY, s::kBiasZ)},
     };
     QDockWidget* first = nullptr;

@@ -8,6 +8,7 @@
 #include <QTest>
 #include <cmath>
 
+#include "math/units.hpp"
 #include "qt_app.hpp"
 #include "qt_wait.hpp"
 #include "sitl_window.hpp"
@@ -22,11 +23,7 @@
 
 using namespace imu;
 
-namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(DemoWindow, ShowsTheFirmwareAndFollowsTheStream) {
 #ifndef IMU_SITL_PATH
@@ -54,9 +51,10 @@ TEST(DemoWindow, ShowsTheFirmwareAndFollowsTheStream) {
         const auto arrived = v.state().attitudeAt(d.timeBootS);
         if (arrived) {
             ++checked;
-            worst = std::max({worst, std::abs(wrap180(d.rollDeg - arrived->euler.roll * kDeg)),
-                              std::abs(wrap180(d.pitchDeg - arrived->euler.pitch * kDeg)),
-                              std::abs(wrap180(d.yawDeg - arrived->euler.yaw * kDeg))});
+            worst = std::max({worst,
+                              std::abs(wrap180(d.rollDeg - units::radToDeg(arrived->euler.roll))),
+                              std::abs(wrap180(d.pitchDeg - units::radToDeg(arrived->euler.pitch))),
+                              std::abs(wrap180(d.yawDeg - units::radToDeg(arrived->euler.yaw)))});
         }
         if (d.timeBootS > lastTime) ++changes;
         lastTime = d.timeBootS;

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "qt_app.hpp"
 #include "qt_wait.hpp"
 #include "ui/attitude_view_3d.hpp"
@@ -18,8 +19,6 @@
 using namespace imu;
 
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 quat::Quat<double> yawBy(double rad) {
     return quat::fromEuler(0.0, 0.0, rad);
@@ -82,7 +81,7 @@ TEST(AttitudeView3D, ManualFramesStillDrawTheBoard) {
     EXPECT_GT(share, 0.10) << "the middle of the view is all background";
 
     // The board turned 90 deg in yaw: a manual frame shows it.
-    view.setAttitude(yawBy(90 * kDegToRad));
+    view.setAttitude(yawBy(units::degToRad(90)));
     ASSERT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
     QTest::qWait(100);
     const QImage turned = screenImage(view);

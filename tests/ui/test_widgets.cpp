@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "qt_app.hpp"
 #include "qt_wait.hpp"
 #include "ui/attitude_panel.hpp"
@@ -24,8 +25,6 @@
 using namespace imu;
 
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 quat::Quat<double> yawBy(double rad) {
     return quat::fromEuler(0.0, 0.0, rad);
@@ -100,12 +99,12 @@ TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
 
     // A 0.01 deg turn is below kMinTurnRad: no scene update, no frame.
     const unsigned long updates0 = view.sceneUpdates();
-    view.setAttitude(yawBy(0.01 * kDegToRad));
+    view.setAttitude(yawBy(units::degToRad(0.01)));
     EXPECT_EQ(view.sceneUpdates(), updates0);
     EXPECT_FALSE(view.framePending());
 
     // A 1 deg turn moves the board and draws it.
-    view.setAttitude(yawBy(1.0 * kDegToRad));
+    view.setAttitude(yawBy(units::degToRad(1.0)));
     EXPECT_EQ(view.sceneUpdates(), updates0 + 1);
     EXPECT_TRUE(view.framePending());
     EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
@@ -145,7 +144,7 @@ TEST(AttitudeView3D, ReferenceBoardShowsAndHides) {
 
     // Hidden, the reference follows without a scene update or a frame.
     const unsigned long updates0 = view.sceneUpdates();
-    view.setReferenceAttitude(yawBy(60 * kDegToRad));
+    view.setReferenceAttitude(yawBy(units::degToRad(60)));
     EXPECT_EQ(view.sceneUpdates(), updates0);
     EXPECT_FALSE(view.framePending());
 
@@ -179,17 +178,17 @@ TEST(GpsPanel, FixIsGreenAndALostFixRed) {
 }
 
 TEST(ChooseDeclination, NonZeroMagDecWins) {
-    const auto c = ui::chooseDeclination(2.5, 1.0 * kDegToRad);
-    EXPECT_NEAR(c.rad, 2.5 * kDegToRad, 1e-12);
+    const auto c = ui::chooseDeclination(2.5, units::degToRad(1.0));
+    EXPECT_NEAR(c.rad, units::degToRad(2.5), 1e-12);
     EXPECT_TRUE(c.source.contains(QStringLiteral("MAG_DEC")));
 }
 
 TEST(ChooseDeclination, ZeroMagDecWithAFixUsesTheWmm) {
-    const auto c = ui::chooseDeclination(0.0, 1.2 * kDegToRad);
-    EXPECT_NEAR(c.rad, 1.2 * kDegToRad, 1e-12);
+    const auto c = ui::chooseDeclination(0.0, units::degToRad(1.2));
+    EXPECT_NEAR(c.rad, units::degToRad(1.2), 1e-12);
     EXPECT_TRUE(c.source.contains(QStringLiteral("WMM")));
-    const auto noParam = ui::chooseDeclination(std::nullopt, -3.0 * kDegToRad);
-    EXPECT_NEAR(noParam.rad, -3.0 * kDegToRad, 1e-12);
+    const auto noParam = ui::chooseDeclination(std::nullopt, units::degToRad(-3.0));
+    EXPECT_NEAR(noParam.rad, units::degToRad(-3.0), 1e-12);
     EXPECT_TRUE(noParam.source.contains(QStringLiteral("WMM")));
 }
 
@@ -198,7 +197,7 @@ TEST(ChooseDeclination, NoFixFallsBackToMagDec) {
     EXPECT_EQ(zero.rad, 0.0);
     EXPECT_TRUE(zero.source.contains(QStringLiteral("MAG_DEC")));
     const auto set = ui::chooseDeclination(-4.0, std::nullopt);
-    EXPECT_NEAR(set.rad, -4.0 * kDegToRad, 1e-12);
+    EXPECT_NEAR(set.rad, units::degToRad(-4.0), 1e-12);
     const auto nothing = ui::chooseDeclination(std::nullopt, std::nullopt);
     EXPECT_TRUE(std::isnan(nothing.rad));
 }

@@ -18,6 +18,7 @@
 #include "link/replay_link.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/export_dialog.hpp"
 #include "ui/main_window.hpp"
@@ -30,8 +31,6 @@ using namespace imu;
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-
 log::SyntheticTlogOptions syntheticLog(double seconds) {
     log::SyntheticTlogOptions o;
     o.seconds = seconds;
@@ -43,9 +42,9 @@ log::SyntheticTlogOptions syntheticLog(double seconds) {
 // starts at 1 s, so the sample shown at time_boot t was the true attitude at t - 1.
 double attitudeError(const ui::DisplayedAttitude& d, const log::SyntheticTlogOptions& o) {
     const auto e = quat::toEuler(log::syntheticAttitude(o, d.timeBootS - 1.0));
-    return std::max({std::abs(wrap180(d.rollDeg - e.roll * kDeg)),
-                     std::abs(wrap180(d.pitchDeg - e.pitch * kDeg)),
-                     std::abs(wrap180(d.yawDeg - e.yaw * kDeg))});
+    return std::max({std::abs(wrap180(d.rollDeg - units::radToDeg(e.roll))),
+                     std::abs(wrap180(d.pitchDeg - units::radToDeg(e.pitch))),
+                     std::abs(wrap180(d.yawDeg - units::radToDeg(e.yaw)))});
 }
 
 int csvRows(const QString& path, double* firstTime = nullptr, double* lastTime = nullptr) {
