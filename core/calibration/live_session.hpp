@@ -19,16 +19,17 @@
 #include <vector>
 
 #include "calibration/mag_calibration.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::calibration {
 
 struct LiveSessionSettings {
-    int magGain = 1;                         // HMC5883L CRB gain GN0..GN7 of the RAW_IMU counts
-    double accelLsbPerG = 256.0;             // ADXL345 full resolution
-    std::size_t targetSamples = 600;         // sample part of the progress is full here
-    std::size_t refitEverySamples = 200;     // fit again after this many new samples
-    int nearSaturationCounts = 1900;         // |count| above this warns (range -2048..2047)
-    double spikeWarnFraction = 0.01;         // spikes / samples above this warns
+    int magGain = gy85::hmc5883l::kDefaultGain;  // HMC5883L CRB gain GN0..GN7 of the RAW_IMU counts
+    double accelLsbPerG = gy85::adxl345::kLsbPerG;  // ADXL345 full resolution
+    std::size_t targetSamples = 600;                // sample part of the progress is full here
+    std::size_t refitEverySamples = 200;            // fit again after this many new samples
+    int nearSaturationCounts = 1900;                // |count| above this warns (range -2048..2047)
+    double spikeWarnFraction = 0.01;                // spikes / samples above this warns
     double rebinCenterShiftRelative = 0.02;  // re-bin when the centre moves this share of |field|
     MagCalMethod method = MagCalMethod::Both;
     MagQualitySettings quality{};

@@ -11,6 +11,7 @@
 
 #include "../support/run_cli.hpp"
 #include "math/units.hpp"
+#include "sensors/gy85.hpp"
 #include "synthetic_mag.hpp"
 
 namespace imu::calibration {
@@ -68,7 +69,7 @@ TEST_F(MagcalCli, CountsWithOverflowAndHalfCoverageFail) {
     std::ofstream f(path("half.csv"));
     f << "t,mx,my,mz\n";
     for (std::size_t i = 0; i < raw.size(); ++i) {
-        const Eigen::Vector3d c = raw[i] * (1090.0 / 100.0);  // GN1 counts
+        const Eigen::Vector3d c = raw[i] * gy85::hmc5883l::kLsbPerMicroTesla;  // GN1 counts
         if (i % 50 == 0)
             f << i * 0.01 << ",-4096,-4096,-4096\n";
         else

@@ -191,7 +191,8 @@ TEST(PaperMinMax, OverflowSamplesAreIgnoredAndCounted) {
     std::size_t flagged = 0;
     for (std::size_t i = 0; i < raw.size(); i += 37) {
         valid[i] = false;
-        raw[i] = Vec3(-4096, -4096, -4096) * (100.0 / 1090.0);  // whatever the value, flagged
+        raw[i] = Vec3(-4096, -4096, -4096) *
+                 gy85::hmc5883l::kMicroTeslaPerLsb<double>[1];  // whatever the value, flagged
         ++flagged;
     }
     const auto mm = collect(raw, valid);
