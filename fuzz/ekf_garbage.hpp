@@ -13,6 +13,8 @@
 
 #include "app/attitude_filter.hpp"
 #include "app/params.hpp"
+#include "math/units.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::fuzz {
 
@@ -27,9 +29,11 @@ struct GarbageRun {
 // Configures `run.filter` from byte 0 and feeds the records; calls check(filter) after each.
 template <typename Check>
 void feedGarbage(GarbageRun& run, const std::uint8_t* data, std::size_t size, Check&& check) {
-    constexpr float kGyroRadPerCount = 1.0f / 14.375f * 3.14159265f / 180.0f;  // ITG-3205
-    constexpr float kAccelMs2PerCount = 0.0039f * 9.80665f;                    // ADXL345
-    constexpr float kMagUtPerCount = 100.0f / 1090.0f;                         // HMC5883L GN1
+    constexpr float kGyroRadPerCount = gy85::itg3205::kRadPerSecondPerLsb<float>;
+    // The datasheet's rounded 3.9 mg/LSB (not 1/256 g), as the recorded findings were made with.
+    constexpr float kAccelMs2PerCount =
+        float(gy85::adxl345::kMilliGPerLsb / units::kMilliGPerG) * units::standardGravity<float>;
+    constexpr float kMagUtPerCount = gy85::hmc5883l::kMicroTeslaPerLsb<float>[1];  // GN1
     fw::app::Parameters params;
     if (size > 0 && (data[0] & 1)) {
         params.set(fw::app::Param::MagF, 49.2f);    // |(20, 0, 45)| uT
@@ -71,7 +75,7 @@ void feedGarbage(GarbageRun& run, const std::uint8_t* data, std::size_t size, Ch
 inline fw::app::BodySample restSample() {
     fw::app::BodySample rest;
     rest.gyroOk = rest.accelOk = rest.magOk = true;
-    rest.accel = quat::Vec3<float>(0, 0, -9.80665f);
+    rest.accel = quat::Vec3<float>(0, 0, -units::standardGravity<float>);
     rest.mag = quat::Vec3<float>(20, 0, 45);
     return rest;
 }

@@ -23,6 +23,7 @@
 #include "link/link_spec.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "log/tlog_format.hpp"
+#include "math/units.hpp"
 #include "port/host/nmea_generator.hpp"
 #include "port/host/ram_nvm.hpp"
 #include "protocol/encoder.hpp"
@@ -146,9 +147,9 @@ void calJsonSeeds() {
         const Eigen::Vector3d u(std::sin(b) * std::cos(a), std::sin(b) * std::sin(a), std::cos(b));
         in.mag.push_back(Eigen::Vector3d(5, -3, 2) +
                          49.2 * u.cwiseProduct(Eigen::Vector3d(1.05, 0.97, 1)));
-        in.accel.push_back(-9.80665 * u);
+        in.accel.push_back(-units::kStandardGravity * u);
     }
-    in.expected = calibration::ExpectedField{49.2, 66.0 * M_PI / 180};
+    in.expected = calibration::ExpectedField{49.2, units::degToRad(66.0)};
     const auto report = calibration::calibrateMagnetometer(in);
     calibration::CalibrationFile f =
         calibration::makeCalibrationFile(report, in, calibration::ScaleBiasSource::Paper);
@@ -187,7 +188,7 @@ void ekfSeeds() {
     for (int i = 0; i < 100; ++i) {
         record(rest, 7, {0, 0, 0, 0, 0, -256, 218, 0, 491});       // counts: 1 g down, 20/45 uT
         record(turning, 7, {0, 0, 144, 0, 0, -256, 218, 0, 491});  // 10 deg/s yaw
-        record(floats, 15, {0, 0, 0, 0, 0, -9.80665f, 20, 0, 45});
+        record(floats, 15, {0, 0, 0, 0, 0, -units::standardGravity<float>, 20, 0, 45});
     }
     put("ekf", "rest_counts", rest);
     put("ekf", "yaw_counts", turning);

@@ -7,6 +7,7 @@
 #include "estimation/ekf.hpp"
 #include "estimation/madgwick.hpp"
 #include "estimation/mahony.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ std::vector<imu::ImuSample<T>> makeSamples(int n) {
         imu::ImuSample<T> s;
         s.t = T(t);
         s.gyro = (w + imu::quat::Vec3<double>::Constant(0.003 * std::sin(13.0 * k))).cast<T>();
-        s.accel = (imu::quat::rotateEarthToBody<double>(q, {0, 0, -9.80665}) +
+        s.accel = (imu::quat::rotateEarthToBody<double>(q, {0, 0, -imu::units::kStandardGravity}) +
                    imu::quat::Vec3<double>::Constant(0.02 * std::sin(7.0 * k)))
                       .cast<T>();
         s.mag = (imu::quat::rotateEarthToBody<double>(q, field) +

@@ -15,12 +15,12 @@
 #include "estimation/filter_runner.hpp"
 #include "io/imu_csv.hpp"
 #include "math/frames.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 using namespace imu;
 namespace fs = std::filesystem;
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 double gTruthShiftS = 0;  // --truth-shift S: the reference's time stamps moved by S
 
@@ -107,8 +107,8 @@ Score score(const Trial& trial, estimation::FilterKind kind, EkfCounters* counte
     if (counters) *counters = run.ekfCounters;
     const estimation::AccuracyReport rep = estimation::compareAttitudes(
         trial.truth, run.records, 0.0, estimation::HeadingReference::Free);
-    return {rep.total.rms * kDeg, rep.heading.rms * kDeg, rep.inclination.rms * kDeg,
-            rep.inclination.max * kDeg};
+    return {units::radToDeg(rep.total.rms), units::radToDeg(rep.heading.rms),
+            units::radToDeg(rep.inclination.rms), units::radToDeg(rep.inclination.max)};
 }
 
 int usage() {

@@ -14,6 +14,7 @@
 #include "port/host/sim_uart.hpp"
 #include "protocol/mavlink.hpp"
 #include "protocol/msg_param.hpp"
+#include "sensors/gy85.hpp"
 #include "sim/simulator.hpp"
 
 using namespace imu;
@@ -84,7 +85,8 @@ int main() {
         gyro.setRaw(step.counts.gyroTemperature, g[0], g[1], g[2]);
         const auto a = fw::app::chipFromBodyCounts(m.accel, step.counts.accel);
         accel.setRaw(a[0], a[1], a[2]);
-        const auto h = fw::app::chipFromBodyCounts(m.mag, step.counts.mag, -4096);
+        const auto h =
+            fw::app::chipFromBodyCounts(m.mag, step.counts.mag, gy85::hmc5883l::kOverflow);
         mag.setRaw(h[0], h[1], h[2]);
         const uint64_t now = clock.micros();
         const auto t0 = Clock::now();

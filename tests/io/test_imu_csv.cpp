@@ -5,6 +5,7 @@
 
 #include "io/imu_csv.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 
 using namespace imu;
 using namespace imu::io;
@@ -123,7 +124,7 @@ TEST(ImuCsv, WriterRoundTrip) {
     ImuSample<double> s;
     s.t = 1.25;
     s.gyro = quat::Vec3<double>(0.0123456789, -1, 2);
-    s.accel = quat::Vec3<double>(0.1, 0.2, -9.80665);
+    s.accel = quat::Vec3<double>(0.1, 0.2, -units::kStandardGravity);
     s.mag = quat::Vec3<double>(38.77, -1.18, 24.15);
     w.write(s);
     s.t = 1.26;
@@ -133,7 +134,7 @@ TEST(ImuCsv, WriterRoundTrip) {
     ASSERT_TRUE(d.ok()) << d.error();
     ASSERT_EQ(d.samples.size(), 2u);
     EXPECT_NEAR(d.samples[0].gyro[0], 0.0123456789, 1e-12);
-    EXPECT_NEAR(d.samples[0].accel[2], -9.80665, 1e-9);
+    EXPECT_NEAR(d.samples[0].accel[2], -units::kStandardGravity, 1e-9);
     EXPECT_TRUE(d.samples[0].magValid);
     EXPECT_FALSE(d.samples[1].magValid);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "math/units.hpp"
 #include "port/host/sitl_board.hpp"
 #include "protocol/mavlink.hpp"
 #include "protocol/msg_param.hpp"
@@ -34,7 +35,7 @@ inline void applyTrueCalibration(fw::host::SitlBoard& board) {
         setParam(board, s[i], static_cast<float>(si));
         setParam(board, b[i], static_cast<float>(-si * d.magHardIronUt[i]));
     }
-    setParam(board, "MAG_DEC", static_cast<float>(std::atan2(f[1], f[0]) * 180.0 / M_PI));
+    setParam(board, "MAG_DEC", static_cast<float>(units::radToDeg(std::atan2(f[1], f[0]))));
 }
 
 }  // namespace imu::test

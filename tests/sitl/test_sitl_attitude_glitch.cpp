@@ -12,14 +12,13 @@
 
 #include "board_calibration.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
 #include "port/host/sitl_board.hpp"
 
 using namespace imu;
 namespace msg = imu::mavlink::msg;
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct GlitchFigures {
     double maxAttitudeErrorDeg = 0;
@@ -48,17 +47,17 @@ GlitchFigures run(sim::ProfileKind motion, bool calibrated, double convergenceS 
         const auto truth = board.simulator().trajectory().at(t - 0.004);
         const quat::Quat<double> q = filter.attitude().cast<double>();
         const quat::Quat<double> error = quat::multiply(q, quat::conjugate(truth.attitude));
-        g.maxAttitudeErrorDeg =
-            std::max(g.maxAttitudeErrorDeg, quat::angleBetween(q, truth.attitude) * kRadToDeg);
+        g.maxAttitudeErrorDeg = std::max(g.maxAttitudeErrorDeg,
+                                         quat::angleBetween(q, truth.attitude) * units::kDegPerRad);
         g.maxYawErrorDeg =
-            std::max(g.maxYawErrorDeg, std::abs(quat::toEuler(error).yaw) * kRadToDeg);
+            std::max(g.maxYawErrorDeg, std::abs(quat::toEuler(error).yaw) * units::kDegPerRad);
         if (hasLast)
-            g.maxErrorStepDeg =
-                std::max(g.maxErrorStepDeg, quat::angleBetween(error, lastError) * kRadToDeg);
+            g.maxErrorStepDeg = std::max(g.maxErrorStepDeg,
+                                         quat::angleBetween(error, lastError) * units::kDegPerRad);
         lastError = error;
         hasLast = true;
         const double rateError = (filter.rate().cast<double>() - truth.bodyRate).norm();
-        g.maxRateErrorDegS = std::max(g.maxRateErrorDegS, rateError * kRadToDeg);
+        g.maxRateErrorDegS = std::max(g.maxRateErrorDegS, units::radToDeg(rateError));
     }
     g.restarts = filter.restarts();
     g.relearns = filter.referenceRelearns();
