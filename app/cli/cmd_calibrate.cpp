@@ -19,6 +19,7 @@
 #include "geo/wmm.hpp"
 #include "live_link.hpp"
 #include "magcal_text.hpp"
+#include "math/units.hpp"
 #include "vehicle/calibration_feed.hpp"
 #include "vehicle/calibration_writeback.hpp"
 #include "vehicle/clock.hpp"
@@ -29,7 +30,6 @@ namespace {
 using namespace imu::cli;
 namespace cal = imu::calibration;
 namespace veh = imu::vehicle;
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 const char* kUsage =
     "usage: imustation-cli calibrate SPEC --out CAL.json [--write [--force]] [--duration S]\n"
@@ -182,7 +182,8 @@ int runCalibrate(const std::vector<std::string>& argv) {
     }
     if (settings.expected)
         std::printf("expected field (WMM): F = %.1f uT, I = %.1f deg\n",
-                    settings.expected->totalMicroTesla, settings.expected->inclinationRad * kDeg);
+                    settings.expected->totalMicroTesla,
+                    imu::units::radToDeg(settings.expected->inclinationRad));
     std::printf("turn the board slowly through full rounds in every orientation\n");
     std::fflush(stdout);
 

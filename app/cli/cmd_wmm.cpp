@@ -8,6 +8,7 @@
 #include "args.hpp"
 #include "command.hpp"
 #include "geo/wmm.hpp"
+#include "math/units.hpp"
 
 namespace {
 
@@ -66,7 +67,6 @@ int runWmm(const std::vector<std::string>& argv) {
     const auto field = model->field(imu::geo::GeodeticPosition{lat, lon, alt}, year);
     if (!field) return fail(kExitUsage, field.error());
 
-    constexpr double kRadToDeg = 180.0 / std::numbers::pi;
     const double h = field->horizontalNt;
     const char* compass = h < kUnreliableBelowNt ? "unreliable"
                           : h < kCautionBelowNt  ? "caution"
@@ -89,8 +89,8 @@ int runWmm(const std::vector<std::string>& argv) {
             return std::round(v * f) / f;
         };
         nlohmann::ordered_json j = {
-            {"declination_deg", fixed(field->declinationRad * kRadToDeg, 4)},
-            {"inclination_deg", fixed(field->inclinationRad * kRadToDeg, 4)},
+            {"declination_deg", fixed(imu::units::radToDeg(field->declinationRad), 4)},
+            {"inclination_deg", fixed(imu::units::radToDeg(field->inclinationRad), 4)},
             {"horizontal_nt", fixed(h, 1)},
             {"north_nt", fixed(field->northNt, 1)},
             {"east_nt", fixed(field->eastNt, 1)},
@@ -102,8 +102,8 @@ int runWmm(const std::vector<std::string>& argv) {
         std::printf("%s\n", j.dump().c_str());
         return kExitOk;
     }
-    std::printf("declination %.2f deg\n", field->declinationRad * kRadToDeg);
-    std::printf("inclination %.2f deg\n", field->inclinationRad * kRadToDeg);
+    std::printf("declination %.2f deg\n", imu::units::radToDeg(field->declinationRad));
+    std::printf("inclination %.2f deg\n", imu::units::radToDeg(field->inclinationRad));
     std::printf("horizontal %.1f nT\n", field->horizontalNt);
     std::printf("north %.1f nT\n", field->northNt);
     std::printf("east %.1f nT\n", field->eastNt);

@@ -11,13 +11,14 @@
 #include <sstream>
 
 #include "calibration/hmc5883l_scale.hpp"
+#include "math/units.hpp"
+#include "sensors/gy85.hpp"
 
 namespace imu::calibration {
 namespace {
 
 using Eigen::Vector3d;
 using Json = nlohmann::ordered_json;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr int kMaxDepth = 32;
 
 // ---- Writing ----
@@ -43,12 +44,12 @@ Json quality(const QualitySummary& q) {
               {"residual_rms_ut", num(q.residualRmsMicroTesla)},
               {"residual_rms_percent", num(100 * q.residualRmsRelative)}};
     if (q.fieldDeviation) j["field_deviation_percent"] = num(100 * *q.fieldDeviation);
-    j["predicted_heading_error_rms_deg"] = num(q.predictedHeadingErrorRmsRad * kDeg);
-    j["predicted_heading_error_max_deg"] = num(q.predictedHeadingErrorMaxRad * kDeg);
-    j["inclination_used_deg"] = num(q.inclinationUsedRad * kDeg);
+    j["predicted_heading_error_rms_deg"] = num(units::radToDeg(q.predictedHeadingErrorRmsRad));
+    j["predicted_heading_error_max_deg"] = num(units::radToDeg(q.predictedHeadingErrorMaxRad));
+    j["inclination_used_deg"] = num(units::radToDeg(q.inclinationUsedRad));
     if (q.dip)
-        j["dip"] = {{"median_deg", num(q.dip->medianRad * kDeg)},
-                    {"spread_deg", num(q.dip->spreadRad * kDeg)},
+        j["dip"] = {{"median_deg", num(units::radToDeg(q.dip->medianRad))},
+                    {"spread_deg", num(units::radToDeg(q.dip->spreadRad))},
                     {"samples", q.dip->samples}};
     return j;
 }
@@ -210,14 +211,17 @@ class Reader {
         q.residualRmsMicroTesla = number(*m, p, "residual_rms_ut");
         q.residualRmsRelative = number(*m, p, "residual_rms_percent") / 100;
         if (auto d = optionalNumber(*m, p, "field_deviation_percent")) q.fieldDeviation = *d / 100;
-        q.predictedHeadingErrorRmsRad = number(*m, p, "predicted_heading_error_rms_deg") / kDeg;
+        q.predictedHeadingErrorRmsRad =
+            number(*m, p, "predicted_heading_error_rms_deg") / units::kDegPerRad;
         q.predictedHeadingErrorMaxRad =
-            optionalNumber(*m, p, "predicted_heading_error_max_deg").value_or(0) / kDeg;
-        q.inclinationUsedRad = optionalNumber(*m, p, "inclination_used_deg").value_or(0) / kDeg;
+            optionalNumber(*m, p, "predicted_heading_error_max_deg").value_or(0) /
+            units::kDegPerRad;
+        q.inclinationUsedRad =
+            optionalNumber(*m, p, "inclination_used_deg").value_or(0) / units::kDegPerRad;
         if (const Json* d = member(*m, p, "dip", false); d && !d->is_null()) {
             DipCheck dip;
-            dip.medianRad = number(*d, p + ".dip", "median_deg") / kDeg;
-            dip.spreadRad = number(*d, p + ".dip", "spread_deg") / kDeg;
+            dip.medianRad = number(*d, p + ".dip", "median_deg") / units::kDegPerRad;
+            dip.spreadRad = number(*d, p + ".dip", "spread_deg") / units::kDegPerRad;
             dip.samples = count(*d, p + ".dip", "samples");
             q.dip = dip;
         }
@@ -333,7 +337,7 @@ std::string writeCalibrationJson(const CalibrationFile& f) {
                                       {"alt_m", num(f.location->altM)}}
                                : Json(nullptr);
     j["wmm"] = f.wmm ? Json{{"field_ut", num(f.wmm->totalMicroTesla)},
-                            {"inclination_deg", num(f.wmm->inclinationRad * kDeg)}}
+                            {"inclination_deg", num(units::radToDeg(f.wmm->inclinationRad))}}
                      : Json(nullptr);
     j["gain"] = f.magGain;
     Json chosen = {{"source", toString(f.chosenSource)}};
@@ -373,8 +377,8 @@ std::string writeCalibrationJson(const CalibrationFile& f) {
         {"quality", quality(r.ellipsoidQuality)}};
     Json diagonal = {{"status", r.diagonalStatus}};
     putScaleBias(diagonal, r.diagonal);
-    diagonal["heading_cost_rms_deg"] = num(r.diagonalHeadingCostRmsRad * kDeg);
-    diagonal["heading_cost_max_deg"] = num(r.diagonalHeadingCostMaxRad * kDeg);
+    diagonal["heading_cost_rms_deg"] = num(units::radToDeg(r.diagonalHeadingCostRmsRad));
+    diagonal["heading_cost_max_deg"] = num(units::radToDeg(r.diagonalHeadingCostMaxRad));
     result["diagonal"] = std::move(diagonal);
     j["result"] = std::move(result);
 
@@ -426,8 +430,8 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
                                          rd.number(*loc, "$.location", "alt_m")};
     if (const Json* w = rd.member(root, "$", "wmm"); w && !w->is_null())
         f.wmm = ExpectedField{rd.number(*w, "$.wmm", "field_ut"),
-                              rd.number(*w, "$.wmm", "inclination_deg") / kDeg};
-    f.magGain = static_cast<int>(rd.count(root, "$", "gain", kHmc5883lGainCount - 1));
+                              rd.number(*w, "$.wmm", "inclination_deg") / units::kDegPerRad};
+    f.magGain = static_cast<int>(rd.count(root, "$", "gain", gy85::hmc5883l::kGainCount - 1));
     if (const Json* c = rd.member(root, "$", "chosen")) {
         const std::string source = rd.string(*c, "$.chosen", "source");
         if (rd.ok()) {
@@ -509,9 +513,9 @@ geo::Result<CalibrationFile> readCalibrationJson(std::string_view text) {
             s.diagonalStatus = rd.string(*d, q, "status", false);
             s.diagonal = rd.scaleBias(*d, q);
             s.diagonalHeadingCostRmsRad =
-                rd.optionalNumber(*d, q, "heading_cost_rms_deg").value_or(0) / kDeg;
+                rd.optionalNumber(*d, q, "heading_cost_rms_deg").value_or(0) / units::kDegPerRad;
             s.diagonalHeadingCostMaxRad =
-                rd.optionalNumber(*d, q, "heading_cost_max_deg").value_or(0) / kDeg;
+                rd.optionalNumber(*d, q, "heading_cost_max_deg").value_or(0) / units::kDegPerRad;
         }
     }
     if (const Json* smp = rd.member(root, "$", "samples")) {

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sensors/gy85.hpp"
+
 namespace imu::sim {
 namespace {
 
@@ -82,7 +84,7 @@ std::string truthJson(const Simulator& sim) {
     j["mag_soft_iron"] = mat(d.magSoftIron);
     j["mag_soft_iron_inverse"] = mat(d.magSoftIron.inverse());
     j["mag_noise_ut"] = num(c.sensor.magNoiseUt);
-    j["mag_lsb_per_ut"] = num(kHmcLsbPerUt);
+    j["mag_lsb_per_ut"] = num(gy85::hmc5883l::kLsbPerMicroTesla);
     Json disturbances = Json::array();
     for (const auto& m : c.sensor.magDisturbances)
         disturbances.push_back({{"start_s", num(m.startS)},

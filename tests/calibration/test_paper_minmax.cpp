@@ -202,7 +202,8 @@ TEST(PaperMinMax, OverflowSamplesAreIgnoredAndCounted) {
     std::size_t flagged = 0;
     for (std::size_t i = 0; i < raw.size(); i += 37) {
         valid[i] = false;
-        raw[i] = Vec3(-4096, -4096, -4096) * (100.0 / 1090.0);  // whatever the value, flagged
+        raw[i] = Vec3(-4096, -4096, -4096) *
+                 gy85::hmc5883l::kMicroTeslaPerLsb<double>[1];  // whatever the value, flagged
         ++flagged;
     }
     const auto mm = collect(raw, valid);
@@ -219,8 +220,8 @@ TEST(Hmc5883l, CountsToMicroTeslaAndOverflow) {
     EXPECT_NEAR(out[1], -50.0, 1e-12);
     EXPECT_FALSE(hmc5883lCountsToMicroTesla(Vec3(10, -4096, 3), 1, out));
     EXPECT_FALSE(hmc5883lCountsToMicroTesla(Vec3(10, 1, 3), 8, out));
-    EXPECT_EQ(hmc5883lLsbPerGauss(0), 1370);
-    EXPECT_EQ(hmc5883lLsbPerGauss(7), 230);
+    EXPECT_EQ(gy85::hmc5883l::lsbPerGauss(0), 1370);
+    EXPECT_EQ(gy85::hmc5883l::lsbPerGauss(7), 230);
 }
 
 }  // namespace

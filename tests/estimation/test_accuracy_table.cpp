@@ -10,13 +10,12 @@
 #include <cstdio>
 #include <numbers>
 
+#include "math/units.hpp"
 #include "sim/simulated_accuracy.hpp"
 
 namespace {
 
 using namespace imu;
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // A figure as printed: its value and the unit of its last digit.
 struct Printed {
@@ -56,7 +55,8 @@ const Row kTable[] = {
 };
 
 void expectCell(const estimation::AccuracyReport& r, const Cell& c, const std::string& label) {
-    const double roll = r.roll.rms * kDeg, pitch = r.pitch.rms * kDeg, yaw = r.yaw.rms * kDeg;
+    const double roll = imu::units::radToDeg(r.roll.rms), pitch = imu::units::radToDeg(r.pitch.rms),
+                 yaw = imu::units::radToDeg(r.yaw.rms);
     std::printf("%-20s RMS roll %.5f pitch %.5f yaw %.5f deg (README %g / %g / %g)\n",
                 label.c_str(), roll, pitch, yaw, c.roll.value, c.pitch.value, c.yaw.value);
     EXPECT_NEAR(roll, c.roll.value, c.roll.unit / 2) << label << " roll";
@@ -72,7 +72,8 @@ TEST(AccuracyTable, MatchesTheReadmeAndMeetsTheTargets) {
         expectCell(a.rows[1].report, row.madgwick, a.rows[1].label);
         expectCell(a.rows[2].report, row.mahony, a.rows[2].label);
         const auto& ekf = a.rows[0].report;
-        const double worstRms = std::max({ekf.roll.rms, ekf.pitch.rms, ekf.yaw.rms}) * kDeg;
+        const double worstRms =
+            imu::units::radToDeg(std::max({ekf.roll.rms, ekf.pitch.rms, ekf.yaw.rms}));
         if (row.profile == sim::ProfileKind::Static) {
             EXPECT_LE(worstRms, 0.1) << "target: static at most 0.1 deg";
         }

@@ -21,6 +21,7 @@
 #include "log/tlog_reader.hpp"
 #include "log/tlog_recorder.hpp"
 #include "log_test_util.hpp"
+#include "math/units.hpp"
 #include "protocol/encoder.hpp"
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
@@ -174,7 +175,7 @@ TEST(LogSitl, HostEkfAgreesWithTheFirmwareOnTheDemoMotions) {
     const auto field = simulatedField(fieldDir);
     const double fieldUt = field.norm();
     const double inclinationDeg =
-        std::atan2(field[2], std::hypot(field[0], field[1])) * 180.0 / M_PI;
+        imu::units::radToDeg(std::atan2(field[2], std::hypot(field[0], field[1])));
     std::printf("simulated field %.2f uT, inclination %.2f deg\n", fieldUt, inclinationDeg);
     ASSERT_GT(fieldUt, 10.0);
     const std::vector<ParamToSet> sets{{"MAG_INC", float(inclinationDeg)},
