@@ -37,15 +37,20 @@ add_library(fuzzcore STATIC
 target_include_directories(fuzzcore PUBLIC ${IMU_ROOT}/core ${IMU_ROOT}/firmware)
 target_link_libraries(fuzzcore PUBLIC Eigen3::Eigen)
 
-set(IMU_FUZZ_TARGETS mavlink nmea param_storage tlog imu_csv cal_json link_spec ekf)
+set(IMU_FUZZ_TARGETS mavlink nmea param_storage tlog imu_csv cal_json link_spec ekf ekf_recovery)
 foreach(target ${IMU_FUZZ_TARGETS})
+  if(target STREQUAL "ekf_recovery")
+    continue()  # below: fuzz_ekf.cpp with the recovery check
+  endif()
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzzcore)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The EKF's recovery after garbage: a known failure (issue #15), run only when named.
-set(IMU_FUZZ_KNOWN_FAILING ekf_recovery)
+# Known failures, run by scripts/fuzz only when named: none (ekf_recovery was one until issue
+# #15 was fixed; its finding is a seed in corpus/ekf/ now).
+set(IMU_FUZZ_KNOWN_FAILING)
+# The EKF's recovery after garbage: fuzz_ekf.cpp with the tilt bound after the clean data.
 add_executable(fuzz_ekf_recovery fuzz_ekf.cpp)
 target_compile_definitions(fuzz_ekf_recovery PRIVATE IMU_FUZZ_EKF_RECOVERY)
 target_link_libraries(fuzz_ekf_recovery PRIVATE fuzzcore)

@@ -4,10 +4,10 @@
 // Invariants: after every cycle the attitude is finite and a unit quaternion (target ekf, 0.5 s at
 // rest after the garbage); and
 // (target ekf_recovery, built with IMU_FUZZ_EKF_RECOVERY) after the garbage, kRecoverySeconds of
-// clean data at rest bring the tilt within kTiltBoundDeg of level. ekf_recovery is a known
-// failure (issue #15: one bad sample can cost the attitude): its first finding, a 36.8 deg tilt
-// that is still 1.6 deg after 120 s at rest, is in fuzz/known/ekf_recovery/; scripts/fuzz runs
-// it only when asked by name.
+// clean data at rest bring the tilt within kTiltBoundDeg of level. Its first finding (issue #15:
+// a 36.8 deg tilt still 1.6 deg off after 120 s at rest, fixed by the EKF's plausibility checks)
+// is a seed in fuzz/corpus/ekf/; tests/firmware/test_attitude_recovery_fuzz.cpp replays every
+// seed with the same bound.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

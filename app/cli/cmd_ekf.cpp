@@ -121,10 +121,10 @@ int runEkf(const std::vector<std::string>& argv) {
                  data.samples.size(), result.records.size());
     if (options.kind == estimation::FilterKind::Ekf) {
         std::fprintf(stderr,
-                     "; accel rejected %u, mag rejected %u, bad time %u, backwards %u, gaps %u, "
-                     "recoveries %u",
-                     c.accelRejected, c.magRejected, c.badTime, c.negativeDt, c.longDt,
-                     c.recoveries);
+                     "; accel rejected %u, mag rejected %u, implausible %u, bad time %u, "
+                     "backwards %u, gaps %u, recoveries %u",
+                     c.accelRejected, c.magRejected, c.implausible, c.badTime, c.negativeDt,
+                     c.longDt, c.recoveries);
     }
     const quat::Vec3<double> b = result.finalGyroBias * (180.0 / M_PI);
     std::fprintf(stderr, "; gyro bias %.3f %.3f %.3f deg/s\n", b[0], b[1], b[2]);

@@ -89,6 +89,17 @@ bool setParam(const std::string& spec) {
         {"magInnovationThreshold", &EkfParams<double>::magInnovationThreshold},
         {"accelRecoveryS", &EkfParams<double>::accelRecoveryS},
         {"magRecoveryS", &EkfParams<double>::magRecoveryS},
+        {"accelJumpLimit", &EkfParams<double>::accelJumpLimit},
+        {"gyroRange", &EkfParams<double>::gyroRange},
+        {"accelRange", &EkfParams<double>::accelRange},
+        {"magRange", &EkfParams<double>::magRange},
+        {"gyroJumpLimit", &EkfParams<double>::gyroJumpLimit},
+        {"initAgreementAngle", &EkfParams<double>::initAgreementAngle},
+        {"restRateLimit", &EkfParams<double>::restRateLimit},
+        {"restAccelDeviation", &EkfParams<double>::restAccelDeviation},
+        {"restFilterTimeS", &EkfParams<double>::restFilterTimeS},
+        {"accelRecoveryGravityTolerance", &EkfParams<double>::accelRecoveryGravityTolerance},
+        {"restRateNoise", &EkfParams<double>::restRateNoise},
     };
     for (const auto& f : fields)
         if (name == f.name) {

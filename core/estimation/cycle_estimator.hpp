@@ -96,6 +96,11 @@ class CycleEstimator {
             initialiseFrom(s, nowUs);
             return;
         }
+        if (ekf_.checkInitialisation(s.accel, s.accelOk, s.mag, s.magOk)) {
+            lastUs_ = nowUs;
+            hasTime_ = true;
+            return;
+        }
         const T dt = hasTime_ ? static_cast<T>(nowUs - lastUs_) * T(1e-6) : T(0);
         lastUs_ = nowUs;
         hasTime_ = true;

@@ -61,8 +61,14 @@ class Ekf {
 
     // TRIAD initialisation from one accelerometer + magnetometer sample. False (and nothing
     // changes) when the accelerometer reading is unusable.
+    // Readings beyond the sensors' ranges are not used (counted as implausible).
     bool initialise(const Vec3& accel, const Vec3& mag, bool magUsable = true) {
-        magUsable = magUsable && mag.allFinite() && mag.norm() > T(0);
+        if (beyondRange(accel, params_.accelRange)) {
+            ++status_.counters.implausible;
+            return false;
+        }
+        magUsable = magUsable && mag.allFinite() && mag.norm() > T(0) &&
+                    !beyondRange(mag, params_.magRange);
         const InitialAttitude<T> init = attitudeFromAccelMag<T>(accel, mag, magUsable);
         if (!init.ok) return false;
         Quat q = init.q;
@@ -79,6 +85,43 @@ class Ekf {
             startMagReference(false);
             if (magUsable) accumulateMagReference(mag);
         }
+        state_.initAccel = accel;
+        state_.initMag = mag;
+        state_.initMagUsable = magUsable;
+        state_.initChecksLeft = params_.initCheckSamples;
+        return true;
+    }
+
+    // The initialisation check (EkfParams::initCheckSamples): call with each sample's readings
+    // before predicting, once initialised. True when the initial reading was not confirmed and
+    // the filter initialised again from these readings (the time base starts again too).
+    bool checkInitialisation(const Vec3& accel, bool accelOk, const Vec3& mag, bool magOk) {
+        if (!state_.initialised || state_.initChecksLeft <= 0) return false;
+        if (!accelOk || !accel.allFinite() || beyondRange(accel, params_.accelRange) ||
+            !(accel.norm() > T(0)))
+            return false;  // no evidence either way
+        const int left = state_.initChecksLeft - 1;
+        const Quat q = attitude();
+        const Vec3 up = ekf::earthToBody<T>(q, Vec3(T(0), T(0), T(-1)));
+        bool agrees = angleBetween(accel, up) < params_.initAgreementAngle;
+        magOk =
+            magOk && mag.allFinite() && !beyondRange(mag, params_.magRange) && mag.norm() > T(0);
+        if (magOk && state_.hasMagReference) {
+            const Vec3 expected = ekf::earthToBody<T>(q, state_.magReference);
+            const T ratio = mag.norm() / expected.norm();
+            agrees = agrees && std::abs(ratio - T(1)) < params_.magNormTolerance &&
+                     angleBetween(mag, expected) < T(2) * params_.magDipTolerance;
+        }
+        if (agrees) {
+            state_.initChecksLeft = 0;
+            return false;
+        }
+        const EkfCounters counters = status_.counters;
+        reset();
+        status_.counters = counters;
+        if (!initialise(accel, mag, magOk)) return false;
+        state_.initChecksLeft = left;
+        ++status_.counters.reinitialisations;
         return true;
     }
 
@@ -110,6 +153,9 @@ class Ekf {
         state_.strapdown = qn;
         state_.accelFilterStarted = false;
         state_.strapdownDt = T(0);
+        state_.gyroHeld = false;
+        state_.accelHeld = false;
+        state_.initChecksLeft = 0;
         state_.initialised = true;
     }
 
@@ -160,13 +206,18 @@ class Ekf {
             ++status_.counters.nonFinite;
             return verdict(status_.gyro, SensorVerdict::NotFinite);
         }
+        if (beyondRange(z, params_.gyroRange)) {
+            ++status_.counters.implausible;
+            return verdict(status_.gyro, SensorVerdict::Implausible);
+        }
+        const T r = params_.gyroNoise * params_.gyroNoise;
+        StateMatrix& P = state_.P;
+        if (!plausibleGyroStep(z, r)) return verdict(status_.gyro, SensorVerdict::Implausible);
         state_.gyroSteady =
             steady(state_.gyroRestFiltered, state_.gyroRestStarted, z, params_.restGyroDeviation);
         const StateVector x0 = state_.x;
         const Vec3 y = z - ekf::gyroModel<T>(x0);
         status_.gyroInnovation = y;
-        const T r = params_.gyroNoise * params_.gyroNoise;
-        StateMatrix& P = state_.P;
         ekf::ScalarUpdateSequence<T, 3> updates;
         for (int i = 0; i < 3; ++i) {
             const int w = ekf::kW + i, b = ekf::kB + i;
@@ -191,9 +242,16 @@ class Ekf {
             ++status_.counters.nonFinite;
             return verdict(status_.accel, SensorVerdict::NotFinite);
         }
+        if (beyondRange(zRaw, params_.accelRange)) {
+            ++status_.counters.implausible;
+            return verdict(status_.accel, SensorVerdict::Implausible);
+        }
+        const StepCheck jump = accelStep(zRaw);
+        if (jump == StepCheck::Held) return verdict(status_.accel, SensorVerdict::Implausible);
         state_.accelSteady = steady(state_.accelRestFiltered, state_.accelRestStarted, zRaw,
                                     params_.restAccelDeviation);
         advanceStrapdown(state_.x.template segment<3>(ekf::kW));
+        if (jump == StepCheck::Confirmed) filteredAccel(state_.accelHeldReading);
         const Vec3 z = filteredAccel(zRaw);
         const bool gravityOnly =
             std::abs(zRaw.norm() - params_.gravity) < params_.accelRecoveryGravityTolerance;
@@ -229,6 +287,10 @@ class Ekf {
         if (!z.allFinite()) {
             ++status_.counters.nonFinite;
             return verdict(status_.mag, SensorVerdict::NotFinite);
+        }
+        if (beyondRange(z, params_.magRange)) {
+            ++status_.counters.implausible;
+            return verdict(status_.mag, SensorVerdict::Implausible);
         }
         state_.magSteady =
             steady(state_.magRestFiltered, state_.magRestStarted, z, params_.restMagDeviation);
@@ -273,7 +335,9 @@ class Ekf {
         state_.gyroSteady = state_.accelSteady = false;
         if (!state_.initialised || !(params_.restTimeS > T(0))) return false;
         const Vec3 rate = state_.gyroRestFiltered - state_.x.template segment<3>(ekf::kB);
-        if (!steadyNow || !(rate.norm() < params_.restRateLimit)) {
+        const bool slow = rate.norm() < params_.restRateLimit ||
+                          state_.gyroRestFiltered.norm() < params_.restRateLimit;
+        if (!steadyNow || !slow) {
             state_.restTime = T(0);
             return false;
         }
@@ -307,6 +371,13 @@ class Ekf {
                     state_.lastTime = s.t;
                     state_.hasTime = true;
                 }
+            }
+            return;
+        }
+        if (checkInitialisation(s.accel, s.accelValid, s.mag, s.magValid)) {
+            if (std::isfinite(s.t)) {
+                state_.lastTime = s.t;
+                state_.hasTime = true;
             }
             return;
         }
@@ -364,6 +435,81 @@ class Ekf {
     static bool verdict(SensorVerdict& slot, SensorVerdict v) {
         slot = v;
         return v == SensorVerdict::Used;
+    }
+
+    // Any axis beyond `range` (0: no limit).
+    static bool beyondRange(const Vec3& z, T range) {
+        return range > T(0) && !(z.cwiseAbs().maxCoeff() <= range);
+    }
+
+    static T angleBetween(const Vec3& a, const Vec3& b) {
+        return std::atan2(a.cross(b).norm(), a.dot(b));
+    }
+
+    // EkfParams::gyroJumpLimit. False: the reading is held (or refused and counted).
+    bool plausibleGyroStep(const Vec3& z, T r) {
+        if (!(params_.gyroJumpLimit > T(0)) || !(state_.lastDt > T(0))) return true;
+        const StateMatrix& P = state_.P;
+        const Vec3 y = z - ekf::gyroModel<T>(state_.x);
+        const T step = params_.gyroJumpLimit * state_.lastDt;
+        T bound[3];
+        bool jump = false;
+        for (int i = 0; i < 3; ++i) {
+            const int w = ekf::kW + i, b = ekf::kB + i;
+            const T s = P(w, w) + P(b, b) + T(2) * P(w, b) + r;
+            bound[i] = step + T(6) * std::sqrt(s > T(0) ? s : T(0));
+            jump = jump || !(std::abs(y[i]) <= bound[i]);
+        }
+        const bool wasHeld = state_.gyroHeld;
+        state_.gyroHeld = false;
+        if (!jump) {
+            if (wasHeld) ++status_.counters.implausible;  // the held reading was a glitch
+            return true;
+        }
+        bool confirmed = wasHeld;
+        for (int i = 0; i < 3; ++i)
+            confirmed = confirmed && std::abs(z[i] - state_.gyroHeldReading[i]) <= bound[i];
+        if (!confirmed) {
+            if (wasHeld) ++status_.counters.implausible;
+            state_.gyroHeld = true;
+            state_.gyroHeldReading = z;
+            return false;
+        }
+        // Real motion: the last prediction (and the strapdown frame over the held step) used
+        // the old rate; add the rotation the held reading stands for, and let the rate follow.
+        const Vec3 missed = state_.gyroHeldReading - ekf::gyroModel<T>(state_.x);
+        const Quat d = quat::fromRotationVector<T>(Vec3(missed * state_.lastDt));
+        const Quat q = state_.x.template segment<4>(ekf::kQ);
+        state_.x.template segment<4>(ekf::kQ) = quat::normalized<T>(quat::multiply(q, d));
+        state_.strapdown = quat::normalized<T>(quat::multiply(state_.strapdown, d));
+        for (int i = 0; i < 3; ++i) state_.P(ekf::kW + i, ekf::kW + i) += y[i] * y[i];
+        return true;
+    }
+
+    enum class StepCheck : std::uint8_t { Plausible, Held, Confirmed };
+
+    // EkfParams::accelJumpLimit, against the last reading used.
+    StepCheck accelStep(const Vec3& z) {
+        const T limit = params_.accelJumpLimit;
+        const bool wasHeld = state_.accelHeld;
+        state_.accelHeld = false;
+        StepCheck out = StepCheck::Plausible;
+        if (limit > T(0) && state_.accelLastValid &&
+            !((z - state_.accelLastReading).norm() <= limit)) {
+            if (wasHeld && (z - state_.accelHeldReading).norm() <= limit) {
+                out = StepCheck::Confirmed;
+            } else {
+                if (wasHeld) ++status_.counters.implausible;
+                state_.accelHeld = true;
+                state_.accelHeldReading = z;
+                return StepCheck::Held;
+            }
+        } else if (wasHeld) {
+            ++status_.counters.implausible;  // the held reading was a glitch
+        }
+        state_.accelLastReading = z;
+        state_.accelLastValid = true;
+        return out;
     }
 
     // A reading that stayed within `deviation` of its low-pass (rest detection).
@@ -439,14 +585,19 @@ class Ekf {
             tau = std::min(tau, params_.accelFilterDriftLimit / (T(3) * std::sqrt(biasVariance)));
         const Vec3 inFrame = quat::rotateBodyToEarth<T>(state_.strapdown, z);
         const T deviation = z.norm() - params_.gravity;
+        // One shock or glitch must not hold the weight down for seconds: each reading's
+        // deviation counts up to the rejection threshold.
+        const T activity = std::min(deviation * deviation,
+                                    params_.accelRejectThreshold * params_.accelRejectThreshold);
         if (!state_.accelFilterStarted) {
+            if (!(std::abs(deviation) <= params_.accelRejectThreshold)) return z;
             state_.accelFiltered = inFrame;
-            state_.accelActivity = deviation * deviation;
+            state_.accelActivity = activity;
             state_.accelFilterStarted = true;
         } else {
             const T alpha = lowPassGain(tau);
             state_.accelFiltered += alpha * (inFrame - state_.accelFiltered);
-            state_.accelActivity += alpha * (deviation * deviation - state_.accelActivity);
+            state_.accelActivity += alpha * (activity - state_.accelActivity);
         }
         return quat::rotateEarthToBody<T>(state_.strapdown, state_.accelFiltered);
     }

@@ -94,12 +94,45 @@ struct EkfParams {
     // shorter than this cannot turn it. 0 disables.
     T magRecoveryS{T(60)};
 
+    // --- Plausibility (issue 15): readings no sensor or motion produces ---
+    // Refused before they reach any filter, counted (EkfCounters::implausible) and reported
+    // (SensorVerdict::Implausible). Range, per axis, in the sensor's unit: beyond the GY-85's
+    // chips at their widest ranges (ITG-3205 2000 deg/s, ADXL345 16 g, HMC5883L 8.1 G), a
+    // reading is a corrupted transfer (or saturated, and then wrong too). 0 disables.
+    T gyroRange{T(34.9)};  // rad/s
+    T accelRange{T(157)};  // m/s^2
+    T magRange{T(810)};    // uT
+    // A gyro reading that departs from the estimated rate on any axis by more than
+    // gyroJumpLimit * dt plus 6 innovation sigmas needs an angular acceleration above
+    // gyroJumpLimit, rad/s^2 (hand-held fast rotation stays below 300): it is held, not used.
+    // When the next reading confirms it (within the same bound of it) the motion is real: the
+    // rotation the held reading would have added is added and the rate follows; otherwise it
+    // was a glitch and is counted. 0 disables.
+    T gyroJumpLimit{T(500)};
+    // An accelerometer reading more than accelJumpLimit, m/s^2, from the previous one is held
+    // the same way (hand-held swings reach 3-5 g from one 100 Hz sample to the next, rarely; a
+    // corrupted transfer anything): confirmed by the next reading it is used (both enter the
+    // low-pass), else refused and counted. It keeps a bad reading out of the 3 s low-pass, where
+    // its pull on the tilt would take seconds to fade. 0 disables.
+    T accelJumpLimit{T(30)};
+    // Initialisation check: while the reading the attitude was initialised from (TRIAD) is not
+    // confirmed by a later one, accelerometer direction within initAgreementAngle, rad, and
+    // field within magNormTolerance / magDipTolerance, each reading that disagrees initialises
+    // again from itself; at most initCheckSamples readings are checked. A glitch at power-up
+    // then costs one sample, not the attitude. 0 samples disables.
+    T initAgreementAngle{T(0.087)};  // 5 deg
+    int initCheckSamples{20};
+
     // --- Rest detection (zero-rate update for the gyro bias) ---
     // At rest when, for restTimeS, s, every gyro, accelerometer and magnetometer reading stays
     // within these deviations of its own low-pass (time constant restFilterTimeS, s), and the
     // bias-corrected rate is below restRateLimit, rad/s. A constant-rate turn keeps the gyro
     // steady but not the magnetometer. At rest the body rate is measured as zero with
-    // restRateNoise, rad/s, which makes the bias the gyro's average. restTimeS 0 disables.
+    // restRateNoise, rad/s, which makes the bias the gyro's average. The rate test passes with
+    // either the raw gyro average or the bias-corrected one below restRateLimit, so a bias
+    // estimate thrown off (a glitch, a wrong start) cannot keep the filter from finding rest
+    // (and the wrong bias turns the strapdown frame, which holds the accelerometer low-pass,
+    // and with it the tilt, off for good). restTimeS 0 disables.
     T restTimeS{T(1.5)};
     T restFilterTimeS{T(0.5)};
     T restGyroDeviation{T(0.0175)};  // 1 deg/s

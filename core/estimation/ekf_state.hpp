@@ -41,6 +41,19 @@ struct EkfState {
     bool gyroSteady{false}, accelSteady{false}, magSteady{false};
     bool gyroRestStarted{false}, accelRestStarted{false}, magRestStarted{false};
     T restTime{0};  // s at rest so far
+    // A gyro reading held as a jump (EkfParams::gyroJumpLimit) until the next one confirms it.
+    quat::Vec3<T> gyroHeldReading{quat::Vec3<T>::Zero()};
+    bool gyroHeld{false};
+    // The same for the accelerometer (EkfParams::accelJumpLimit), against the last reading used.
+    quat::Vec3<T> accelHeldReading{quat::Vec3<T>::Zero()};
+    quat::Vec3<T> accelLastReading{quat::Vec3<T>::Zero()};
+    bool accelHeld{false};
+    bool accelLastValid{false};
+    // The initialisation's readings, until a later one agrees (EkfParams::initCheckSamples).
+    quat::Vec3<T> initAccel{quat::Vec3<T>::Zero()};
+    quat::Vec3<T> initMag{quat::Vec3<T>::Zero()};
+    bool initMagUsable{false};
+    int initChecksLeft{0};
 
     bool operator==(const EkfState& o) const {
         return x == o.x && P == o.P && magReference == o.magReference &&
@@ -58,7 +71,12 @@ struct EkfState {
                gyroSteady == o.gyroSteady && accelSteady == o.accelSteady &&
                magSteady == o.magSteady && gyroRestStarted == o.gyroRestStarted &&
                accelRestStarted == o.accelRestStarted && magRestStarted == o.magRestStarted &&
-               restTime == o.restTime;
+               restTime == o.restTime && gyroHeldReading == o.gyroHeldReading &&
+               gyroHeld == o.gyroHeld && accelHeldReading == o.accelHeldReading &&
+               accelLastReading == o.accelLastReading && accelHeld == o.accelHeld &&
+               accelLastValid == o.accelLastValid && initAccel == o.initAccel &&
+               initMag == o.initMag && initMagUsable == o.initMagUsable &&
+               initChecksLeft == o.initChecksLeft;
     }
 };
 
@@ -71,6 +89,7 @@ enum class SensorVerdict : std::uint8_t {
     NormMismatch,    // | |m| / |m_ref| - 1 | above magNormTolerance
     DipMismatch,     // dip angle off the reference by more than magDipTolerance
     InnovationGate,  // chi-square gate
+    Implausible,     // beyond the sensor's range, or a gyro jump no motion makes
     NoReference,     // magnetic reference unknown (filter not initialised)
     NotInitialised,
 };
@@ -91,6 +110,8 @@ inline const char* toString(SensorVerdict v) {
             return "dip angle off reference";
         case SensorVerdict::InnovationGate:
             return "innovation gate";
+        case SensorVerdict::Implausible:
+            return "implausible";
         case SensorVerdict::NoReference:
             return "no magnetic reference";
         case SensorVerdict::NotInitialised:
@@ -113,6 +134,9 @@ struct EkfCounters {
     std::uint32_t recoveries{0};        // uncertainty raised after a long rejection (see EkfParams)
     std::uint32_t restUpdates{0};       // zero-rate updates (steps detected at rest)
     std::uint32_t referenceRelearns{0};  // relearnMagneticReference() calls
+    // Readings refused as implausible (EkfParams: beyond range, a gyro jump not confirmed)
+    std::uint32_t implausible{0};
+    std::uint32_t reinitialisations{0};  // the initial reading not confirmed: initialised again
 };
 
 // Read-only view of what the filter did on the last step (for a GUI or a log).

@@ -2,11 +2,12 @@ imu_add_test(test_firmware
   SOURCES test_drivers.cpp test_nmea.cpp test_nmea_out_of_range.cpp test_param_storage.cpp
     test_host_port.cpp test_nmea_captures.cpp test_attitude_recovery_fuzz.cpp
   LIBS imufirmware)
-# The EKF regression test replays fuzz/known/ inputs with the fuzz target's own decoder.
+# The EKF regression test replays the fuzz seeds (fuzz/corpus/ekf/) with the fuzz target's own
+# decoder.
 target_include_directories(test_firmware PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 target_compile_definitions(test_firmware PRIVATE
   IMU_NMEA_CAPTURES="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  IMU_FUZZ_KNOWN_DIR="${CMAKE_SOURCE_DIR}/fuzz/known")
+  IMU_FUZZ_EKF_CORPUS="${CMAKE_SOURCE_DIR}/fuzz/corpus/ekf")
 
 # The portable firmware headers must compile without exceptions and RTTI (the bare-metal build).
 add_library(firmware_portability_check STATIC portability_check.cpp)

@@ -1,13 +1,15 @@
-// fuzz_ekf_recovery's findings (fuzz/known/ekf_recovery/): after a few cycles of glitchy
-// samples, 10 s of clean data at rest must bring the firmware's tilt within 2 deg. A known
-// failure (issue #15): the first finding leaves 36.8 deg for 5 s and 4.0 deg after 10 s.
-// The attitude stays finite and unit throughout (that part is asserted).
+// fuzz_ekf_recovery's bound on the committed seeds (fuzz/corpus/ekf/, among them the target's first
+// finding of issue #15: 54 cycles of glitchy counts that left the tilt 36.8 deg for 5 s and 4.0
+// deg after 10 s at rest): after the garbage, 10 s of clean data at rest must bring the
+// firmware's tilt within 2 deg (the fuzz target's invariant), and 2 s within 2 deg for the
+// issue's finding. The attitude stays finite and unit throughout.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 #include "ekf_garbage.hpp"
@@ -19,10 +21,10 @@ std::vector<std::uint8_t> readBytes(const std::filesystem::path& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(AttitudeRecoveryFuzz, KnownFindingsRecoverTiltWithin2DegAfter10sAtRest) {
-    const std::filesystem::path dir = IMU_FUZZ_KNOWN_DIR "/ekf_recovery";
+TEST(AttitudeRecoveryFuzz, SeedsRecoverTiltWithin2DegAtRest) {
+    const std::filesystem::path dir = IMU_FUZZ_EKF_CORPUS;
     ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
-    int inputs = 0, failing = 0;
+    int inputs = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         const std::vector<std::uint8_t> bytes = readBytes(entry.path());
         imu::fuzz::GarbageRun run;
@@ -31,21 +33,26 @@ TEST(AttitudeRecoveryFuzz, KnownFindingsRecoverTiltWithin2DegAfter10sAtRest) {
             ASSERT_NEAR(filter.attitude().norm(), 1.0f, 1e-3f);
         });
         const auto rest = imu::fuzz::restSample();
+        double tiltAt2s = 0;
         for (int i = 0; i < 1000; ++i) {
             run.nowUs += 10000;
             run.filter.update(rest, run.nowUs);
+            if (i == 199) tiltAt2s = imu::fuzz::tiltDeg(run.filter.attitude());
         }
         ASSERT_TRUE(run.filter.attitude().allFinite());
         const double tilt = imu::fuzz::tiltDeg(run.filter.attitude());
-        std::printf("%s: tilt %.3f deg after 10 s at rest\n", entry.path().filename().c_str(),
-                    tilt);
+        std::printf(
+            "%s: tilt %.3f deg after 2 s, %.3f deg after 10 s at rest; %u implausible "
+            "readings refused\n",
+            entry.path().filename().c_str(), tiltAt2s, tilt,
+            run.filter.ekf().status().counters.implausible);
+        EXPECT_LE(tilt, 2.0) << entry.path();
+        if (entry.path().filename().string().find("issue15") != std::string::npos) {
+            EXPECT_LE(tiltAt2s, 2.0) << entry.path();
+        }
         ++inputs;
-        if (tilt > 2.0) ++failing;
     }
-    ASSERT_GT(inputs, 0);
-    if (failing > 0)
-        GTEST_SKIP() << "KNOWN FAILURE (issue #15): " << failing << " of " << inputs
-                     << " glitch inputs leave the tilt beyond 2 deg after 10 s at rest";
+    EXPECT_GT(inputs, 0);
 }
 
 }  // namespace
