@@ -155,6 +155,7 @@ class Ekf {
         state_.strapdownDt = T(0);
         state_.gyroHeld = false;
         state_.accelHeld = false;
+        state_.accelListening = true;
         state_.initChecksLeft = 0;
         state_.initialised = true;
     }
@@ -271,8 +272,9 @@ class Ekf {
         const Vec3 ref(T(0), T(0), -params_.gravity);
         const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold,
                                        status_.accelInnovation, status_.accelInnovationWeight);
+        if (used && status_.accelInnovationWeight >= T(0.5)) state_.accelListening = false;
         trackAccelDisagreement(!used || status_.accelInnovationWeight < T(0.5),
-                               gravityOnly && state_.restTime > T(0));
+                               gravityOnly && state_.restTime > T(0), zRaw);
         if (!used) {
             ++status_.counters.accelRejected;
             return verdict(status_.accel, SensorVerdict::InnovationGate);
@@ -523,17 +525,21 @@ class Ekf {
         return (z - filtered).norm() < deviation;
     }
 
-    // See EkfParams::accelRecoveryS: the clock runs only on readings of gravity alone.
-    void trackAccelDisagreement(bool disagrees, bool gravityOnly) {
+    // See EkfParams::accelRecoveryVelocity: integrated only over readings of gravity alone.
+    void trackAccelDisagreement(bool disagrees, bool gravityOnly, const Vec3& zRaw) {
         if (!disagrees) {
-            state_.accelOutlierTime = T(0);
+            state_.accelDisagreementVelocity.setZero();
             return;
         }
         if (!gravityOnly) return;
-        state_.accelOutlierTime += state_.lastDt;
-        if (!(params_.accelRecoveryS > T(0)) || state_.accelOutlierTime < params_.accelRecoveryS)
+        const Vec3 a =
+            quat::rotateBodyToEarth<T>(attitude(), zRaw) + Vec3(T(0), T(0), params_.gravity);
+        state_.accelDisagreementVelocity += a * state_.lastDt;
+        if (!(params_.accelRecoveryVelocity > T(0)) ||
+            !(state_.accelDisagreementVelocity.norm() > params_.accelRecoveryVelocity))
             return;
-        state_.accelOutlierTime = T(0);
+        state_.accelDisagreementVelocity.setZero();
+        state_.accelListening = true;
         ++status_.counters.recoveries;
         StateMatrix& P = state_.P;
         const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
@@ -655,7 +661,9 @@ class Ekf {
             const quat::Mat3<T> s =
                 h.lazyProduct(pht.template topRows<4>()) + r * quat::Mat3<T>::Identity();
             const T d2 = y.dot(s.inverse() * y);
-            if (params_.innovationGate > T(0) && d2 > params_.innovationGate) return false;
+            if (params_.innovationGate > T(0) && !state_.accelListening &&
+                d2 > params_.innovationGate)
+                return false;
             if (softThreshold > T(0) && d2 > softThreshold) {
                 weightOut = softThreshold / d2;
                 r /= weightOut;

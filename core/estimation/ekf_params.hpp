@@ -77,16 +77,24 @@ struct EkfParams {
     // (unknown attitude) keeps d^2 small, so convergence is not slowed. 0 disables.
     T accelInnovationThreshold{T(16)};
     T magInnovationThreshold{T(16)};
-    // Hard: chi-square threshold above which the sensor is skipped; 0 disables.
-    T innovationGate{T(0)};
-    // Recovery: when the filtered accelerometer has disagreed with the attitude (innovation
-    // weight below 1/2) for accelRecoveryS, s, while every raw reading in that time had the
-    // magnitude of gravity alone (within accelRecoveryGravityTolerance, m/s^2), the attitude and
-    // bias uncertainty go back to their initial sigmas: the filter went wrong (e.g. a wrong
-    // bias learned during an accelerating start) and listens to the sensors again. Readings
-    // off g (vibration, translation, turns) pause the clock, so it cannot lock onto an
-    // acceleration. 0 disables.
-    T accelRecoveryS{T(5)};
+    // Hard: chi-square threshold (3 degrees of freedom) above which the accelerometer is
+    // skipped; 0 disables. A sustained acceleration (2 m/s^2 for 10 s: 11 deg of apparent tilt)
+    // is soft-weighted only by 16 / d^2 and still pulls the tilt 6 deg over 10 s; gated it
+    // pulls 1.5 deg. The gate is open from the initialisation or a recovery until the
+    // accelerometer first agrees (a wrong start converges as before); a filter that went wrong
+    // later comes back through accelRecoveryVelocity.
+    T innovationGate{T(30)};
+    // Recovery: while the filtered accelerometer disagrees with the attitude (innovation weight
+    // below 1/2) and the raw readings have the magnitude of gravity alone (within
+    // accelRecoveryGravityTolerance, m/s^2), the disagreement is integrated as the velocity it
+    // would mean (raw specific force in the earth frame plus gravity). When that exceeds
+    // accelRecoveryVelocity, m/s, it cannot be acceleration (no vehicle this board rides on
+    // keeps accelerating that long; a car pulling away at 2 m/s^2 for 10 s reaches 20 m/s) and
+    // the filter went wrong (e.g. a wrong bias learned during an accelerating start): the
+    // attitude and bias uncertainty go back to their initial sigmas. A 30 deg error recovers
+    // after 5 s, 10 deg after 15 s. A timer (the former accelRecoveryS, 5 s) locked onto any
+    // acceleration held longer than it. 0 disables.
+    T accelRecoveryVelocity{T(25)};
     T accelRecoveryGravityTolerance{T(0.3)};
     // When the heading update has been de-weighted (innovation test) for this long, s, the
     // heading uncertainty (only the rotation about the vertical) is raised to

@@ -31,9 +31,10 @@ struct EkfState {
     quat::Vec3<T> accelFiltered{quat::Vec3<T>::Zero()};  // m/s^2, strapdown frame
     T accelActivity{0};  // (m/s^2)^2, low-pass of (|a| - g)^2 over the same window
     bool accelFilterStarted{false};
-    T strapdownDt{0};       // s predicted but not yet integrated into the strapdown frame
-    T accelOutlierTime{0};  // s the accelerometer has disagreed (see accelRecoveryS)
-    T magOutlierTime{0};    // s the heading update has been de-weighted
+    T strapdownDt{0};  // s predicted but not yet integrated into the strapdown frame
+    // m/s, the accelerometer's disagreement as a velocity (see accelRecoveryVelocity)
+    quat::Vec3<T> accelDisagreementVelocity{quat::Vec3<T>::Zero()};
+    T magOutlierTime{0};  // s the heading update has been de-weighted
     // Rest detection: each sensor's low-pass and whether this step's reading stayed near it.
     quat::Vec3<T> gyroRestFiltered{quat::Vec3<T>::Zero()};
     quat::Vec3<T> accelRestFiltered{quat::Vec3<T>::Zero()};
@@ -49,6 +50,9 @@ struct EkfState {
     quat::Vec3<T> accelLastReading{quat::Vec3<T>::Zero()};
     bool accelHeld{false};
     bool accelLastValid{false};
+    // The hard innovation gate is open (EkfParams::innovationGate) from the initialisation or a
+    // recovery until the accelerometer first agrees with the attitude.
+    bool accelListening{true};
     // The initialisation's readings, until a later one agrees (EkfParams::initCheckSamples).
     quat::Vec3<T> initAccel{quat::Vec3<T>::Zero()};
     quat::Vec3<T> initMag{quat::Vec3<T>::Zero()};
@@ -65,7 +69,8 @@ struct EkfState {
                hasTime == o.hasTime && lastTime == o.lastTime && lastDt == o.lastDt &&
                strapdown == o.strapdown && accelFiltered == o.accelFiltered &&
                accelActivity == o.accelActivity && accelFilterStarted == o.accelFilterStarted &&
-               strapdownDt == o.strapdownDt && accelOutlierTime == o.accelOutlierTime &&
+               strapdownDt == o.strapdownDt &&
+               accelDisagreementVelocity == o.accelDisagreementVelocity &&
                magOutlierTime == o.magOutlierTime && gyroRestFiltered == o.gyroRestFiltered &&
                accelRestFiltered == o.accelRestFiltered && magRestFiltered == o.magRestFiltered &&
                gyroSteady == o.gyroSteady && accelSteady == o.accelSteady &&
@@ -74,9 +79,9 @@ struct EkfState {
                restTime == o.restTime && gyroHeldReading == o.gyroHeldReading &&
                gyroHeld == o.gyroHeld && accelHeldReading == o.accelHeldReading &&
                accelLastReading == o.accelLastReading && accelHeld == o.accelHeld &&
-               accelLastValid == o.accelLastValid && initAccel == o.initAccel &&
-               initMag == o.initMag && initMagUsable == o.initMagUsable &&
-               initChecksLeft == o.initChecksLeft;
+               accelLastValid == o.accelLastValid && accelListening == o.accelListening &&
+               initAccel == o.initAccel && initMag == o.initMag &&
+               initMagUsable == o.initMagUsable && initChecksLeft == o.initChecksLeft;
     }
 };
 

@@ -162,23 +162,24 @@ TEST(Ekf, DeweightsAccelerometerUnderLinearAcceleration) {
     Ekf<double> ekf;
     ekf.setMagneticReference(c.earthField);
     double worst = 0, minWeight = 1;
+    bool gated = false;
     for (std::size_t k = 0; k < run.samples.size(); ++k) {
         ekf.step(run.samples[k]);
         if (run.samples[k].t > 2) {
             worst = std::max(worst, attitudeErrorDeg(ekf.attitude(), run.truth[k].q));
             minWeight =
                 std::min(minWeight, ekf.status().accelWeight * ekf.status().accelInnovationWeight);
+            gated = gated || ekf.status().accel == SensorVerdict::InnovationGate;
         }
     }
     std::printf(
         "linear acceleration 2 m/s^2 for 10 s: worst attitude error %.3f deg, accel "
         "weight down to %.4f\n",
         worst, minWeight);
-    if (worst >= 2.0)
-        GTEST_SKIP() << "KNOWN FAILURE (issue #12): the low-passed accelerometer follows a "
-                        "sustained acceleration after its 3 s window; worst "
-                     << worst << " deg";
-    EXPECT_LT(minWeight, 0.05);
+    // Before issue 12's fix: 11 deg (the 5 s recovery timer locked onto the acceleration; with
+    // no recovery the soft weighting alone still let it pull 6.3 deg).
+    EXPECT_LT(worst, 2.0);
+    EXPECT_TRUE(gated || minWeight < 0.05);
 }
 
 TEST(Ekf, RejectsMagnetometerDuringDisturbance) {

@@ -21,13 +21,18 @@ using Vec3 = quat::Vec3<double>;
 using Quat = quat::Quat<double>;
 
 // Parameters that leave only the model's arithmetic: no accelerometer pre-filter, no rest
-// updates, no recoveries, no field checks. The de-weighting and the soft innovation
+// updates, no recoveries, no field checks, no hard gate, no plausibility checks. The
+// de-weighting and the soft innovation
 // thresholds stay (the reference does them too).
 EkfParams<double> referenceParams() {
     EkfParams<double> p;
     p.accelTimeConstant = 0;
     p.restTimeS = 0;
-    p.accelRecoveryS = 0;
+    p.accelRecoveryVelocity = 0;
+    p.innovationGate = 0;
+    p.gyroJumpLimit = 0;
+    p.accelJumpLimit = 0;
+    p.initCheckSamples = 0;
     p.magRecoveryS = 0;
     p.magNormTolerance = 10;
     p.magDipTolerance = 10;

@@ -123,9 +123,8 @@ TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
 // deg. 5 deg max, 1.5 deg RMS (the turns take a quarter of the loop). 120 s: the start and 4
 // corners.
 TEST(SimProfileAccuracy, DriveStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5,
-                 "5.1-5.4 deg max and 2.4 deg RMS: the tilt runs off while the turn-on gyro bias "
-                 "(3 deg/s) is still unknown at the start (the old filter: 5.39 deg max)");
+    // Before issue 12's fix: 5.1-5.4 deg max and 2.4 deg RMS.
+    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5);
 }
 
 }  // namespace
