@@ -87,8 +87,20 @@ bool setParam(const std::string& spec) {
         {"magDipTolerance", &EkfParams<double>::magDipTolerance},
         {"accelInnovationThreshold", &EkfParams<double>::accelInnovationThreshold},
         {"magInnovationThreshold", &EkfParams<double>::magInnovationThreshold},
-        {"accelRecoveryS", &EkfParams<double>::accelRecoveryS},
+        {"accelRecoveryVelocity", &EkfParams<double>::accelRecoveryVelocity},
         {"magRecoveryS", &EkfParams<double>::magRecoveryS},
+        {"accelJumpLimit", &EkfParams<double>::accelJumpLimit},
+        {"innovationGate", &EkfParams<double>::innovationGate},
+        {"gyroRange", &EkfParams<double>::gyroRange},
+        {"accelRange", &EkfParams<double>::accelRange},
+        {"magRange", &EkfParams<double>::magRange},
+        {"gyroJumpLimit", &EkfParams<double>::gyroJumpLimit},
+        {"initAgreementAngle", &EkfParams<double>::initAgreementAngle},
+        {"restRateLimit", &EkfParams<double>::restRateLimit},
+        {"restAccelDeviation", &EkfParams<double>::restAccelDeviation},
+        {"restFilterTimeS", &EkfParams<double>::restFilterTimeS},
+        {"accelRecoveryGravityTolerance", &EkfParams<double>::accelRecoveryGravityTolerance},
+        {"restRateNoise", &EkfParams<double>::restRateNoise},
     };
     for (const auto& f : fields)
         if (name == f.name) {
