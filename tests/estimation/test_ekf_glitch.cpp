@@ -17,23 +17,24 @@
 #include "estimation/cycle_estimator.hpp"
 #include "estimation/filter_runner.hpp"
 #include "math/euler.hpp"
+#include "math/units.hpp"
+#include "sensors/gy85.hpp"
 
 using namespace imu;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kTiltBoundDeg = 1.0;
 constexpr double kTiltRecoveryS = 2.0;
 constexpr double kHeadingBoundDeg = 3.0;
 constexpr double kHeadingRecoveryS = 10.0;
-constexpr float kG = 9.80665f;
+constexpr float kG = units::standardGravity<float>;
 
 // The GY-85's scale factors (as fuzz/ekf_garbage.hpp): counts to SI units.
-constexpr float kGyroRadPerCount = float(1.0 / 14.375 * kDeg);  // ITG-3205
-constexpr float kAccelMs2PerCount = 0.0039f * kG;               // ADXL345 full resolution
-constexpr float kMagUtPerCount = 100.0f / 1090.0f;              // HMC5883L gain 1
+constexpr float kGyroRadPerCount = gy85::itg3205::kRadPerSecondPerLsb<float>;
+constexpr float kAccelMs2PerCount =
+    float(gy85::adxl345::kMilliGPerLsb / units::kMilliGPerG) * units::standardGravity<float>;
+constexpr float kMagUtPerCount = gy85::hmc5883l::kMicroTeslaPerLsb<float>[1];  // GN1
 
 const quat::Vec3<float> kField(20, 0, 45);  // uT NED at the test site: 49.2 uT, 66 deg dip
 
@@ -51,12 +52,12 @@ struct Recovery {
 
 double tiltDeg(const quat::Quat<float>& q) {
     const quat::Vec3<float> down = quat::rotateBodyToEarth(q, quat::Vec3<float>(0, 0, 1));
-    return std::acos(std::clamp(double(down[2]), -1.0, 1.0)) / kDeg;
+    return units::radToDeg(std::acos(std::clamp(double(down[2]), -1.0, 1.0)));
 }
 
 double headingDeg(const quat::Quat<float>& q) {
     const quat::Vec3<float> x = quat::rotateBodyToEarth(q, quat::Vec3<float>(1, 0, 0));
-    return std::atan2(double(x[1]), double(x[0])) / kDeg;
+    return units::radToDeg(std::atan2(double(x[1]), double(x[0])));
 }
 
 // At rest, level, heading north: a small turn-on gyro bias and white noise on every sensor.
@@ -107,7 +108,7 @@ Recovery runAtRest(const std::vector<Glitch>& glitches, bool fieldConfigured, do
     r.headingRecoveredS = (lastHeadingOut - lastGlitch) * 0.01;
     r.finalTiltDeg = tiltDeg(est.attitude());
     r.finalHeadingDeg = headingDeg(est.attitude());
-    r.finalBiasDegS = est.gyroBias().cast<double>().norm() / kDeg;
+    r.finalBiasDegS = units::radToDeg(est.gyroBias().cast<double>().norm());
     r.implausible = est.ekf().status().counters.implausible;
     return r;
 }
@@ -216,8 +217,8 @@ TEST(EkfGlitch, CsvValuesNear1e30AreRefused) {
         ImuSample<double> s;
         s.t = k * 0.01;
         s.gyro = 0.0035 * quat::Vec3<double>(n(rng), n(rng), n(rng));
-        s.accel =
-            quat::Vec3<double>(0, 0, -9.80665) + 0.02 * quat::Vec3<double>(n(rng), n(rng), n(rng));
+        s.accel = quat::Vec3<double>(0, 0, -units::kStandardGravity) +
+                  0.02 * quat::Vec3<double>(n(rng), n(rng), n(rng));
         s.mag = field + 0.2 * quat::Vec3<double>(n(rng), n(rng), n(rng));
         if (k == 3 || k == 50 || k == 51 || k == 120) {
             s.gyro = quat::Vec3<double>(1e30, -1e30, 3e29);
@@ -233,7 +234,7 @@ TEST(EkfGlitch, CsvValuesNear1e30AreRefused) {
     for (const auto& rec : run.records)
         if (rec.t > 1.2 + 2.0)
             worstTiltAfter2s = std::max(worstTiltAfter2s, tiltDeg(rec.q.cast<float>()));
-    const double bias = run.finalGyroBias.norm() / kDeg;
+    const double bias = units::radToDeg(run.finalGyroBias.norm());
     std::printf(
         "rows of 1e30: worst tilt from 2 s after the last %.3f deg, |bias| %.4f deg/s, %u "
         "implausible readings refused\n",
