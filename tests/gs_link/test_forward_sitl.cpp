@@ -15,11 +15,11 @@
 #include <mutex>
 #include <thread>
 
+#include "../support/sitl_child.hpp"
 #include "protocol/encoder.hpp"
 #include "protocol/msg_param.hpp"
 #include "protocol/parser.hpp"
 #include "protocol/text.hpp"
-#include "../support/sitl_child.hpp"
 #include "vehicle/clock.hpp"
 #include "vehicle/mavlink_telemetry_source.hpp"
 
@@ -42,16 +42,7 @@ bool waitUntil(Pred pred, double seconds) {
 class ForwardClient {
   public:
     ForwardClient() {
-        fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-        const int big = 8 << 20;
-        ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
-        sockaddr_in a{};
-        a.sin_family = AF_INET;
-        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a);
-        socklen_t len = sizeof a;
-        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
-        port_ = ntohs(a.sin_port);
+        fd_ = test::bindLoopback(SOCK_DGRAM, port_, 8 << 20);
         thread_ = std::thread([this] { run(); });
     }
     ~ForwardClient() {

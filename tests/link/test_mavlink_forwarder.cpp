@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/loopback_socket.hpp"
 #include "link/mavlink_forwarder.hpp"
 #include "protocol/encoder.hpp"
 #include "protocol/msg_system.hpp"
@@ -22,18 +23,9 @@ using namespace imu;
 namespace {
 
 struct UdpSocket {
+    int port{0};  // before fd: the constructor sets it while binding fd
     int fd{-1};
-    int port{0};
-    UdpSocket() {
-        fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-        sockaddr_in a{};
-        a.sin_family = AF_INET;
-        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-        socklen_t len = sizeof a;
-        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-        port = ntohs(a.sin_port);
-    }
+    UdpSocket() : fd(test::bindLoopback(SOCK_DGRAM, port)) {}
     ~UdpSocket() { ::close(fd); }
     // One datagram within `ms`, with the sender's address; empty when none came.
     std::vector<std::uint8_t> receive(int ms, sockaddr_in* from = nullptr) {

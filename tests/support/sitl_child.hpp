@@ -2,10 +2,6 @@
 // imu-sitl (or the QEMU launcher, which prints the same lines) as a child process of a test:
 // started with the given arguments, ready once it printed where COM2 listens
 // ("COM2 tcp HOST:PORT", "COM2 pty PATH"); SIGTERM to end it, SIGKILL if it does not.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -14,20 +10,16 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "loopback_socket.hpp"
 
 namespace imu::test {
 
 // A TCP port that was free a moment ago (for a restart on the same port).
 inline int freeTcpPort() {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-    socklen_t len = sizeof a;
-    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-    ::close(fd);
-    return ntohs(a.sin_port);
+    int port = 0;
+    const int fd = bindLoopback(SOCK_STREAM, port);
+    if (fd >= 0) ::close(fd);
+    return port;
 }
 
 class SitlChild {
