@@ -20,6 +20,7 @@
 #include "estimation/ekf_params.hpp"
 #include "estimation/ekf_state.hpp"
 #include "estimation/imu_sample.hpp"
+#include "math/asin.hpp"
 #include "math/euler.hpp"
 
 namespace imu {
@@ -307,8 +308,8 @@ class Ekf {
         status_.magNormRatio = zNorm / refNorm;
         const Quat q = state_.x.template segment<4>(ekf::kQ);
         const Vec3 downBody = ekf::earthToBody<T>(q, Vec3(T(0), T(0), T(1)));
-        const T dipMeasured = std::asin(clampUnit(z.dot(downBody) / (zNorm + T(1e-30))));
-        const T dipReference = std::asin(clampUnit(ref[2] / refNorm));
+        const T dipMeasured = asinViaAtan2(z.dot(downBody) / (zNorm + T(1e-30)));
+        const T dipReference = asinViaAtan2(ref[2] / refNorm);
         status_.magDipError = dipMeasured - dipReference;
         if (std::abs(status_.magNormRatio - T(1)) > params_.magNormTolerance) {
             ++status_.counters.magRejected;
@@ -640,8 +641,6 @@ class Ekf {
         finishUpdate();
         return true;
     }
-
-    static T clampUnit(T v) { return v > T(1) ? T(1) : (v < T(-1) ? T(-1) : v); }
 
     // Sequential scalar updates of z = T(q) ref, linearised once at the prior state (equal to
     // the batch update with a diagonal R).

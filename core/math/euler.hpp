@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "math/asin.hpp"
 #include "math/quaternion.hpp"
 
 namespace imu {
@@ -49,7 +50,7 @@ Euler<T> toEuler(const Quat<T>& qIn) {
         return e;
     }
     e.roll = std::atan2(T(2) * (w * x + y * z), T(1) - T(2) * (x * x + y * y));
-    e.pitch = std::asin(std::clamp(sinPitch, T(-1), T(1)));
+    e.pitch = asinViaAtan2(sinPitch);
     e.yaw = std::atan2(T(2) * (w * z + x * y), T(1) - T(2) * (y * y + z * z));
     return e;
 }
