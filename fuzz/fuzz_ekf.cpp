@@ -6,8 +6,10 @@
 // (target ekf_recovery, built with IMU_FUZZ_EKF_RECOVERY) after the garbage, kRecoverySeconds of
 // clean data at rest bring the tilt within kTiltBoundDeg of level. Its first finding (issue #15:
 // a 36.8 deg tilt still 1.6 deg off after 120 s at rest, fixed by the EKF's plausibility checks)
-// is a seed in fuzz/corpus/ekf/; tests/firmware/test_attitude_recovery_fuzz.cpp replays every
-// seed with the same bound.
+// and its second (a 10 g reading that initialised the attitude upside down, 180 deg for good;
+// fixed by initialising from gravity alone and levelling at a recovery) are seeds in
+// fuzz/corpus/ekf/; tests/firmware/test_attitude_recovery_fuzz.cpp replays every seed with the
+// same bound.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

@@ -13,6 +13,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "estimation/attitude_init.hpp"
 #include "estimation/ekf_covariance.hpp"
@@ -61,13 +62,16 @@ class Ekf {
     }
 
     // TRIAD initialisation from one accelerometer + magnetometer sample. False (and nothing
-    // changes) when the accelerometer reading is unusable.
-    // Readings beyond the sensors' ranges are not used (counted as implausible).
+    // changes) when the accelerometer reading is unusable: beyond the sensor's range (counted as
+    // implausible), or not gravity alone (|a| - g beyond accelRejectThreshold: the direction of
+    // a 10 g shock says nothing about the tilt, and an attitude started upside down from one
+    // sits on the accelerometer model's blind spot).
     bool initialise(const Vec3& accel, const Vec3& mag, bool magUsable = true) {
         if (beyondRange(accel, params_.accelRange)) {
             ++status_.counters.implausible;
             return false;
         }
+        if (!readsGravity(accel)) return false;
         magUsable = magUsable && mag.allFinite() && mag.norm() > T(0) &&
                     !beyondRange(mag, params_.magRange);
         const InitialAttitude<T> init = attitudeFromAccelMag<T>(accel, mag, magUsable);
@@ -99,7 +103,7 @@ class Ekf {
     bool checkInitialisation(const Vec3& accel, bool accelOk, const Vec3& mag, bool magOk) {
         if (!state_.initialised || state_.initChecksLeft <= 0) return false;
         if (!accelOk || !accel.allFinite() || beyondRange(accel, params_.accelRange) ||
-            !(accel.norm() > T(0)))
+            !readsGravity(accel))
             return false;  // no evidence either way
         const int left = state_.initChecksLeft - 1;
         const Quat q = attitude();
@@ -542,6 +546,10 @@ class Ekf {
         state_.accelDisagreementVelocity.setZero();
         state_.accelListening = true;
         ++status_.counters.recoveries;
+        // At rest the reading is gravity alone, and its direction is the tilt. Raising the
+        // uncertainty alone cannot turn an attitude that is upside down: there the model's
+        // slope is zero (the accelerometer's blind spot), and the filter would stay there.
+        levelFromAccel(state_.accelRestStarted ? state_.accelRestFiltered : zRaw);
         StateMatrix& P = state_.P;
         const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
         const T sq = params_.initialAttitudeSigma, sb = params_.initialBiasSigma;
@@ -695,19 +703,39 @@ class Ekf {
 
     static bool zNormPositive(const Vec3& z) { return z.norm() > T(0); }
 
-    // Turns the attitude about a horizontal earth axis (heading unchanged) so the measured
-    // specific force points straight up; only when it is gravity alone (within 2% of g).
+    // The reading could be gravity alone (within the linear-acceleration rejection threshold).
+    bool readsGravity(const Vec3& accel) const {
+        const T n = accel.norm();
+        return n > T(0) && std::abs(n - params_.gravity) <= params_.accelRejectThreshold;
+    }
+
+    // Turns the attitude about a horizontal earth axis so the measured specific force points
+    // straight up; only when it is gravity alone (within accelRecoveryGravityTolerance). Upside
+    // down (the measured down is the estimated up) it rolls about the body's forward axis, so
+    // the heading is kept there too.
     void levelFromAccel(const Vec3& accel) {
         const T n = accel.norm();
-        if (!accel.allFinite() || !(std::abs(n - params_.gravity) < T(0.02) * params_.gravity))
+        if (!accel.allFinite() ||
+            !(std::abs(n - params_.gravity) < params_.accelRecoveryGravityTolerance))
             return;
         const Quat q = attitude();
         const Vec3 downEarth = quat::rotateBodyToEarth<T>(q, Vec3(-accel / n));
         const Vec3 axis = downEarth.cross(Vec3(T(0), T(0), T(1)));
         const T s = axis.norm();
         const T c = downEarth[2];
-        if (!(s > T(1e-9))) return;
-        const Vec3 rotation = axis / s * std::atan2(s, c);
+        Vec3 rotation;
+        if (s > T(1e-6)) {
+            rotation = axis / s * std::atan2(s, c);
+        } else if (c > T(0)) {
+            return;  // level already
+        } else {
+            Vec3 turnAxis = Vec3::Zero();
+            for (int k = 0; k < 3 && !(turnAxis.norm() > T(0.1)); ++k) {
+                const Vec3 bodyAxis = quat::rotateBodyToEarth<T>(q, Vec3::Unit(k));
+                turnAxis = Vec3(bodyAxis[0], bodyAxis[1], T(0));
+            }
+            rotation = turnAxis.normalized() * std::numbers::pi_v<T>;
+        }
         state_.x.template segment<4>(ekf::kQ) =
             quat::normalized<T>(quat::multiply(quat::fromRotationVector<T>(rotation), q));
     }

@@ -92,10 +92,11 @@ struct EkfParams {
     // would mean (raw specific force in the earth frame plus gravity). When that exceeds
     // accelRecoveryVelocity, m/s, it cannot be acceleration (no vehicle this board rides on
     // keeps accelerating that long; a car pulling away at 2 m/s^2 for 10 s reaches 20 m/s) and
-    // the filter went wrong (e.g. a wrong bias learned during an accelerating start): the
-    // attitude and bias uncertainty go back to their initial sigmas. A 30 deg error recovers
-    // after 5 s, 10 deg after 15 s. A timer (the former accelRecoveryS, 5 s) locked onto any
-    // acceleration held longer than it. 0 disables.
+    // the filter went wrong (e.g. a wrong bias learned during an accelerating start): the tilt
+    // is set from the accelerometer (at rest, gravity alone) and the attitude and bias
+    // uncertainty go back to their initial sigmas. A 30 deg error recovers after 5 s at rest,
+    // 10 deg after 15 s, upside down after 1.3 s. A timer (the former accelRecoveryS, 5 s)
+    // locked onto any acceleration held longer than it. 0 disables.
     T accelRecoveryVelocity{T(25)};
     T accelRecoveryGravityTolerance{T(0.3)};
     // When the heading update has been de-weighted (innovation test) for this long, s, the

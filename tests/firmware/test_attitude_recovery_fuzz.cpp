@@ -1,6 +1,7 @@
 // fuzz_ekf_recovery's bound on the committed seeds (fuzz/corpus/ekf/, among them the target's first
 // finding of issue #15: 54 cycles of glitchy counts that left the tilt 36.8 deg for 5 s and 4.0
-// deg after 10 s at rest): after the garbage, 10 s of clean data at rest must bring the
+// deg after 10 s at rest; and its second, shock_reinit_upside_down_ci_run_1: 180 deg for good,
+// test_ekf_wrong_start.cpp): after the garbage, 10 s of clean data at rest must bring the
 // firmware's tilt within 2 deg (the fuzz target's invariant), and 2 s within 2 deg for the
 // issue's finding. The attitude stays finite and unit throughout.
 #include <gtest/gtest.h>

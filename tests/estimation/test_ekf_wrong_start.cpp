@@ -1,0 +1,123 @@
+// A filter that starts wrong must come back once the board is at rest. ekf_recovery's second
+// fuzz finding (fuzz/corpus/ekf/shock_reinit_upside_down_ci_run_1) reinitialised the attitude
+// from a 10 g accelerometer reading pointing up: upside down, where the accelerometer model has
+// no slope, so the updates and the recoveries (which only raised the uncertainty) never moved
+// it: 180.0 deg of tilt after 30 s at rest, 21 recoveries. The fix: no initialisation from a
+// reading that is not gravity alone, and a recovery at rest sets the tilt from the
+// accelerometer. Each case at rest, level, heading north, noise-free and with the GY-85's noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "estimation/cycle_estimator.hpp"
+#include "estimation/ekf.hpp"
+#include "math/units.hpp"
+
+using namespace imu;
+
+namespace {
+
+constexpr float kG = units::standardGravity<float>;
+const quat::Vec3<float> kField(20, 0, 45);  // uT NED: 49.2 uT, 66 deg dip
+constexpr double kTiltBoundDeg = 1.0;
+
+double tiltDeg(const quat::Quat<float>& q) {
+    const quat::Vec3<float> down = quat::rotateBodyToEarth(q, quat::Vec3<float>(0, 0, 1));
+    return units::radToDeg(std::acos(std::clamp(double(down[2]), -1.0, 1.0)));
+}
+
+double headingDeg(const quat::Quat<float>& q) {
+    const quat::Vec3<float> x = quat::rotateBodyToEarth(q, quat::Vec3<float>(1, 0, 0));
+    return units::radToDeg(std::atan2(double(x[1]), double(x[0])));
+}
+
+// One 100 Hz sample at rest, level, heading north; with the GY-85's noise when rng is given.
+ImuSample<float> restSample(double t, std::mt19937* rng) {
+    ImuSample<float> s;
+    s.t = float(t);
+    s.gyroValid = s.accelValid = s.magValid = true;
+    s.accel = quat::Vec3<float>(0, 0, -kG);
+    s.mag = kField;
+    if (rng) {
+        std::normal_distribution<float> gyro(0, 0.01f), accel(0, 0.04f), mag(0, 0.3f);
+        for (int i = 0; i < 3; ++i) {
+            s.gyro[i] += gyro(*rng);
+            s.accel[i] += accel(*rng);
+            s.mag[i] += mag(*rng);
+        }
+    }
+    return s;
+}
+
+// Seconds at rest until the tilt stays within kTiltBoundDeg (of `limitS`); -1 if never.
+double secondsToLevel(Ekf<float>& ekf, double limitS, std::mt19937* rng) {
+    double levelSince = -1;
+    for (int i = 0; i < int(limitS * 100); ++i) {
+        const double t = 1.0 + i * 0.01;
+        ekf.step(restSample(t, rng));
+        const bool level = tiltDeg(ekf.attitude()) <= kTiltBoundDeg;
+        if (!level)
+            levelSince = -1;
+        else if (levelSince < 0)
+            levelSince = i * 0.01;
+    }
+    return levelSince;
+}
+
+class WrongStart : public ::testing::TestWithParam<bool> {};
+
+TEST_P(WrongStart, UpsideDownLevelsAtRestKeepingHeading) {
+    std::mt19937 rng(7);
+    std::mt19937* noise = GetParam() ? &rng : nullptr;
+    Ekf<float> ekf;
+    ekf.setMagneticReference(kField);
+    // Rolled 180 deg about north: the estimate is upside down, heading still north.
+    ekf.initialise(quat::Quat<float>(0, 1, 0, 0));
+    const double s = secondsToLevel(ekf, 20, noise);
+    std::printf(
+        "upside down (%s): level within %.1f deg after %.2f s at rest; tilt %.3f deg, "
+        "heading %.2f deg, %u recoveries\n",
+        noise ? "noise" : "noise-free", kTiltBoundDeg, s, tiltDeg(ekf.attitude()),
+        headingDeg(ekf.attitude()), ekf.status().counters.recoveries);
+    ASSERT_GE(s, 0.0) << "never levelled";
+    EXPECT_LE(s, 5.0);
+    EXPECT_LE(tiltDeg(ekf.attitude()), kTiltBoundDeg);
+    EXPECT_LE(std::abs(headingDeg(ekf.attitude())), 3.0);
+}
+
+TEST_P(WrongStart, TiltedNinetyDegreesLevelsAtRest) {
+    std::mt19937 rng(8);
+    std::mt19937* noise = GetParam() ? &rng : nullptr;
+    Ekf<float> ekf;
+    ekf.setMagneticReference(kField);
+    const float h = units::radPerDeg<float> * 45.0f;  // 90 deg of pitch
+    ekf.initialise(quat::Quat<float>(std::cos(h), 0, std::sin(h), 0));
+    const double s = secondsToLevel(ekf, 20, noise);
+    std::printf("pitched 90 deg (%s): level after %.2f s at rest; tilt %.3f deg\n",
+                noise ? "noise" : "noise-free", s, tiltDeg(ekf.attitude()));
+    ASSERT_GE(s, 0.0) << "never levelled";
+    EXPECT_LE(s, 5.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Noise, WrongStart, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Noisy" : "NoiseFree"; });
+
+// A 10 g reading (a shock) cannot initialise the attitude, nor replace it during the
+// initialisation check; the next reading of gravity alone does.
+TEST(WrongStart, ShockReadingDoesNotInitialise) {
+    Ekf<float> ekf;
+    ImuSample<float> shock = restSample(1.0, nullptr);
+    shock.accel = quat::Vec3<float>(0, 0, 10 * kG);  // pointing up, 10 g
+    ekf.step(shock);
+    EXPECT_FALSE(ekf.initialised());
+    ekf.step(restSample(1.01, nullptr));
+    ASSERT_TRUE(ekf.initialised());
+    shock.t = 1.02f;
+    ekf.step(shock);
+    EXPECT_EQ(ekf.status().counters.reinitialisations, 0u);
+    EXPECT_LE(tiltDeg(ekf.attitude()), 0.01);
+}
+
+}  // namespace
