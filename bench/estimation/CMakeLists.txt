@@ -1,3 +1,3 @@
 imu_add_bench(bench_ekf_step SOURCES bench_ekf_step.cpp LIBS imucore_headers GBENCH)
 imu_add_bench(bench_estimation_accuracy SOURCES bench_estimation_accuracy.cpp LIBS imucore)
-imu_add_bench(bench_real_data SOURCES bench_real_data.cpp LIBS imucore)
+imu_add_bench(bench_real_data SOURCES bench_real_data.cpp reference_floor.cpp LIBS imucore)

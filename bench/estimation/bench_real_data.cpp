@@ -16,6 +16,7 @@
 #include "io/imu_csv.hpp"
 #include "math/frames.hpp"
 #include "math/units.hpp"
+#include "reference_floor.hpp"
 
 namespace {
 
@@ -110,13 +111,16 @@ bool setParam(const std::string& spec) {
     return false;
 }
 
-Score score(const Trial& trial, estimation::FilterKind kind, EkfCounters* counters) {
+Score score(const Trial& trial, estimation::FilterKind kind, EkfCounters* counters,
+            bench::ReferenceFloor* floor) {
     estimation::RunOptions options;
     options.kind = kind;
     options.ekf = gEkf;
     estimation::RunResult run = estimation::runFilter(trial.samples, options);
     for (auto& r : run.records) r.q = frames::toFrame(r.q, EarthFrame::Enu);
     if (counters) *counters = run.ekfCounters;
+    if (floor)
+        *floor = bench::referenceFloor(trial.samples, trial.truth, run.records, gEkf.gravity);
     const estimation::AccuracyReport rep = estimation::compareAttitudes(
         trial.truth, run.records, 0.0, estimation::HeadingReference::Free);
     return {units::radToDeg(rep.total.rms), units::radToDeg(rep.heading.rms),
@@ -192,15 +196,17 @@ int main(int argc, char** argv) {
         dir.c_str(), trials.size());
     std::printf("%-18s", "trial");
     for (auto k : kinds) std::printf(" | %-34s", estimation::filterName(k));
-    std::printf(" | ekf recoveries, rest s\n");
+    std::printf(" | ekf recoveries, rest s | at rest: n, accel, ekf\n");
     std::vector<Score> sums(kinds.size());
     std::vector<double> worstIncl(kinds.size(), 0.0);
+    double floorAccelSum = 0, floorEkfSum = 0;
     for (const auto& t : trials) {
         std::printf("%-18s", t.name.c_str());
         EkfCounters counters;
+        bench::ReferenceFloor floor;
         for (std::size_t i = 0; i < kinds.size(); ++i) {
-            const Score s =
-                score(t, kinds[i], kinds[i] == estimation::FilterKind::Ekf ? &counters : nullptr);
+            const bool ekf = kinds[i] == estimation::FilterKind::Ekf;
+            const Score s = score(t, kinds[i], ekf ? &counters : nullptr, ekf ? &floor : nullptr);
             std::printf(" | %7.2f %7.2f %7.2f (%7.2f)", s.total, s.heading, s.inclination,
                         s.inclinationMax);
             sums[i].total += s.total;
@@ -208,7 +214,11 @@ int main(int argc, char** argv) {
             sums[i].inclination += s.inclination;
             worstIncl[i] = std::max(worstIncl[i], s.inclination);
         }
-        std::printf(" | %u, %.1f\n", counters.recoveries, counters.restUpdates / 100.0);
+        std::printf(" | %u, %.1f | %zu, %.2f, %.2f\n", counters.recoveries,
+                    counters.restUpdates / 100.0, floor.samples, floor.accelRmsDeg,
+                    floor.estimateRmsDeg);
+        floorAccelSum += floor.accelRmsDeg;
+        floorEkfSum += floor.estimateRmsDeg;
     }
     const double n = double(trials.size());
     std::printf("%-18s", "mean");
@@ -219,5 +229,12 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < kinds.size(); ++i)
         std::printf(" | %23s%7.2f%4s", "", worstIncl[i], "");
     std::printf("\n");
+    std::printf(
+        "\nAt rest (|a| within %.2f m/s^2 of g, rate below %.2f rad/s), where gravity alone "
+        "gives the vertical:\nthe accelerometer's vertical against the reference's, RMS, mean "
+        "over the trials: %.2f deg; the EKF's\ntilt error on the same samples: %.2f deg. That is "
+        "the reference's own tilt at rest, which every\nfilter's inclination figure above "
+        "carries.\n",
+        bench::kStaticAccelMs2, bench::kStaticRateRadS, floorAccelSum / n, floorEkfSum / n);
     return 0;
 }
