@@ -11,7 +11,7 @@
 //   - a state that became non-finite restarts the filter (initialised again from this sample);
 //   - a learned reference that every magnetometer sample has contradicted for
 //     kMismatchRelearnSamples is learned again, keeping heading, rate and bias, the tilt set
-//     from the accelerometer when it reads gravity alone (Ekf::relearnMagneticReference). It
+//     from the accelerometer when at rest (Ekf::relearnMagneticReference). It
 //     used to restart the whole filter, which made yaw and rate jump every few seconds when
 //     the magnetometer is not calibrated and the board tumbles.
 // Header-only, no heap, no exceptions.
@@ -121,7 +121,7 @@ class CycleEstimator {
         if (magnetic_.fieldUt <= T(0) &&
             (relearnPending_ || magMismatchRun_ >= kMismatchRelearnSamples)) {
             ++counters_.referenceRelearns;
-            ekf_.relearnMagneticReference(s.accel, s.accelOk);
+            ekf_.relearnMagneticReference();
             magMismatchRun_ = 0;
             relearnPending_ = false;
         }

@@ -133,12 +133,13 @@ class Ekf {
     // Learns the field reference again from the next magnetometer samples, for a reference
     // taken from the data that no longer fits (calibration changed, or learned while the
     // attitude was wrong, e.g. tilted by an accelerating start). Heading, rate and bias are
-    // kept (the filter's north stays where it is); when `accel` (specific force, m/s^2) reads
-    // gravity alone, the tilt is first set from it, so the new reference is not learned in a
-    // wrong tilt. No effect on an external reference.
-    void relearnMagneticReference(const Vec3& accel, bool accelUsable) {
+    // kept (the filter's north stays where it is); at rest the tilt is first set from the
+    // accelerometer, so the new reference is not learned in a wrong tilt. (In motion one raw
+    // reading is not gravity alone even when its magnitude is: levelling from it made the tilt
+    // jump 1-2 deg at each relearn of a tumble.) No effect on an external reference.
+    void relearnMagneticReference() {
         if (state_.magReferenceExternal || !state_.initialised) return;
-        if (accelUsable) levelFromAccel(accel);
+        levelAtRest();
         startMagReference(true);
         ++status_.counters.referenceRelearns;
     }
@@ -549,7 +550,7 @@ class Ekf {
         // At rest the reading is gravity alone, and its direction is the tilt. Raising the
         // uncertainty alone cannot turn an attitude that is upside down: there the model's
         // slope is zero (the accelerometer's blind spot), and the filter would stay there.
-        levelFromAccel(state_.accelRestStarted ? state_.accelRestFiltered : zRaw);
+        levelAtRest();
         StateMatrix& P = state_.P;
         const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
         const T sq = params_.initialAttitudeSigma, sb = params_.initialBiasSigma;
@@ -707,6 +708,13 @@ class Ekf {
     bool readsGravity(const Vec3& accel) const {
         const T n = accel.norm();
         return n > T(0) && std::abs(n - params_.gravity) <= params_.accelRejectThreshold;
+    }
+
+    // At rest (EkfParams::restTimeS: every sensor steady): the tilt from the accelerometer's
+    // low-pass, gravity alone.
+    void levelAtRest() {
+        if (state_.restTime > T(0) && state_.accelRestStarted)
+            levelFromAccel(state_.accelRestFiltered);
     }
 
     // Turns the attitude about a horizontal earth axis so the measured specific force points

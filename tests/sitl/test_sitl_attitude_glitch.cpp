@@ -82,10 +82,9 @@ TEST(SitlAttitudeGlitch, TumbleWithTheDefaultParametersHasNoJumps) {
     EXPECT_GT(g.relearns, 0u);  // the reference is contradicted, and learned again
     EXPECT_LT(g.maxRateErrorDegS, 5.0);
     EXPECT_LT(g.maxYawErrorDeg, 15.0);  // the uncalibrated magnetometer's heading error
-    if (g.maxErrorStepDeg >= 1.0)
-        GTEST_SKIP() << "KNOWN FAILURE (issue #12): a reference relearn levels the tilt from one "
-                        "raw accelerometer sample and jumps "
-                     << g.maxErrorStepDeg << " deg (bound 1.0; 0.73 with the old filter)";
+    // A relearn levelled the tilt from one raw accelerometer reading and jumped 1-2 deg (issue
+    // #12); now it levels only at rest.
+    EXPECT_LT(g.maxErrorStepDeg, 1.0);
 }
 
 TEST(SitlAttitudeGlitch, TumbleCalibratedFollowsTruth) {
