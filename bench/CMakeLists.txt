@@ -1,4 +1,8 @@
 # Benchmarks are executables, not tests: ./scripts/bench runs everything in build/bench/.
+# IMU_BUILD_BENCH=OFF leaves them out (scripts/sanitize does not need them).
+if(NOT IMU_BUILD_BENCH)
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 # imu_add_bench(NAME SOURCES... [LIBS ...] [GBENCH]): GBENCH links Google Benchmark's main.
