@@ -1,6 +1,7 @@
 // Truncated and corrupted logs still open, replay and export; skipped bytes are reported.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "link/replay_link.hpp"
@@ -26,10 +27,17 @@ struct DamagedLog {
     }
 };
 
+// Cuts the last n bytes (all of them when there are fewer). Not resize(size() - n): gcc 12 at -O1
+// under -fsanitize warns about resize's growing branch (-Wstringop-overflow), as if n could be
+// more than the size.
+void dropTail(std::vector<std::uint8_t>& bytes, std::size_t n) {
+    bytes.erase(bytes.end() - static_cast<std::ptrdiff_t>(std::min(n, bytes.size())), bytes.end());
+}
+
 TEST(TlogDamage, TruncatedLastRecordIsReportedAsTail) {
     DamagedLog log;
     auto bytes = log.clean;
-    bytes.resize(bytes.size() - 17);
+    dropTail(bytes, 17);
     imu::test::writeBytes(log.dir.file("cut.tlog"), bytes);
     std::string error;
     const auto file = TlogFile::open(log.dir.file("cut.tlog"), error);
@@ -54,7 +62,7 @@ TEST(TlogDamage, CorruptedMiddleIsSkippedAndCounted) {
     std::size_t p = bytes.size() / 5;
     while (!(bytes[p] == 0xFD && bytes[p - 8] == 0x00 && bytes[p - 7] == 0x06)) ++p;
     bytes[p + 12] ^= 0x10;
-    bytes.resize(bytes.size() - 5);
+    dropTail(bytes, 5);
     imu::test::writeBytes(log.dir.file("bad.tlog"), bytes);
     std::string error;
     const auto file = TlogFile::open(log.dir.file("bad.tlog"), error);

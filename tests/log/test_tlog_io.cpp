@@ -1,8 +1,8 @@
 // Writing a .tlog from synthetic frames and reading it back; writer errors.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <thread>
 
 #include "log/synthetic_tlog.hpp"
@@ -67,8 +67,15 @@ TEST(TlogWriter, RecordsReadBackWithCountsTimesAndValues) {
 
 TEST(TlogWriter, FileNameFollowsTheDatePattern) {
     const std::string name = tlogFileName(std::chrono::system_clock::now());
-    EXPECT_TRUE(std::regex_match(name, std::regex(R"(\d{4}-\d\d-\d\d_\d\d-\d\d-\d\d\.tlog)")))
-        << name;
+    // YYYY-MM-DD_hh-mm-ss.tlog, '9' standing for any digit. (No std::regex: gcc 12's <regex>
+    // trips -Wmaybe-uninitialized under -fsanitize, which scripts/sanitize builds with -Werror.)
+    const std::string pattern = "9999-99-99_99-99-99.tlog";
+    bool matches = name.size() == pattern.size();
+    for (std::size_t i = 0; matches && i < name.size(); ++i) {
+        matches = pattern[i] == '9' ? std::isdigit(static_cast<unsigned char>(name[i])) != 0
+                                    : name[i] == pattern[i];
+    }
+    EXPECT_TRUE(matches) << name;
     imu::test::TempDir dir;
     TlogWriter a, b;
     const auto now = std::chrono::system_clock::now();
