@@ -26,7 +26,9 @@ struct CliRun {
 };
 
 CliRun cli(const std::string& args) {
-    const fs::path err = fs::temp_directory_path() / "imu_sim_cli_stderr.txt";
+    // One stderr file per test process: ctest -j runs this suite's tests side by side.
+    const fs::path err =
+        fs::temp_directory_path() / ("imu_sim_cli_stderr_" + std::to_string(::getpid()) + ".txt");
     const std::string cmd = std::string(IMU_CLI_PATH) + " simulate " + args + " 2>" + err.string();
     CliRun r;
     FILE* pipe = popen(cmd.c_str(), "r");
@@ -40,6 +42,9 @@ CliRun cli(const std::string& args) {
     std::stringstream ss;
     ss << e.rdbuf();
     r.out += ss.str();
+    e.close();
+    std::error_code ignored;
+    fs::remove(err, ignored);
     return r;
 }
 
