@@ -648,7 +648,7 @@ class Ekf {
                       T& weightOut) {
         const StateVector x0 = state_.x;
         const Quat q0 = x0.template segment<4>(ekf::kQ);
-        const ekf::Mat34<T> h = ekf::earthToBodyJacobian<T>(q0, ref);
+        const ekf::Mat34<T> h = ekf::paperEarthToBodyJacobian<T>(q0, ref);
         const Vec3 y = z - ekf::earthToBody<T>(q0, ref);
         innovationOut = y;
         weightOut = T(1);

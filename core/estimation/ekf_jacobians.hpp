@@ -123,9 +123,11 @@ quat::Vec3<T> earthToBody(const quat::Quat<T>& q, const quat::Vec3<T>& v) {
     return quat::paperEarthToBody(q) * v;
 }
 
-// d (T(q) v) / d q, 3x4, for the paper's (non-homogeneous) form of T(q).
+// d (T(q) v) / d q, 3x4, columns q0..q3, with T(q) as the paper writes it (eq. 8,
+// quat::paperEarthToBody: diagonal 2 q0^2 + 2 qi^2 - 1). Equal to the rotation's on the unit
+// sphere, not off it, so the slope along q differs from observe::rotateEarthToBodyJacobian's.
 template <typename T>
-Mat34<T> earthToBodyJacobian(const quat::Quat<T>& q, const quat::Vec3<T>& v) {
+Mat34<T> paperEarthToBodyJacobian(const quat::Quat<T>& q, const quat::Vec3<T>& v) {
     const T q0 = T(2) * q[0], q1 = T(2) * q[1], q2 = T(2) * q[2], q3 = T(2) * q[3];
     const T v0 = v[0], v1 = v[1], v2 = v[2];
     Mat34<T> j;
@@ -167,7 +169,8 @@ template <typename T>
 Eigen::Matrix<T, 3, kStateSize> vectorJacobian(const StateVector<T>& x,
                                                const quat::Vec3<T>& earthVector) {
     Eigen::Matrix<T, 3, kStateSize> h = Eigen::Matrix<T, 3, kStateSize>::Zero();
-    h.template block<3, 4>(0, kQ) = earthToBodyJacobian<T>(x.template segment<4>(kQ), earthVector);
+    h.template block<3, 4>(0, kQ) =
+        paperEarthToBodyJacobian<T>(x.template segment<4>(kQ), earthVector);
     return h;
 }
 

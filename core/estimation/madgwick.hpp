@@ -55,13 +55,13 @@ class Madgwick {
         if (accelValid && observe::usableVector(accel)) {
             const Vec3 a = accel.normalized();
             const Vec3 up(T(0), T(0), T(-1));
-            Quat grad = observe::earthToBodyJacobian(q_, up).transpose() *
+            Quat grad = observe::rotateEarthToBodyJacobian(q_, up).transpose() *
                         (quat::rotateEarthToBody(q_, up) - a);
             if (magValid && observe::usableVector(mag)) {
                 const Vec3 m = mag.normalized();
                 const Vec3 b = hasReference_ ? Vec3(reference_.normalized())
                                              : Vec3(observe::fieldFromData(q_, m));
-                grad += observe::earthToBodyJacobian(q_, b).transpose() *
+                grad += observe::rotateEarthToBodyJacobian(q_, b).transpose() *
                         (quat::rotateEarthToBody(q_, b) - m);
             }
             const T n = grad.norm();

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers shared by the Madgwick and Mahony baselines: earth-to-body rotation of reference
-// vectors with the homogeneous R(q)^T and its quaternion Jacobian, time-step sanitising.
+// Helpers shared by the Madgwick and Mahony baselines: the quaternion Jacobian of the
+// earth-to-body rotation R(q)^T v, the field seen by the data, time-step sanitising.
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -11,9 +11,11 @@ namespace imu::observe {
 template <typename T>
 using Mat34 = Eigen::Matrix<T, 3, 4>;
 
-// d (R(q)^T v) / d q (R from math/quaternion.hpp), 3x4, columns w x y z.
+// d (R(q)^T v) / d q, 3x4, columns w x y z: the slope of quat::rotateEarthToBody, with R(q)
+// as math/quaternion.hpp writes it (diagonal 1 - 2 (y^2 + z^2)). Not the EKF's
+// ekf::paperEarthToBodyJacobian, which differentiates the paper's form of T(q).
 template <typename T>
-Mat34<T> earthToBodyJacobian(const quat::Quat<T>& q, const quat::Vec3<T>& v) {
+Mat34<T> rotateEarthToBodyJacobian(const quat::Quat<T>& q, const quat::Vec3<T>& v) {
     const T w = T(2) * q[0], x = T(2) * q[1], y = T(2) * q[2], z = T(2) * q[3];
     const T v0 = v[0], v1 = v[1], v2 = v[2];
     Mat34<T> j;

@@ -109,7 +109,7 @@ TEST(EkfJacobians, HomogeneousRotationJacobianOfTheBaselines) {
         quat::Quat<double> q(u(rng), u(rng), u(rng), u(rng));
         q.normalize();
         const quat::Vec3<double> v(u(rng), u(rng), u(rng));
-        const auto a = observe::earthToBodyJacobian(q, v);
+        const auto a = observe::rotateEarthToBodyJacobian(q, v);
         Eigen::Matrix<double, 3, 4> n;
         for (int i = 0; i < 4; ++i) {
             quat::Quat<double> qp = q, qm = q;
