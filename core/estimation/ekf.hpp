@@ -4,7 +4,8 @@
 //
 // Table II's gain (k9) is printed without its inverse; this implements
 // K = P H^T (H P H^T + R)^-1 as sequential scalar updates (the three axes of a sensor are
-// independent), each with a Joseph-form covariance update. The magnetometer is used for heading
+// independent), each taking the rank-1 term (P h)(P h)^T / s off P, not the Joseph form (the
+// two agree for the optimal gain; ekf_covariance.hpp). The magnetometer is used for heading
 // only (one scalar update about the earth vertical); the accelerometer is low-passed in a
 // strapdown frame first (see EkfParams). After each sensor the quaternion is
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
