@@ -59,30 +59,8 @@ struct EkfState {
     bool initMagUsable{false};
     int initChecksLeft{0};
 
-    bool operator==(const EkfState& o) const {
-        return x == o.x && P == o.P && magReference == o.magReference &&
-               magReferenceSum == o.magReferenceSum && magReferenceCount == o.magReferenceCount &&
-               magReferenceFixed == o.magReferenceFixed &&
-               magReferenceExternal == o.magReferenceExternal &&
-               magReferenceKeepsEast == o.magReferenceKeepsEast &&
-               hasMagReference == o.hasMagReference && initialised == o.initialised &&
-               hasTime == o.hasTime && lastTime == o.lastTime && lastDt == o.lastDt &&
-               strapdown == o.strapdown && accelFiltered == o.accelFiltered &&
-               accelActivity == o.accelActivity && accelFilterStarted == o.accelFilterStarted &&
-               strapdownDt == o.strapdownDt &&
-               accelDisagreementVelocity == o.accelDisagreementVelocity &&
-               magOutlierTime == o.magOutlierTime && gyroRestFiltered == o.gyroRestFiltered &&
-               accelRestFiltered == o.accelRestFiltered && magRestFiltered == o.magRestFiltered &&
-               gyroSteady == o.gyroSteady && accelSteady == o.accelSteady &&
-               magSteady == o.magSteady && gyroRestStarted == o.gyroRestStarted &&
-               accelRestStarted == o.accelRestStarted && magRestStarted == o.magRestStarted &&
-               restTime == o.restTime && gyroHeldReading == o.gyroHeldReading &&
-               gyroHeld == o.gyroHeld && accelHeldReading == o.accelHeldReading &&
-               accelLastReading == o.accelLastReading && accelHeld == o.accelHeld &&
-               accelLastValid == o.accelLastValid && accelListening == o.accelListening &&
-               initAccel == o.initAccel && initMag == o.initMag &&
-               initMagUsable == o.initMagUsable && initChecksLeft == o.initChecksLeft;
-    }
+    // Every member, so a field added later cannot be left out of the comparison.
+    bool operator==(const EkfState&) const = default;
 };
 
 // Why a sensor was not used on the last step.

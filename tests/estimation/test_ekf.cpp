@@ -258,6 +258,23 @@ TEST(Ekf, StateCanBeSavedRestoredAndCompared) {
     EXPECT_FALSE(b.state() == saved);
 }
 
+// The comparison covers the whole state, the time step and the outlier and rest timers too.
+TEST(Ekf, StateComparisonSeesTheTimersToo) {
+    const EkfState<double> s;
+    auto differs = [&](auto change) {
+        EkfState<double> t = s;
+        change(t);
+        return !(t == s);
+    };
+    EXPECT_TRUE(s == EkfState<double>{});
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.lastDt = 0.01; }));
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.magOutlierTime = 0.5; }));
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.restTime = 1.0; }));
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.strapdownDt = 0.02; }));
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.P(3, 7) = 1e-9; }));
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.initChecksLeft = 2; }));
+}
+
 TEST(Ekf, StaticAccuracyOnSyntheticGy85) {
     test::SyntheticConfig c;
     c.initial = quat::fromEuler(0.05, -0.1, 0.7);
