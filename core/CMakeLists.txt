@@ -16,7 +16,7 @@ target_compile_definitions(imucore PUBLIC
   IMU_RESOURCE_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/imustation")
 
 # Each room lists its own sources with target_sources(imucore PRIVATE ...).
-foreach(room math estimation sim calibration geo protocol log link vehicle io)
+foreach(room math estimation sim calibration geo protocol log link vehicle hostekf io)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

@@ -58,7 +58,7 @@ target_link_options(fuzz_ekf_recovery PRIVATE -fsanitize=fuzzer)
 # The seed corpora's generator (not a fuzz target): build-fuzz/make_corpus fuzz/corpus
 add_executable(make_corpus EXCLUDE_FROM_ALL make_corpus.cpp
   ${IMU_ROOT}/core/log/synthetic_tlog.cpp
-  ${IMU_ROOT}/core/log/host_ekf_replay.cpp
+  ${IMU_ROOT}/core/hostekf/host_ekf_replay.cpp
   ${IMU_ROOT}/core/sim/gps_fix.cpp
   ${IMU_ROOT}/firmware/port/host/nmea_generator.cpp)
 target_link_libraries(make_corpus PRIVATE fuzzcore)

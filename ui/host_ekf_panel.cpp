@@ -127,7 +127,7 @@ HostEkfPanel::HostEkfPanel(vehicle::Vehicle& vehicle, AttitudeView3D* view, QWid
 
     plot_ = new PlotPanel(
         vehicle.series(), tr("deg"), units::kDegPerRad,
-        {{tr("host − firmware"), vehicle::series::kHostDifference, QColor(200, 90, 20)}}, this);
+        {{tr("host − firmware"), hostekf::series::kHostDifference, QColor(200, 90, 20)}}, this);
     plot_->setMinimumHeight(160);
     layout->addWidget(plot_, 1);
 
@@ -160,7 +160,7 @@ void HostEkfPanel::resetToFirmware() {
 }
 
 void HostEkfPanel::applyNoise() {
-    log::HostEkfNoise n;
+    hostekf::HostEkfNoise n;
     n.gyroNoise = noise_[GyroNoise]->value();
     n.accelNoise = noise_[AccelNoise]->value();
     n.magNoise = noise_[MagNoise]->value();
@@ -170,7 +170,7 @@ void HostEkfPanel::applyNoise() {
     host_.setNoise(n);
 }
 
-void HostEkfPanel::showNoise(const log::HostEkfNoise& n) {
+void HostEkfPanel::showNoise(const hostekf::HostEkfNoise& n) {
     const double values[kNoiseCount] = {n.gyroNoise,      n.accelNoise,     n.magNoise,
                                         n.rateRandomWalk, n.biasRandomWalk, n.accelRejectThreshold};
     for (int i = 0; i < kNoiseCount; ++i) {
@@ -182,7 +182,7 @@ void HostEkfPanel::showNoise(const log::HostEkfNoise& n) {
 void HostEkfPanel::refresh(double now) {
     if (!host_.enabled()) return;
     host_.update();
-    const vehicle::HostEstimatorStatus& s = host_.status();
+    const hostekf::HostEstimatorStatus& s = host_.status();
     // Until the user changes them, the spin boxes follow the firmware's EKF_* values.
     if (!s.noiseOverridden) showNoise(host_.noise());
     if (!isVisible()) {

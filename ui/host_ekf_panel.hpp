@@ -1,13 +1,13 @@
 #pragma once
 // The "Host EKF" dock (issue 7): the firmware's EKF run in the ground station on the raw sensor
-// stream (vehicle/host_estimator.hpp), live and in replay. On shows its attitude as the
+// stream (hostekf/host_estimator.hpp), live and in replay. On shows its attitude as the
 // translucent second board in the 3D view; the panel shows host roll/pitch/yaw and the angle to
 // the firmware's attitude (now, RMS and max over the last 10 s) with a plot of it, and the EKF's
 // noise settings as spin boxes that apply at once (in the units of the EKF_* parameters).
 #include <QWidget>
 #include <array>
 
-#include "vehicle/host_estimator.hpp"
+#include "hostekf/host_estimator.hpp"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -36,8 +36,8 @@ class HostEkfPanel : public QWidget {
     void restartFilter();
     void resetToFirmware();
 
-    vehicle::HostEstimator& estimator() { return host_; }
-    const vehicle::HostEstimator& estimator() const { return host_; }
+    hostekf::HostEstimator& estimator() { return host_; }
+    const hostekf::HostEstimator& estimator() const { return host_; }
     QDoubleSpinBox* noiseBox(Noise n) const { return noise_[n]; }
     QCheckBox* runBox() const { return run_; }
     QString differenceText() const;
@@ -46,9 +46,9 @@ class HostEkfPanel : public QWidget {
 
   private:
     void applyNoise();
-    void showNoise(const log::HostEkfNoise& n);
+    void showNoise(const hostekf::HostEkfNoise& n);
 
-    vehicle::HostEstimator host_;
+    hostekf::HostEstimator host_;
     AttitudeView3D* view_;
     QCheckBox* run_;
     QLabel* roll_;

@@ -1,5 +1,5 @@
 // imustation-cli replay FILE.tlog --out att.csv: the host EKF over the log's raw sensor stream
-// (core/log host_ekf_replay), its attitude as CSV, and its difference to the firmware's.
+// (core/hostekf host_ekf_replay), its attitude as CSV, and its difference to the firmware's.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -7,8 +7,8 @@
 
 #include "args.hpp"
 #include "command.hpp"
+#include "hostekf/host_ekf_replay.hpp"
 #include "io/imu_csv.hpp"
-#include "log/host_ekf_replay.hpp"
 #include "log/tlog_reader.hpp"
 #include "math/frames.hpp"
 
@@ -33,7 +33,7 @@ int fail(int code, const std::string& message) {
 int runReplay(const std::vector<std::string>& argv) {
     using namespace imu::cli;
     Args args(argv, {"out", "frame", "settle"}, {"default-params"});
-    imu::log::HostEkfOptions options;
+    imu::hostekf::HostEkfOptions options;
     options.settleS = args.number("settle", 5);
     options.useLoggedParameters = !args.has("default-params");
     if (!args.ok()) return fail(kExitUsage, args.error());
@@ -51,7 +51,7 @@ int runReplay(const std::vector<std::string>& argv) {
     if (!file) return fail(kExitInput, error);
     std::fprintf(info, "%s: %zu records, %.3f s, %s\n", file->path().c_str(), file->size(),
                  file->durationS(), file->report().summary().c_str());
-    const auto result = imu::log::runHostEkf(*file, options);
+    const auto result = imu::hostekf::runHostEkf(*file, options);
     if (result.rawSamples == 0) return fail(kExitInput, "the log has no RAW_IMU messages");
 
     const std::string outPath = *args.value("out");

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <string>
 
+#include "hostekf/host_ekf_replay.hpp"
 #include "link/replay_link.hpp"
-#include "log/host_ekf_replay.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "log/tlog_export.hpp"
 #include "log/tlog_reader.hpp"
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
     row("replay link, as fast as possible", replayS, fmt("%.0f MB/s", bytes / replayS / 1e6), "");
 
     t = Clock::now();
-    const auto ekf = imu::log::runHostEkf(*file);
+    const auto ekf = imu::hostekf::runHostEkf(*file);
     const double ekfS = since(t);
     row("host EKF replay (RAW_IMU)", ekfS,
         fmt("%.0f k samples/s", double(ekf.rawSamples) / ekfS / 1e3) +

@@ -1,4 +1,4 @@
-// The live host EKF (vehicle/host_estimator.hpp) as the GUI runs it: a synthetic 100 Hz stream
+// The live host EKF (hostekf/host_estimator.hpp) as the GUI runs it: a synthetic 100 Hz stream
 // fed into a Vehicle one display frame (1/30 s) at a time, HostEstimator::update() after each.
 // Prints RAW_IMU steps per second of update() time, the cost of one display tick, and the
 // catch-up when turned on with a full tap (4096 samples).
@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "hostekf/host_estimator.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "protocol/parser.hpp"
-#include "vehicle/host_estimator.hpp"
 #include "vehicle/mavlink_adapter.hpp"
 
 using namespace imu;
@@ -38,7 +38,7 @@ int main() {
     vehicle::Vehicle v;
     vehicle::MavlinkAdapter adapter(v);
     mavlink::Parser parser;
-    vehicle::HostEstimator host(v);
+    hostekf::HostEstimator host(v);
     host.setEnabled(true);
     Clock::duration inUpdate{};
     double worstTickMs = 0;
@@ -72,7 +72,7 @@ int main() {
     std::printf("  share of one core at 100 Hz: %.3f %%\n", seconds(inUpdate) / o.seconds * 100.0);
 
     // Turning it on with a full tap: the first update steps all 4096 held samples.
-    vehicle::HostEstimator late(v);
+    hostekf::HostEstimator late(v);
     const auto t0 = Clock::now();
     late.setEnabled(true);
     late.update();

@@ -1,6 +1,6 @@
 #pragma once
 // The EKF as the firmware runs it, once per cycle: the one implementation shared by the firmware
-// (firmware/app/attitude_filter.hpp) and the ground station's host EKF (log/host_ekf.hpp), so
+// (firmware/app/attitude_filter.hpp) and the ground station's host EKF (hostekf/host_ekf.hpp), so
 // both give the same attitude from the same samples.
 //
 //   - the EKF works against magnetic north: the reference is the configured field (inclination,

@@ -1,5 +1,4 @@
 target_sources(imucore PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/host_ekf_replay.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/synthetic_tlog.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tlog_export.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tlog_reader.cpp

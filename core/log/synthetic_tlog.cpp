@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <vector>
 
-#include "log/host_ekf_replay.hpp"
 #include "log/tlog_format.hpp"
 #include "math/euler.hpp"
 #include "math/units.hpp"

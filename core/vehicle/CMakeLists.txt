@@ -4,7 +4,6 @@ target_sources(imucore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_adapter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_calibration_transport.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_telemetry_source.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/host_estimator.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/message_stats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_compare.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/param_file.cpp

@@ -107,7 +107,7 @@ bool Soak::start(std::string& error) {
 
 void Soak::tick() {
     host_.update();
-    const HostEstimatorStatus& h = host_.status();
+    const hostekf::HostEstimatorStatus& h = host_.status();
     if (firstSampleS_ < 0 && h.samples > 0) firstSampleS_ = h.sampleTimeS;
 }
 
@@ -121,7 +121,7 @@ SoakSample Soak::sample() const {
         s.largestSeries = std::max(s.largestSeries, n);
     }
     s.statusTexts = vehicle_.state().snapshot().statusTexts.size();
-    const HostEstimatorStatus& h = host_.status();
+    const hostekf::HostEstimatorStatus& h = host_.status();
     if (firstSampleS_ >= 0) s.streamS = h.sampleTimeS - firstSampleS_;
     s.rawImu = h.samples;
     s.hostLost = h.lost;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "vehicle/host_estimator.hpp"
+#include "hostekf/host_estimator.hpp"
 #include "vehicle/mavlink_telemetry_source.hpp"
 #include "vehicle/recording_session.hpp"
 #include "vehicle/vehicle.hpp"
@@ -100,12 +100,12 @@ class Soak {
     void stop();
 
     Vehicle& vehicle() { return vehicle_; }
-    const HostEstimator& host() const { return host_; }
+    const hostekf::HostEstimator& host() const { return host_; }
 
   private:
     SoakOptions options_;
     Vehicle vehicle_;
-    HostEstimator host_;
+    hostekf::HostEstimator host_;
     std::unique_ptr<MavlinkTelemetrySource> source_;
     std::shared_ptr<RecordingSession> recording_;
     double startS_ = 0;

@@ -2,7 +2,7 @@
 // attitude in the log.
 #include <gtest/gtest.h>
 
-#include "log/host_ekf_replay.hpp"
+#include "hostekf/host_ekf_replay.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "log_test_util.hpp"
 #include "sensors/gy85.hpp"
@@ -10,6 +10,7 @@
 namespace {
 
 using namespace imu::log;
+using namespace imu::hostekf;
 
 TEST(HostEkf, TracksTheSyntheticTurnAndAgreesWithTheLoggedAttitude) {
     imu::test::TempDir dir;
@@ -55,8 +56,8 @@ TEST(HostEkf, LoggedParametersAreTheFirstValueOfEach) {
 namespace {
 
 // Level, still, field north and down: counts as the firmware sends them.
-imu::log::RawImuSample levelSample(std::uint64_t timeUs) {
-    imu::log::RawImuSample s;
+imu::hostekf::RawImuSample levelSample(std::uint64_t timeUs) {
+    imu::hostekf::RawImuSample s;
     s.timeUs = timeUs;
     s.accel = {0, 0, -256};
     s.mag = {218, 0, 436};  // 20 uT north, 40 uT down

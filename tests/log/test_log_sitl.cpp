@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "../support/sitl_child.hpp"
+#include "hostekf/host_ekf_replay.hpp"
 #include "link/link_factory.hpp"
 #include "link/link_runner.hpp"
 #include "link/link_spec.hpp"
-#include "log/host_ekf_replay.hpp"
 #include "log/tlog_export.hpp"
 #include "log/tlog_reader.hpp"
 #include "log/tlog_recorder.hpp"
@@ -32,6 +32,7 @@
 namespace {
 
 using namespace imu::log;
+using namespace imu::hostekf;
 namespace mav = imu::mavlink;
 
 std::vector<std::string> onTcp(std::vector<std::string> args) {

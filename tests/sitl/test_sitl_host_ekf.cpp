@@ -1,4 +1,4 @@
-// The host EKF (log/host_ekf.hpp) on the firmware's RAW_IMU stream from boot equals the
+// The host EKF (hostekf/host_ekf.hpp) on the firmware's RAW_IMU stream from boot equals the
 // firmware's ATTITUDE_QUATERNION: one implementation, the same float arithmetic (issue #7).
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "log/host_ekf.hpp"
+#include "hostekf/host_ekf.hpp"
 #include "port/host/sitl_board.hpp"
 #include "protocol/msg_attitude.hpp"
 #include "protocol/msg_sensor.hpp"
@@ -30,7 +30,7 @@ Agreement compare(sim::ProfileKind motion, double seconds) {
     o.motion = motion;
     fw::host::SitlBoard board(o);
     board.boot();
-    log::HostEkf host;  // firmware defaults, like the board
+    hostekf::HostEkf host;  // firmware defaults, like the board
     mavlink::Parser parser;
     // ATTITUDE_QUATERNION goes out before RAW_IMU in a cycle: kept until that RAW_IMU arrives.
     std::unordered_map<std::uint32_t, quat::Quat<double>> firmwareByMs;
@@ -43,7 +43,7 @@ Agreement compare(sim::ProfileKind motion, double seconds) {
             if (const auto q = f->as<msg::AttitudeQuaternion>()) {
                 firmwareByMs[q->timeBootMs] = quat::Quat<double>(q->q1, q->q2, q->q3, q->q4);
             } else if (const auto r = f->as<msg::RawImu>()) {
-                const auto e = host.step(log::RawImuSample::from(*r));
+                const auto e = host.step(hostekf::RawImuSample::from(*r));
                 const auto it = firmwareByMs.find(static_cast<std::uint32_t>(r->timeUsec / 1000));
                 if (!e || it == firmwareByMs.end()) continue;
                 a.maxDeg = std::max(a.maxDeg, quat::angleBetween(e->q, it->second) * 180 / M_PI);

@@ -90,7 +90,7 @@ TEST(HostEkfPanel, FollowsTheFirmwareOnTheRateTableAndTakesNoiseChanges) {
     EXPECT_EQ(s.lost, 0u);
     EXPECT_TRUE(panel->differenceText().endsWith(QChar(0xB0)))
         << panel->differenceText().toStdString();
-    EXPECT_GT(v.series().size(vehicle::series::kHostDifference), 500u);
+    EXPECT_GT(v.series().size(hostekf::series::kHostDifference), 500u);
 
     // A noise change reaches the running estimator at once. That it changes the host's attitude
     // (and only that) is held by HostEstimator.NoiseChangesApplyWhileRunning, which runs two

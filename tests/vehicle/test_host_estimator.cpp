@@ -1,4 +1,4 @@
-// The host EKF controller (vehicle/host_estimator.hpp) on a synthetic stream fed through the
+// The host EKF controller (hostekf/host_estimator.hpp) on a synthetic stream fed through the
 // MAVLink adapter into a Vehicle, as the GUI sees it: it follows the firmware's attitude, takes
 // the firmware's parameters, applies noise changes while running and restarts on request.
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <vector>
 
+#include "hostekf/host_estimator.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "math/units.hpp"
 #include "protocol/parser.hpp"
-#include "vehicle/host_estimator.hpp"
 #include "vehicle/mavlink_adapter.hpp"
 
 using namespace imu;
@@ -58,7 +58,7 @@ double angleDeg(const vehicle::Quat& a, const vehicle::Quat& b) {
 TEST(HostEstimator, FollowsTheFirmwareAttitude) {
     const auto records = syntheticRecords(30);
     vehicle::Vehicle v;
-    vehicle::HostEstimator host(v);
+    hostekf::HostEstimator host(v);
     host.setEnabled(true);
     double worstSettled = 0;
     play(records, v, [&](double t) {
@@ -81,18 +81,18 @@ TEST(HostEstimator, FollowsTheFirmwareAttitude) {
     EXPECT_LT(worstSettled, 0.5);
     ASSERT_TRUE(s.attitude);
     EXPECT_LT(angleDeg(*s.attitude, v.state().attitude().value.q), 0.5);
-    EXPECT_GT(v.series().size(vehicle::series::kHostYaw), 2990u);
-    EXPECT_GE(v.series().size(vehicle::series::kHostDifference), s.compared);
+    EXPECT_GT(v.series().size(hostekf::series::kHostYaw), 2990u);
+    EXPECT_GE(v.series().size(hostekf::series::kHostDifference), s.compared);
     EXPECT_EQ(s.restarts, 0u);
 }
 
 TEST(HostEstimator, NoiseChangesApplyWhileRunning) {
     const auto records = syntheticRecords(20);
     vehicle::Vehicle v;
-    vehicle::HostEstimator reference(v), tuned(v);  // two readers of one stream
+    hostekf::HostEstimator reference(v), tuned(v);  // two readers of one stream
     reference.setEnabled(true);
     tuned.setEnabled(true);
-    log::HostEkfNoise n = tuned.firmwareNoise();
+    hostekf::HostEkfNoise n = tuned.firmwareNoise();
     n.magNoise *= 100;  // the magnetometer hardly counts: yaw from the gyro
     n.gyroNoise *= 10;
     double divergedDeg = 0;
@@ -133,7 +133,7 @@ TEST(HostEstimator, NoiseChangesApplyWhileRunning) {
 
 TEST(HostEstimator, TakesTheFirmwareParametersAndKeepsTheUsersNoise) {
     vehicle::Vehicle v;
-    vehicle::HostEstimator host(v);
+    hostekf::HostEstimator host(v);
     host.setEnabled(true);
     host.update();
     EXPECT_FALSE(host.status().firmwareParameters);
@@ -145,7 +145,7 @@ TEST(HostEstimator, TakesTheFirmwareParametersAndKeepsTheUsersNoise) {
     EXPECT_FLOAT_EQ(float(host.firmwareNoise().gyroNoise), 0.01f);
     EXPECT_FLOAT_EQ(float(host.noise().gyroNoise), 0.01f);
 
-    log::HostEkfNoise mine = host.noise();
+    hostekf::HostEkfNoise mine = host.noise();
     mine.accelNoise = 0.5;
     host.setNoise(mine);
     v.ingest(vehicle::ParamValueInput{"EKF_ACC_NSE", 0.07f, 9, 21, 11}, 2.0);
@@ -159,7 +159,7 @@ TEST(HostEstimator, TakesTheFirmwareParametersAndKeepsTheUsersNoise) {
 TEST(HostEstimator, RestartsOnRequestAndAfterAJumpInTime) {
     const auto records = syntheticRecords(4);
     vehicle::Vehicle v;
-    vehicle::HostEstimator host(v);
+    hostekf::HostEstimator host(v);
     host.setEnabled(true);
     play(records, v, [&](double) { host.update(); });
     ASSERT_TRUE(host.status().initialised);

@@ -1,5 +1,5 @@
 #pragma once
-// The host EKF (log/host_ekf.hpp: the firmware's own cycle estimator on the RAW_IMU counts) run
+// The host EKF (hostekf/host_ekf.hpp: the firmware's own cycle estimator on the RAW_IMU counts) run
 // over a log. Parameters from the log's PARAM_VALUE messages: the first value seen of each from
 // the start (the firmware had them before the log began), a later different value from where it
 // appears (a parameter change echoed by the firmware); firmware defaults for the rest.
@@ -14,14 +14,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "log/host_ekf.hpp"
+#include "hostekf/host_ekf.hpp"
 #include "log/tlog_reader.hpp"
 #include "math/quaternion.hpp"
 
-namespace imu::log {
+namespace imu::hostekf {
 
 // Scans the log's PARAM_VALUE messages (the first value of each).
-LoggedParameters loggedParameters(const TlogFile& file);
+LoggedParameters loggedParameters(const log::TlogFile& file);
 
 struct HostAttitude {
     std::uint64_t logUs = 0;                          // record time
@@ -57,6 +57,6 @@ struct HostEkfResult {
     AttitudeDifference settled;  // after settleS
 };
 
-HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options = {});
+HostEkfResult runHostEkf(const log::TlogFile& file, const HostEkfOptions& options = {});
 
-}  // namespace imu::log
+}  // namespace imu::hostekf

@@ -1,10 +1,10 @@
-#include "vehicle/host_estimator.hpp"
+#include "hostekf/host_estimator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include "math/units.hpp"
 
-namespace imu::vehicle {
+namespace imu::hostekf {
 
 namespace {
 
@@ -12,8 +12,8 @@ namespace {
 // the last VehicleState::kAttitudeHistory firmware attitudes).
 constexpr double kPendingS = 1.0;
 
-log::RawImuSample toSample(const RawImuInput& r, std::uint64_t us) {
-    log::RawImuSample s;
+RawImuSample toSample(const vehicle::RawImuInput& r, std::uint64_t us) {
+    RawImuSample s;
     s.timeUs = us;
     s.gyro = r.gyro;
     s.accel = r.accel;
@@ -23,18 +23,18 @@ log::RawImuSample toSample(const RawImuInput& r, std::uint64_t us) {
 
 }  // namespace
 
-log::LoggedParameters hostParameters(const std::map<std::string, ParameterEntry>& parameters) {
-    log::LoggedParameters p;
+LoggedParameters hostParameters(const std::map<std::string, vehicle::ParameterEntry>& parameters) {
+    LoggedParameters p;
     unsigned magMask = 0;
     for (const auto& [name, entry] : parameters)
         if (std::isfinite(entry.value) &&
-            log::applyFirmwareParameter(name, double(entry.value), p, magMask))
+            applyFirmwareParameter(name, double(entry.value), p, magMask))
             ++p.seen;
     p.magCalibrationSeen = magMask == 63;
     return p;
 }
 
-HostEstimator::HostEstimator(Vehicle& vehicle) : vehicle_(vehicle) {}
+HostEstimator::HostEstimator(vehicle::Vehicle& vehicle) : vehicle_(vehicle) {}
 
 void HostEstimator::setEnabled(bool on) {
     if (on == enabled_) return;
@@ -57,7 +57,7 @@ void HostEstimator::restart() {
     resetComparison();
 }
 
-void HostEstimator::setNoise(const log::HostEkfNoise& n) {
+void HostEstimator::setNoise(const HostEkfNoise& n) {
     userNoise_ = n;
     ekf_.setNoise(n);
     status_.noiseOverridden = true;
@@ -65,7 +65,7 @@ void HostEstimator::setNoise(const log::HostEkfNoise& n) {
 
 void HostEstimator::useFirmwareNoise() {
     userNoise_.reset();
-    ekf_.setNoise(log::HostEkfNoise::from(firmware_.ekf));
+    ekf_.setNoise(HostEkfNoise::from(firmware_.ekf));
     status_.noiseOverridden = false;
 }
 
@@ -73,9 +73,9 @@ void HostEstimator::takeParameters() {
     const unsigned long version = vehicle_.state().parametersVersion();
     if (version == parametersVersion_) return;
     parametersVersion_ = version;
-    const log::LoggedParameters p = hostParameters(vehicle_.state().snapshot().parameters);
+    const LoggedParameters p = hostParameters(vehicle_.state().snapshot().parameters);
     status_.firmwareParameters = p.seen > 0;
-    if (log::sameParameters(p, firmware_) && log::sameParameters(p, ekf_.parameters())) return;
+    if (sameParameters(p, firmware_) && sameParameters(p, ekf_.parameters())) return;
     firmware_ = p;
     ekf_.setParameters(p);
     if (userNoise_) ekf_.setNoise(*userNoise_);
@@ -86,14 +86,14 @@ void HostEstimator::update() {
     takeParameters();
     batch_.clear();
     status_.lost += vehicle_.rawImuTap().readSince(cursor_, batch_);
-    for (const Received<RawImuInput>& r : batch_) step(r);
+    for (const vehicle::Received<vehicle::RawImuInput>& r : batch_) step(r);
     matchPending();
     summarise();
     status_.ekf = ekf_.counters();
     status_.initialised = ekf_.initialised();
 }
 
-void HostEstimator::step(const Received<RawImuInput>& r) {
+void HostEstimator::step(const vehicle::Received<vehicle::RawImuInput>& r) {
     const auto us = static_cast<std::uint64_t>(std::llround(r.value.timeS * 1e6));
     if (hasLast_ && us > lastUs_ && double(us - lastUs_) * 1e-6 > kDiscontinuityS) {
         ekf_.reset();
@@ -162,4 +162,4 @@ void HostEstimator::resetComparison() {
     status_.compared = 0;
 }
 
-}  // namespace imu::vehicle
+}  // namespace imu::hostekf

@@ -1,6 +1,6 @@
 #pragma once
 // The host EKF beside the firmware's, live and in replay (issue 7): the firmware's own estimator
-// (log/host_ekf.hpp) on every RAW_IMU the vehicle received, with the firmware's MAG_* and EKF_*
+// (hostekf/host_ekf.hpp) on every RAW_IMU the vehicle received, with the firmware's MAG_* and EKF_*
 // parameters as they arrive, and its attitude compared with the firmware's ATTITUDE_QUATERNION
 // of the same cycle (matched by time_boot_ms). Qt-free; the GUI calls update() from its tick.
 //
@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "log/host_ekf.hpp"
+#include "hostekf/host_ekf.hpp"
 #include "math/euler.hpp"
 #include "vehicle/vehicle.hpp"
 
-namespace imu::vehicle {
+namespace imu::hostekf {
 
 // Series written by HostEstimator (SI: rad).
 namespace series {
@@ -39,9 +39,9 @@ inline constexpr const char* kHostDifference = "host.difference";  // angle to t
 struct HostEstimatorStatus {
     bool enabled = false;
     bool initialised = false;
-    std::optional<Quat> attitude;  // body FRD to NED, true north (like the firmware's)
-    Euler<double> euler;           // rad
-    double sampleTimeS = 0;        // firmware time of the newest sample stepped
+    std::optional<vehicle::Quat> attitude;  // body FRD to NED, true north (like the firmware's)
+    Euler<double> euler;                    // rad
+    double sampleTimeS = 0;                 // firmware time of the newest sample stepped
     // Angle between host and firmware attitude of the same cycle, deg.
     std::optional<double> differenceDeg;  // newest matched cycle
     double differenceRmsDeg = 0;          // over the last kDifferenceWindowS
@@ -50,7 +50,7 @@ struct HostEstimatorStatus {
     std::uint64_t samples = 0;            // RAW_IMU stepped
     std::uint64_t lost = 0;               // RAW_IMU overwritten before the host read them
     std::uint64_t restarts = 0;           // user restarts and discontinuities
-    log::HostEkfCounters ekf;             // the filter's own counters
+    HostEkfCounters ekf;                  // the filter's own counters
     bool firmwareParameters = false;      // MAG_*/EKF_* taken from the vehicle
     bool noiseOverridden = false;         // the user's noise, not the firmware's EKF_*
 };
@@ -60,7 +60,7 @@ class HostEstimator {
     static constexpr double kDifferenceWindowS = 10.0;
     static constexpr double kDiscontinuityS = 1.0;
 
-    explicit HostEstimator(Vehicle& vehicle);
+    explicit HostEstimator(vehicle::Vehicle& vehicle);
 
     void setEnabled(bool on);
     bool enabled() const { return enabled_; }
@@ -69,34 +69,34 @@ class HostEstimator {
     void update();
 
     void restart();
-    void setNoise(const log::HostEkfNoise& n);
+    void setNoise(const HostEkfNoise& n);
     void useFirmwareNoise();
-    log::HostEkfNoise noise() const { return ekf_.noise(); }
+    HostEkfNoise noise() const { return ekf_.noise(); }
     // The firmware's EKF_* values (defaults until the parameters arrive).
-    log::HostEkfNoise firmwareNoise() const { return log::HostEkfNoise::from(firmware_.ekf); }
+    HostEkfNoise firmwareNoise() const { return HostEkfNoise::from(firmware_.ekf); }
 
     const HostEstimatorStatus& status() const { return status_; }
 
   private:
     void takeParameters();
-    void step(const Received<RawImuInput>& r);
+    void step(const vehicle::Received<vehicle::RawImuInput>& r);
     void matchPending();
     void summarise();
     void resetComparison();
 
-    Vehicle& vehicle_;
-    log::HostEkf ekf_;
-    log::LoggedParameters firmware_;
-    std::optional<log::HostEkfNoise> userNoise_;
+    vehicle::Vehicle& vehicle_;
+    HostEkf ekf_;
+    LoggedParameters firmware_;
+    std::optional<HostEkfNoise> userNoise_;
     unsigned long parametersVersion_ = ~0ul;
     bool enabled_ = false;
     std::uint64_t cursor_ = 0;
     bool hasLast_ = false;
     std::uint64_t lastUs_ = 0;
-    std::vector<Received<RawImuInput>> batch_;
+    std::vector<vehicle::Received<vehicle::RawImuInput>> batch_;
     struct Pending {
         double timeBootS;  // the firmware cycle, as ATTITUDE_QUATERNION's time_boot_ms
-        Quat q;
+        vehicle::Quat q;
         double now;  // ground-station arrival time (the series' time axis)
     };
     std::vector<Pending> pending_;  // host estimates waiting for the firmware's attitude
@@ -110,6 +110,6 @@ class HostEstimator {
 
 // The MAG_*/EKF_* parameters the host EKF uses, from the vehicle's parameter set (firmware
 // defaults for those not received).
-log::LoggedParameters hostParameters(const std::map<std::string, ParameterEntry>& parameters);
+LoggedParameters hostParameters(const std::map<std::string, vehicle::ParameterEntry>& parameters);
 
-}  // namespace imu::vehicle
+}  // namespace imu::hostekf

@@ -1,4 +1,4 @@
-#include "log/host_ekf_replay.hpp"
+#include "hostekf/host_ekf_replay.hpp"
 
 #include <cmath>
 #include <optional>
@@ -11,7 +11,7 @@
 #include "protocol/msg_param.hpp"
 #include "protocol/msg_sensor.hpp"
 
-namespace imu::log {
+namespace imu::hostekf {
 
 namespace {
 
@@ -27,7 +27,7 @@ void accumulate(AttitudeDifference& d, double deg, double& sumSq) {
 }
 
 // The PARAM_VALUE in frame i, if any (cheap pre-filter on the message id before decoding).
-std::optional<mavlink::msg::ParamValue> paramValueAt(const TlogFile& file, std::size_t i,
+std::optional<mavlink::msg::ParamValue> paramValueAt(const log::TlogFile& file, std::size_t i,
                                                      mavlink::Frame& frame) {
     const auto rec = file.record(i);
     if (rec.frame.size() < 10 || rec.frame[0] != mavlink::kStartV2 || rec.frame[7] != 22 ||
@@ -45,7 +45,7 @@ std::string paramName(const mavlink::msg::ParamValue& pv) {
 
 }  // namespace
 
-LoggedParameters loggedParameters(const TlogFile& file) {
+LoggedParameters loggedParameters(const log::TlogFile& file) {
     LoggedParameters p;
     std::unordered_map<std::string, bool> done;
     unsigned magMask = 0;
@@ -64,7 +64,7 @@ LoggedParameters loggedParameters(const TlogFile& file) {
     return p;
 }
 
-HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
+HostEkfResult runHostEkf(const log::TlogFile& file, const HostEkfOptions& options) {
     HostEkfResult result;
     result.parameters = options.useLoggedParameters ? loggedParameters(file) : LoggedParameters{};
     LoggedParameters current = result.parameters;
@@ -124,4 +124,4 @@ HostEkfResult runHostEkf(const TlogFile& file, const HostEkfOptions& options) {
     return result;
 }
 
-}  // namespace imu::log
+}  // namespace imu::hostekf

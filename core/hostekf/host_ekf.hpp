@@ -29,7 +29,7 @@
 #include "protocol/msg_sensor.hpp"
 #include "sensors/gy85.hpp"
 
-namespace imu::log {
+namespace imu::hostekf {
 
 inline constexpr std::uint64_t kFirmwareCycleUs = 10000;  // 100 Hz
 
@@ -255,4 +255,4 @@ class HostEkf {
     bool hasLast_ = false;
 };
 
-}  // namespace imu::log
+}  // namespace imu::hostekf
