@@ -13,12 +13,7 @@ namespace {
 constexpr double kPendingS = 1.0;
 
 RawImuSample toSample(const vehicle::RawImuInput& r, std::uint64_t us) {
-    RawImuSample s;
-    s.timeUs = us;
-    s.gyro = r.gyro;
-    s.accel = r.accel;
-    s.mag = r.mag;
-    return s;
+    return {us, r.gyro, r.accel, r.mag};
 }
 
 }  // namespace
