@@ -1,6 +1,6 @@
 imu_add_test(test_log
   SOURCES test_tlog_io.cpp test_tlog_damage.cpp test_replay_link.cpp test_export.cpp
-          test_kill_record.cpp test_host_ekf.cpp test_export_extremes.cpp
+          test_kill_record.cpp test_export_extremes.cpp
   LIBS imucore)
 
 # Against the real firmware (imu-sitl) and the CLI.

@@ -28,3 +28,23 @@ if(TARGET imu-sitl)
 endif()
 # The 3D view's meshes, without a display.
 imu_add_test(test_scene_mesh SOURCES test_scene_mesh.cpp LIBS imuui)
+
+# The Host EKF dock (issue 7) against imu-sitl.
+imu_add_test(test_ui_hostekf SOURCES test_host_ekf_panel.cpp LIBS imuui Qt6::Test)
+target_compile_definitions(test_ui_hostekf PRIVATE
+  IMU_TEST_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/host-ekf.png")
+imu_test_uses_sitl(test_ui_hostekf)
+
+# Logs in the GUI (issue 7): recording a live connection, replay of a .tlog, export.
+imu_add_test(test_ui_logs SOURCES test_recording.cpp test_replay.cpp LIBS imuui Qt6::Test)
+target_compile_definitions(test_ui_logs PRIVATE
+  IMU_TEST_REPLAY_SCREENSHOT="${CMAKE_BINARY_DIR}/screenshots/replay.png")
+imu_test_uses_sitl(test_ui_logs)
+
+# The calibration wizard driven end to end against imu-sitl.
+imu_add_test(test_ui_wizard
+  SOURCES test_calibration_wizard.cpp test_wizard_collect.cpp test_wizard_sitl_cases.cpp
+  LIBS imuui Qt6::Test)
+target_compile_definitions(test_ui_wizard PRIVATE
+  IMU_TEST_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+imu_test_uses_sitl(test_ui_wizard)

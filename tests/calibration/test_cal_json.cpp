@@ -92,7 +92,7 @@ TEST(CalJson, FileRoundTripAndMissingFile) {
 // A file in the format the hand-written writer produced before nlohmann-json (one sample per
 // line, no ellipsoid message, no dip, no missing faces): it still loads, and fits again.
 TEST(CalJson, LoadsAFileWrittenByTheEarlierWriter) {
-    const auto f = readCalibrationJsonFile(IMU_CALWIZARD_DATA_DIR "/calibration_v1.json");
+    const auto f = readCalibrationJsonFile(IMU_CALIBRATION_TEST_DATA_DIR "/calibration_v1.json");
     ASSERT_TRUE(f.ok()) << f.error();
     EXPECT_EQ(f->date, "2026-11-15");
     ASSERT_TRUE(f->location);

@@ -11,8 +11,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "../ui/qt_app.hpp"
-#include "../ui/qt_wait.hpp"
+#include "qt_app.hpp"
+#include "qt_wait.hpp"
 #include "log/tlog_reader.hpp"
 #include "ui/link_status_bar.hpp"
 #include "ui/main_window.hpp"

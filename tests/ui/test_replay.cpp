@@ -13,8 +13,8 @@
 #include <QTextStream>
 #include <cmath>
 
-#include "../ui/qt_app.hpp"
-#include "../ui/qt_wait.hpp"
+#include "qt_app.hpp"
+#include "qt_wait.hpp"
 #include "link/replay_link.hpp"
 #include "log/synthetic_tlog.hpp"
 #include "math/euler.hpp"
