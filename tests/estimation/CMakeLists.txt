@@ -2,6 +2,7 @@ imu_add_test(test_estimation
   SOURCES test_ekf_jacobians.cpp test_ekf.cpp test_ekf_structured.cpp test_baselines.cpp
           test_accuracy_table.cpp test_ekf_glitch.cpp test_ekf_wrong_start.cpp
   LIBS imucore)
+target_include_directories(test_estimation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 # The simulator's hard profiles through the EKF (bounds on the max error; some fail until the
 # estimator handles them). Own executable so they do not hide the unit tests' verdict.
 imu_add_test(test_estimation_profiles SOURCES test_sim_profiles.cpp LIBS imucore)

@@ -19,6 +19,7 @@
 #include "math/euler.hpp"
 #include "math/units.hpp"
 #include "sensors/gy85.hpp"
+#include "support/tilt_heading.hpp"
 
 using namespace imu;
 
@@ -50,15 +51,8 @@ struct Recovery {
     std::uint32_t implausible = 0;
 };
 
-double tiltDeg(const quat::Quat<float>& q) {
-    const quat::Vec3<float> down = quat::rotateBodyToEarth(q, quat::Vec3<float>(0, 0, 1));
-    return units::radToDeg(std::acos(std::clamp(double(down[2]), -1.0, 1.0)));
-}
-
-double headingDeg(const quat::Quat<float>& q) {
-    const quat::Vec3<float> x = quat::rotateBodyToEarth(q, quat::Vec3<float>(1, 0, 0));
-    return units::radToDeg(std::atan2(double(x[1]), double(x[0])));
-}
+using testing_support::headingDeg;
+using testing_support::tiltDeg;
 
 // At rest, level, heading north: a small turn-on gyro bias and white noise on every sensor.
 struct CleanSource {

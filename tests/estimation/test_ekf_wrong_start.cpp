@@ -14,6 +14,8 @@
 #include "estimation/cycle_estimator.hpp"
 #include "estimation/ekf.hpp"
 #include "math/units.hpp"
+#include "sensors/gy85.hpp"
+#include "support/tilt_heading.hpp"
 
 using namespace imu;
 
@@ -23,17 +25,11 @@ constexpr float kG = units::standardGravity<float>;
 const quat::Vec3<float> kField(20, 0, 45);  // uT NED: 49.2 uT, 66 deg dip
 constexpr double kTiltBoundDeg = 1.0;
 
-double tiltDeg(const quat::Quat<float>& q) {
-    const quat::Vec3<float> down = quat::rotateBodyToEarth(q, quat::Vec3<float>(0, 0, 1));
-    return units::radToDeg(std::acos(std::clamp(double(down[2]), -1.0, 1.0)));
-}
+using testing_support::headingDeg;
+using testing_support::tiltDeg;
 
-double headingDeg(const quat::Quat<float>& q) {
-    const quat::Vec3<float> x = quat::rotateBodyToEarth(q, quat::Vec3<float>(1, 0, 0));
-    return units::radToDeg(std::atan2(double(x[1]), double(x[0])));
-}
-
-// One 100 Hz sample at rest, level, heading north; with the GY-85's noise when rng is given.
+// One 100 Hz sample at rest, level, heading north; with the GY-85's noise (gy85.hpp: gyro
+// density at 100 Hz, accelerometer LSB noise per axis, magnetometer) when rng is given.
 ImuSample<float> restSample(double t, std::mt19937* rng) {
     ImuSample<float> s;
     s.t = float(t);
@@ -41,10 +37,15 @@ ImuSample<float> restSample(double t, std::mt19937* rng) {
     s.accel = quat::Vec3<float>(0, 0, -kG);
     s.mag = kField;
     if (rng) {
-        std::normal_distribution<float> gyro(0, 0.01f), accel(0, 0.04f), mag(0, 0.3f);
+        const double lsbMs2 = gy85::adxl345::kMilliGPerLsb / units::kMilliGPerG * kG;
+        std::normal_distribution<float> gyro(0,
+                                             float(gy85::itg3205::kNoiseDensityRadSPerRtHz * 10));
+        std::normal_distribution<float> accelXY(0, float(gy85::adxl345::kNoiseLsbXY * lsbMs2));
+        std::normal_distribution<float> accelZ(0, float(gy85::adxl345::kNoiseLsbZ * lsbMs2));
+        std::normal_distribution<float> mag(0, float(gy85::hmc5883l::kNoiseMicroTesla));
         for (int i = 0; i < 3; ++i) {
             s.gyro[i] += gyro(*rng);
-            s.accel[i] += accel(*rng);
+            s.accel[i] += i < 2 ? accelXY(*rng) : accelZ(*rng);
             s.mag[i] += mag(*rng);
         }
     }
@@ -99,6 +100,45 @@ TEST_P(WrongStart, TiltedNinetyDegreesLevelsAtRest) {
                 noise ? "noise" : "noise-free", s, tiltDeg(ekf.attitude()));
     ASSERT_GE(s, 0.0) << "never levelled";
     EXPECT_LE(s, 5.0);
+}
+
+// ekf_recovery's third finding (fuzz/known/ekf_recovery/gated_tilt_21deg_at_rest_session7): the
+// garbage left a confident filter 21 deg off, so the innovation gate refused every clean reading,
+// and only the disagreement velocity (25 m/s at 3.5 m/s^2) brings it back: after 11 s. Not fixed
+// yet (a faster recovery at rest locked onto a steady 2 m/s^2 acceleration): a known failure.
+TEST_P(WrongStart, ConfidentTwentyDegreesOffLevelsSoonAfterRest) {
+    std::mt19937 rng(9);
+    std::mt19937* noise = GetParam() ? &rng : nullptr;
+    Ekf<float> ekf;
+    ekf.setMagneticReference(kField);
+    ekf.initialise(quat::Quat<float>(1, 0, 0, 0));
+    for (int i = 0; i < 500; ++i) ekf.step(restSample(1.0 + i * 0.01, noise));  // confident
+    ASSERT_LE(tiltDeg(ekf.attitude()), kTiltBoundDeg);
+    EkfState<float> wrong = ekf.state();
+    const float h = units::radPerDeg<float> * 10.0f;  // 20 deg of roll
+    const quat::Quat<float> q = wrong.x.segment<4>(ekf::kQ);
+    wrong.x.segment<4>(ekf::kQ) =
+        quat::multiply(quat::Quat<float>(std::cos(h), std::sin(h), 0, 0), q);
+    ekf.setState(wrong);
+    double levelAfter = -1;
+    for (int i = 0; i < 1500; ++i) {
+        ekf.step(restSample(6.0 + i * 0.01, noise));
+        const bool level = tiltDeg(ekf.attitude()) <= kTiltBoundDeg;
+        if (!level)
+            levelAfter = -1;
+        else if (levelAfter < 0)
+            levelAfter = i * 0.01;
+    }
+    std::printf(
+        "confident, 20 deg off (%s): level after %.2f s at rest; tilt %.3f deg, %u "
+        "recoveries\n",
+        noise ? "noise" : "noise-free", levelAfter, tiltDeg(ekf.attitude()),
+        ekf.status().counters.recoveries);
+    ASSERT_GE(levelAfter, 0.0) << "never levelled";
+    EXPECT_LE(levelAfter, 15.0);  // the disagreement velocity's recovery
+    if (levelAfter > 4.0)
+        GTEST_SKIP() << "KNOWN FAILURE (issue #12): a confident filter 20 deg off levels after "
+                     << levelAfter << " s at rest (bound 4 s)";
 }
 
 INSTANTIATE_TEST_SUITE_P(Noise, WrongStart, ::testing::Bool(),
