@@ -536,15 +536,29 @@ class Ekf {
     void trackAccelDisagreement(bool disagrees, bool gravityOnly, const Vec3& zRaw) {
         if (!disagrees) {
             state_.accelDisagreementVelocity.setZero();
+            state_.accelRestDisagreementTime = T(0);
             return;
         }
         if (!gravityOnly) return;
-        const Vec3 a =
-            quat::rotateBodyToEarth<T>(attitude(), zRaw) + Vec3(T(0), T(0), params_.gravity);
+        const Vec3 m = quat::rotateBodyToEarth<T>(attitude(), zRaw);
+        const Vec3 a = m + Vec3(T(0), T(0), params_.gravity);
         state_.accelDisagreementVelocity += a * state_.lastDt;
-        if (!(params_.accelRecoveryVelocity > T(0)) ||
-            !(state_.accelDisagreementVelocity.norm() > params_.accelRecoveryVelocity))
-            return;
+        // A horizontal acceleration h tilts the reading by atan(h / g) and makes it g / cos of
+        // that: a reading of g's magnitude further off than that cannot be one.
+        const T n = zRaw.norm();
+        const T c = -m[2] / n;  // cosine of the disagreement with the estimated vertical
+        const bool notHorizontal =
+            !(c > T(0)) || params_.gravity / c - n > params_.accelRecoveryGravityTolerance;
+        const bool atRest = params_.restTimeS > T(0) && state_.restTime >= params_.restTimeS;
+        state_.accelRestDisagreementTime =
+            atRest && notHorizontal ? state_.accelRestDisagreementTime + state_.lastDt : T(0);
+        const bool tooFast =
+            params_.accelRecoveryVelocity > T(0) &&
+            state_.accelDisagreementVelocity.norm() > params_.accelRecoveryVelocity;
+        const bool tooLongAtRest = params_.accelRecoveryRestS > T(0) &&
+                                   state_.accelRestDisagreementTime > params_.accelRecoveryRestS;
+        if (!tooFast && !tooLongAtRest) return;
+        state_.accelRestDisagreementTime = T(0);
         state_.accelDisagreementVelocity.setZero();
         state_.accelListening = true;
         ++status_.counters.recoveries;

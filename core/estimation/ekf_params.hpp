@@ -99,6 +99,12 @@ struct EkfParams {
     // locked onto any acceleration held longer than it. 0 disables.
     T accelRecoveryVelocity{T(25)};
     T accelRecoveryGravityTolerance{T(0.3)};
+    // The same recovery after accelRecoveryRestS, s, of such readings once the board has been at
+    // rest for restTimeS, when the reading's magnitude rules out a horizontal acceleration as the
+    // cause (that would tilt it by atan(h / g) and lengthen it to g / cos of that; a steady
+    // 2 m/s^2 reads 10.01 m/s^2 and never counts). A confident filter left 21 deg off by garbage
+    // (a fuzz finding) waited 11 s for the velocity; 1 s after rest is found now. 0 disables.
+    T accelRecoveryRestS{T(1)};
     // When the heading update has been de-weighted (innovation test) for this long, s, the
     // heading uncertainty (only the rotation about the vertical) is raised to
     // initialAttitudeSigma, so a long-wrong heading turns to the field again. Disturbances
@@ -146,7 +152,10 @@ struct EkfParams {
     // and with it the tilt, off for good). restTimeS 0 disables.
     T restTimeS{T(1.5)};
     T restFilterTimeS{T(0.5)};
-    T restGyroDeviation{T(0.0175)};  // 1 deg/s
+    // 2 deg/s, VQF's default: with 1 deg/s one sample of the ITG-3205's own noise (0.2 deg/s
+    // per axis at 100 Hz) broke the rest every 0.5 s on average, and rest was found in 12 % of
+    // 10 s at rest (85 % now).
+    T restGyroDeviation{T(0.035)};
     T restAccelDeviation{T(0.5)};    // m/s^2
     T restMagDeviation{T(1)};        // uT
     T restRateLimit{T(0.1)};         // 5.7 deg/s

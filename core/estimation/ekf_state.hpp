@@ -34,7 +34,8 @@ struct EkfState {
     T strapdownDt{0};  // s predicted but not yet integrated into the strapdown frame
     // m/s, the accelerometer's disagreement as a velocity (see accelRecoveryVelocity)
     quat::Vec3<T> accelDisagreementVelocity{quat::Vec3<T>::Zero()};
-    T magOutlierTime{0};  // s the heading update has been de-weighted
+    T accelRestDisagreementTime{0};  // s of it at rest (EkfParams::accelRecoveryRestS)
+    T magOutlierTime{0};             // s the heading update has been de-weighted
     // Rest detection: each sensor's low-pass and whether this step's reading stayed near it.
     quat::Vec3<T> gyroRestFiltered{quat::Vec3<T>::Zero()};
     quat::Vec3<T> accelRestFiltered{quat::Vec3<T>::Zero()};

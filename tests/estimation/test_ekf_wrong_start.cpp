@@ -52,11 +52,12 @@ ImuSample<float> restSample(double t, std::mt19937* rng) {
     return s;
 }
 
-// Seconds at rest until the tilt stays within kTiltBoundDeg (of `limitS`); -1 if never.
-double secondsToLevel(Ekf<float>& ekf, double limitS, std::mt19937* rng) {
+// Seconds at rest from startS until the tilt stays within kTiltBoundDeg (of `limitS`); -1 if
+// never.
+double secondsToLevel(Ekf<float>& ekf, double limitS, std::mt19937* rng, double startS = 1.0) {
     double levelSince = -1;
     for (int i = 0; i < int(limitS * 100); ++i) {
-        const double t = 1.0 + i * 0.01;
+        const double t = startS + i * 0.01;
         ekf.step(restSample(t, rng));
         const bool level = tiltDeg(ekf.attitude()) <= kTiltBoundDeg;
         if (!level)
@@ -102,10 +103,10 @@ TEST_P(WrongStart, TiltedNinetyDegreesLevelsAtRest) {
     EXPECT_LE(s, 5.0);
 }
 
-// ekf_recovery's third finding (fuzz/known/ekf_recovery/gated_tilt_21deg_at_rest_session7): the
-// garbage left a confident filter 21 deg off, so the innovation gate refused every clean reading,
-// and only the disagreement velocity (25 m/s at 3.5 m/s^2) brings it back: after 11 s. Not fixed
-// yet (a faster recovery at rest locked onto a steady 2 m/s^2 acceleration): a known failure.
+// ekf_recovery's third finding (fuzz/corpus/ekf/gated_tilt_21deg_at_rest_session7): the garbage
+// left a confident filter 21 deg off, so the innovation gate refused every clean reading, and
+// only the disagreement velocity (25 m/s at 3.5 m/s^2) brought it back: after 11 s. Now the
+// recovery at rest (EkfParams::accelRecoveryRestS) levels it 1 s after rest is found.
 TEST_P(WrongStart, ConfidentTwentyDegreesOffLevelsSoonAfterRest) {
     std::mt19937 rng(9);
     std::mt19937* noise = GetParam() ? &rng : nullptr;
@@ -120,25 +121,14 @@ TEST_P(WrongStart, ConfidentTwentyDegreesOffLevelsSoonAfterRest) {
     wrong.x.segment<4>(ekf::kQ) =
         quat::multiply(quat::Quat<float>(std::cos(h), std::sin(h), 0, 0), q);
     ekf.setState(wrong);
-    double levelAfter = -1;
-    for (int i = 0; i < 1500; ++i) {
-        ekf.step(restSample(6.0 + i * 0.01, noise));
-        const bool level = tiltDeg(ekf.attitude()) <= kTiltBoundDeg;
-        if (!level)
-            levelAfter = -1;
-        else if (levelAfter < 0)
-            levelAfter = i * 0.01;
-    }
+    const double levelAfter = secondsToLevel(ekf, 15, noise, 6.0);
     std::printf(
         "confident, 20 deg off (%s): level after %.2f s at rest; tilt %.3f deg, %u "
         "recoveries\n",
         noise ? "noise" : "noise-free", levelAfter, tiltDeg(ekf.attitude()),
         ekf.status().counters.recoveries);
     ASSERT_GE(levelAfter, 0.0) << "never levelled";
-    EXPECT_LE(levelAfter, 15.0);  // the disagreement velocity's recovery
-    if (levelAfter > 4.0)
-        GTEST_SKIP() << "KNOWN FAILURE (issue #12): a confident filter 20 deg off levels after "
-                     << levelAfter << " s at rest (bound 4 s)";
+    EXPECT_LE(levelAfter, 4.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Noise, WrongStart, ::testing::Bool(),
