@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "log/tlog_writer.hpp"
 #include "sitl_client.hpp"
 #include "vehicle/soak.hpp"
 
@@ -37,14 +39,28 @@ constexpr double kSampleEveryS = 2;
 //   recorder backlog, plus 2 MB of allocator slack (arenas trimmed and grown back).
 constexpr double kSlackMb = 2.0;
 constexpr double kLeakBlockBytes = 32;
-// - Backlog: the recorder's writer thread flushes every 250 ms; half its 8 MB limit would be a
-//   writer that no longer keeps up (at --speed 0 about 4 MB/s of .tlog arrive). The series are
+// - Backlog: the recorder's writer thread flushes every 250 ms and fdatasync()s; at --speed 0
+//   about 4 MB/s of .tlog arrive. On a machine whose disk is busy one fdatasync can take over a
+//   second (seen in CI: 5.0 MB once in 20 samples, median 1.3 MB), so a single sample says
+//   little. A writer that no longer keeps up grows until its limit and then drops: the backlog
+//   never reaches the limit, and the median sample stays below half of it. The series are
 //   rings and the status texts capped at 100, so they cannot grow; the test checks the caps.
 // - The host EKF is stepped at display rate from the vehicle's 4096-sample RAW_IMU tap, as in
 //   the GUI; at --speed 0 (26,000 RAW_IMU/s) a loaded machine cannot step it that fast, and the
 //   tap drops what it has not read (counted, never a backlog: vehicle/soak.hpp). That is
 //   reported, not failed; nothing else may be dropped.
-constexpr std::uint64_t kMaxRecorderBuffered = 4u << 20;
+constexpr std::uint64_t kMaxMedianRecorderBuffered =
+    imu::log::TlogWriterOptions{}.maxBufferedBytes / 2;
+
+std::uint64_t medianRecorderBuffered(const std::vector<imu::vehicle::SoakSample>& samples,
+                                     double warmUpS) {
+    std::vector<std::uint64_t> buffered;
+    for (const auto& s : samples)
+        if (s.wallS >= warmUpS) buffered.push_back(s.recorderBuffered);
+    if (buffered.empty()) return 0;
+    std::nth_element(buffered.begin(), buffered.begin() + buffered.size() / 2, buffered.end());
+    return buffered[buffered.size() / 2];
+}
 
 TEST(SoakSitl, FlatMemoryAndNoBacklogAtFullSpeed) {
 #ifndef IMU_SITL_PATH
@@ -109,7 +125,8 @@ TEST(SoakSitl, FlatMemoryAndNoBacklogAtFullSpeed) {
     EXPECT_EQ(last.dropped(), 0u) << imu::vehicle::formatSoakSample(last);
     EXPECT_EQ(last.connects, 1u);
     EXPECT_LE(summary.maxHostBacklog, 4096u);
-    EXPECT_LE(summary.maxRecorderBuffered, kMaxRecorderBuffered);
+    EXPECT_LT(summary.maxRecorderBuffered, imu::log::TlogWriterOptions{}.maxBufferedBytes);
+    EXPECT_LE(medianRecorderBuffered(samples, kWarmUpS), kMaxMedianRecorderBuffered);
     EXPECT_LE(summary.maxStatusTexts, 100u);
     EXPECT_LE(summary.maxSeriesSamples, 60000u * 24) << "24 series, each a ring of 60000";
     EXPECT_GT(last.rawImu + last.hostLost, 0u);
