@@ -18,12 +18,17 @@ FixedText<N>& appendFloat(FixedText<N>& text, float value, int decimals = 3) {
     if (std::isinf(value) || value > 4.0e9f) return text.append("inf");
     uint32_t scale = 1;
     for (int i = 0; i < decimals && i < 6; ++i) scale *= 10;
-    const double scaled = static_cast<double>(value) * scale + 0.5;
-    const uint64_t fixed = static_cast<uint64_t>(scaled);
-    text.appendUnsigned(static_cast<uint32_t>(fixed / scale));
+    // Whole and fractional parts apart, so single precision carries every digit a float has
+    // (a float above 2^24 has no fraction) and the MCU needs no soft double.
+    uint32_t whole = static_cast<uint32_t>(value);
+    uint32_t fraction = static_cast<uint32_t>((value - static_cast<float>(whole)) * scale + 0.5f);
+    if (fraction >= scale) {
+        ++whole;
+        fraction -= scale;
+    }
+    text.appendUnsigned(whole);
     if (decimals <= 0) return text;
     text.appendChar('.');
-    uint32_t fraction = static_cast<uint32_t>(fixed % scale);
     for (uint32_t div = scale / 10; div > 0; div /= 10) {
         text.appendChar(static_cast<char>('0' + fraction / div));
         fraction %= div;

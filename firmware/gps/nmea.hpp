@@ -24,8 +24,8 @@ struct GpsFix {
 
     int32_t latE7{0};  // degrees * 1e7 (as GPS_RAW_INT carries them)
     int32_t lonE7{0};
-    double latDeg{0};
-    double lonDeg{0};
+    double latDeg() const { return latE7 * 1e-7; }
+    double lonDeg() const { return lonE7 * 1e-7; }
     bool positionValid{false};  // the latest GGA/RMC reported a fix with a position
 
     float altitudeMslM{0};  // above mean sea level (GGA)
@@ -397,8 +397,6 @@ class NmeaParser {
             ++fix_.positionUpdates;
         fix_.latE7 = latE7;
         fix_.lonE7 = lonE7;
-        fix_.latDeg = latE7 * 1e-7;
-        fix_.lonDeg = lonE7 * 1e-7;
         fix_.positionTimeUs = nowUs;
     }
 

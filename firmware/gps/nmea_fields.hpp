@@ -65,9 +65,11 @@ inline FieldResult parseReal(const Field& f, float& out) {
     int decimals = 0;
     const FieldResult r = parseFixedPoint(f, mantissa, decimals);
     if (r != FieldResult::Ok) return r;
-    double value = static_cast<double>(mantissa);
-    for (int k = 0; k < decimals; ++k) value /= 10.0;
-    out = static_cast<float>(value);
+    // Single precision throughout (no soft double on the MCU): 10^decimals (at most 10^9) is
+    // exact in a float, so the value is rounded twice at most, once per operation.
+    float scale = 1;
+    for (int k = 0; k < decimals; ++k) scale *= 10;
+    out = static_cast<float>(mantissa) / scale;
     return FieldResult::Ok;
 }
 

@@ -63,8 +63,8 @@ TEST(NmeaParser, UbloxEpochFillsTheFix) {
               0u);
     EXPECT_EQ(fix.latE7, 210285000);
     EXPECT_EQ(fix.lonE7, 1058542000);
-    EXPECT_NEAR(fix.latDeg, 21.0285, 1e-9);
-    EXPECT_NEAR(fix.lonDeg, 105.8542, 1e-9);
+    EXPECT_NEAR(fix.latDeg(), 21.0285, 1e-9);
+    EXPECT_NEAR(fix.lonDeg(), 105.8542, 1e-9);
     EXPECT_TRUE(fix.positionValid);
     EXPECT_TRUE(fix.altitudeValid);
     EXPECT_FLOAT_EQ(fix.altitudeMslM, 10.2f);
