@@ -32,9 +32,10 @@ target_include_directories(imu_mcu_flags SYSTEM INTERFACE ${EIGEN3_INCLUDE_DIR})
 target_link_options(imu_mcu_flags INTERFACE
   -Wl,--gc-sections -Wl,--print-memory-usage -Wl,-L${IMU_ROOT}/firmware/port/cortexm)
 
-# imu_mcu_image(TARGET SOURCES... LINKER_SCRIPT ld FLASH bytes RAM bytes PART name)
+# imu_mcu_image(TARGET SOURCES... LINKER_SCRIPT ld FLASH bytes RAM bytes PART name [NO_DOUBLE])
+# NO_DOUBLE: the image must link no soft double-precision routine (flash it cannot spare).
 function(imu_mcu_image target)
-  cmake_parse_arguments(ARG "" "LINKER_SCRIPT;FLASH;RAM;PART" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "NO_DOUBLE" "LINKER_SCRIPT;FLASH;RAM;PART" "SOURCES" ${ARGN})
   add_executable(${target} ${ARG_SOURCES} ${IMU_ROOT}/firmware/port/cortexm/runtime.cpp)
   set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS
     "${ARG_LINKER_SCRIPT};${IMU_ROOT}/firmware/port/cortexm/sections.ld")
@@ -46,7 +47,7 @@ function(imu_mcu_image target)
     COMMAND ${CMAKE_OBJCOPY} -O ihex $<TARGET_FILE:${target}> $<TARGET_FILE_DIR:${target}>/${target}.hex
     COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${target}> -DMAP=$<TARGET_FILE_DIR:${target}>/${target}.map
             -DSIZE=${CMAKE_SIZE} -DNM=${CMAKE_NM} -DPART=${ARG_PART}
-            -DFLASH_LIMIT=${ARG_FLASH} -DRAM_LIMIT=${ARG_RAM}
+            -DFLASH_LIMIT=${ARG_FLASH} -DRAM_LIMIT=${ARG_RAM} -DNO_DOUBLE=${ARG_NO_DOUBLE}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_image.cmake
     VERBATIM)
 endfunction()
@@ -61,5 +62,5 @@ if(EXISTS ${IMU_ROOT}/firmware/port/stm32f1/main.cpp)
   imu_mcu_image(imu-firmware
     SOURCES ${IMU_ROOT}/firmware/port/stm32f1/main.cpp
     LINKER_SCRIPT ${IMU_ROOT}/firmware/port/stm32f1/stm32f103c8.ld
-    FLASH 63488 RAM 20480 PART "STM32F103C8, 64 KB flash less 2 KB parameters")
+    FLASH 63488 RAM 20480 PART "STM32F103C8, 64 KB flash less 2 KB parameters" NO_DOUBLE)
 endif()

@@ -1,6 +1,7 @@
 # After each MCU link: prints flash and RAM use and fails when they exceed the part, or when
 # anything the firmware must not contain was linked: the heap (malloc family), the printf family,
-# the C++ exception runtime or operator new.
+# the C++ exception runtime or operator new; with -DNO_DOUBLE=TRUE also soft double precision
+# (the simulated sensors of the QEMU image compute in double, the STM32 image must not).
 execute_process(COMMAND ${SIZE} -A ${ELF} OUTPUT_VARIABLE table RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${SIZE} failed on ${ELF}")
@@ -42,6 +43,11 @@ set(forbidden
   _vfprintf_r fprintf _fprintf_r _svfprintf_r _vfiprintf_r iprintf puts _puts_r fputs _fputs_r
   __cxa_throw __cxa_allocate_exception __cxa_begin_catch __gxx_personality_v0
   _Unwind_RaiseException _Unwind_Resume __aeabi_unwind_cpp_pr0 _Znwj _Znaj _ZdlPv _ZdaPv)
+if(NO_DOUBLE)
+  list(APPEND forbidden __aeabi_dadd __aeabi_dsub __aeabi_dmul __aeabi_ddiv __aeabi_f2d __aeabi_d2f
+       __aeabi_i2d __aeabi_ui2d __aeabi_l2d __aeabi_ul2d __aeabi_d2iz __aeabi_d2uiz __aeabi_d2lz
+       __aeabi_d2ulz __aeabi_dcmpeq __aeabi_dcmplt __aeabi_dcmpgt)
+endif()
 set(found "")
 foreach(sym ${forbidden})
   if(symbols MATCHES "[ \t][TtWwDd] ${sym}\n")

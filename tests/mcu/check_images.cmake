@@ -8,7 +8,7 @@ foreach(image imu-firmware imu-firmware-qemu)
 endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -DELF=${IMAGES_DIR}/imu-firmware.elf
                   -DMAP=${IMAGES_DIR}/imu-firmware.map -DSIZE=arm-none-eabi-size
-                  -DNM=arm-none-eabi-nm -DPART=STM32F103C8 -DFLASH_LIMIT=63488 -DRAM_LIMIT=20480
+                  -DNM=arm-none-eabi-nm -DPART=STM32F103C8 -DFLASH_LIMIT=63488 -DRAM_LIMIT=20480 -DNO_DOUBLE=TRUE
                   -P ${CHECK} RESULT_VARIABLE rc1)
 execute_process(COMMAND ${CMAKE_COMMAND} -DELF=${IMAGES_DIR}/imu-firmware-qemu.elf
                   -DMAP=${IMAGES_DIR}/imu-firmware-qemu.map -DSIZE=arm-none-eabi-size
