@@ -24,11 +24,14 @@ using namespace imu;
 namespace fs = std::filesystem;
 
 double gTruthShiftS = 0;  // --truth-shift S: the reference's time stamps moved by S
+EkfParams<double> gEkf;   // --set NAME=VALUE changes one field
 
 struct Trial {
     std::string name;
     std::vector<ImuSample<double>> samples;
     std::vector<estimation::AttitudeRecord> truth;  // as read: body FLU, z-up world
+    bench::ReferenceAlignment alignment;            // diagnostic (reference_floor.hpp)
+    std::vector<estimation::AttitudeRecord> alignedTruth;
 };
 
 bool loadTrial(const fs::path& csv, Trial& out) {
@@ -49,14 +52,14 @@ bool loadTrial(const fs::path& csv, Trial& out) {
     out.name = csv.stem().string();
     out.samples = data.samples;
     for (const auto& r : truth.rows) out.truth.push_back({r.t + gTruthShiftS, r.q});
+    out.alignment = bench::alignReference(out.samples, out.truth, gEkf.gravity);
+    out.alignedTruth = bench::alignedTruth(out.truth, out.alignment);
     return true;
 }
 
 struct Score {
     double total = 0, heading = 0, inclination = 0, inclinationMax = 0;
 };
-
-EkfParams<double> gEkf;
 
 // --set NAME=VALUE: one EkfParams field, for trying a tuning on the whole set.
 bool setParam(const std::string& spec) {
@@ -111,20 +114,37 @@ bool setParam(const std::string& spec) {
     return false;
 }
 
-Score score(const Trial& trial, estimation::FilterKind kind, EkfCounters* counters,
-            bench::ReferenceFloor* floor) {
+// What the EKF's run shows besides its score: its counters, and how far the reference lets it
+// go (reference_floor.hpp), as read and after the fixed alignment.
+struct EkfDiagnostics {
+    EkfCounters counters;
+    bench::ReferenceFloor rest, alignedRest;
+    Score aligned;  // the score against the aligned reference
+};
+
+Score score(const Trial& trial, estimation::FilterKind kind, EkfDiagnostics* diagnostics) {
     estimation::RunOptions options;
     options.kind = kind;
     options.ekf = gEkf;
     estimation::RunResult run = estimation::runFilter(trial.samples, options);
     for (auto& r : run.records) r.q = frames::toFrame(r.q, EarthFrame::Enu);
-    if (counters) *counters = run.ekfCounters;
-    if (floor)
-        *floor = bench::referenceFloor(trial.samples, trial.truth, run.records, gEkf.gravity);
-    const estimation::AccuracyReport rep = estimation::compareAttitudes(
-        trial.truth, run.records, 0.0, estimation::HeadingReference::Free);
-    return {units::radToDeg(rep.total.rms), units::radToDeg(rep.heading.rms),
-            units::radToDeg(rep.inclination.rms), units::radToDeg(rep.inclination.max)};
+    const auto scoreAgainst = [&](const std::vector<estimation::AttitudeRecord>& truth) {
+        const estimation::AccuracyReport rep = estimation::compareAttitudes(
+            truth, run.records, 0.0, estimation::HeadingReference::Free);
+        return Score{units::radToDeg(rep.total.rms), units::radToDeg(rep.heading.rms),
+                     units::radToDeg(rep.inclination.rms), units::radToDeg(rep.inclination.max)};
+    };
+    if (diagnostics) {
+        const auto floor = [&](const std::vector<estimation::AttitudeRecord>& truth,
+                               bench::StillThresholds still) {
+            return bench::referenceFloor(trial.samples, truth, run.records, gEkf.gravity, still);
+        };
+        diagnostics->counters = run.ekfCounters;
+        diagnostics->rest = floor(trial.truth, bench::kAtRest);
+        diagnostics->alignedRest = floor(trial.alignedTruth, bench::kAtRest);
+        diagnostics->aligned = scoreAgainst(trial.alignedTruth);
+    }
+    return scoreAgainst(trial.truth);
 }
 
 int usage() {
@@ -196,17 +216,19 @@ int main(int argc, char** argv) {
         dir.c_str(), trials.size());
     std::printf("%-18s", "trial");
     for (auto k : kinds) std::printf(" | %-34s", estimation::filterName(k));
-    std::printf(" | ekf recoveries, rest s | at rest: n, accel, ekf\n");
+    std::printf(
+        " | ekf recoveries, rest s | at rest: n, accel, ekf | aligned by: deg, rest accel, ekf "
+        "incl\n");
     std::vector<Score> sums(kinds.size());
     std::vector<double> worstIncl(kinds.size(), 0.0);
-    double floorAccelSum = 0, floorEkfSum = 0;
+    EkfDiagnostics mean;
+    double alignmentSum = 0;
     for (const auto& t : trials) {
         std::printf("%-18s", t.name.c_str());
-        EkfCounters counters;
-        bench::ReferenceFloor floor;
+        EkfDiagnostics d;
         for (std::size_t i = 0; i < kinds.size(); ++i) {
             const bool ekf = kinds[i] == estimation::FilterKind::Ekf;
-            const Score s = score(t, kinds[i], ekf ? &counters : nullptr, ekf ? &floor : nullptr);
+            const Score s = score(t, kinds[i], ekf ? &d : nullptr);
             std::printf(" | %7.2f %7.2f %7.2f (%7.2f)", s.total, s.heading, s.inclination,
                         s.inclinationMax);
             sums[i].total += s.total;
@@ -214,11 +236,15 @@ int main(int argc, char** argv) {
             sums[i].inclination += s.inclination;
             worstIncl[i] = std::max(worstIncl[i], s.inclination);
         }
-        std::printf(" | %u, %.1f | %zu, %.2f, %.2f\n", counters.recoveries,
-                    counters.restUpdates / 100.0, floor.samples, floor.accelRmsDeg,
-                    floor.estimateRmsDeg);
-        floorAccelSum += floor.accelRmsDeg;
-        floorEkfSum += floor.estimateRmsDeg;
+        std::printf(" | %u, %.1f | %zu, %.2f, %.2f | %.2f, %.2f, %.2f\n", d.counters.recoveries,
+                    d.counters.restUpdates / 100.0, d.rest.samples, d.rest.accelRmsDeg,
+                    d.rest.estimateRmsDeg, t.alignment.angleDeg, d.alignedRest.accelRmsDeg,
+                    d.aligned.inclination);
+        mean.rest.accelRmsDeg += d.rest.accelRmsDeg;
+        mean.rest.estimateRmsDeg += d.rest.estimateRmsDeg;
+        mean.alignedRest.accelRmsDeg += d.alignedRest.accelRmsDeg;
+        mean.aligned.inclination += d.aligned.inclination;
+        alignmentSum += t.alignment.angleDeg;
     }
     const double n = double(trials.size());
     std::printf("%-18s", "mean");
@@ -235,6 +261,13 @@ int main(int argc, char** argv) {
         "over the trials: %.2f deg; the EKF's\ntilt error on the same samples: %.2f deg. That is "
         "the reference's own tilt at rest, which every\nfilter's inclination figure above "
         "carries.\n",
-        bench::kStaticAccelMs2, bench::kStaticRateRadS, floorAccelSum / n, floorEkfSum / n);
+        bench::kAtRest.accelMs2, bench::kAtRest.rateRadS, mean.rest.accelRmsDeg / n,
+        mean.rest.estimateRmsDeg / n);
+    std::printf(
+        "\nDiagnostic, not the score: the reference turned by the one fixed rotation per trial "
+        "that best\nfits its vertical to the accelerometer's at rest (mean %.2f deg; "
+        "reference_floor.hpp). The\naccelerometer then disagrees with it by %.2f deg at rest, and "
+        "the EKF's mean inclination RMSE\nover the whole run would be %.2f deg.\n",
+        alignmentSum / n, mean.alignedRest.accelRmsDeg / n, mean.aligned.inclination / n);
     return 0;
 }
