@@ -15,8 +15,8 @@ using namespace imu::fw::gps;
 namespace {
 
 void checkFix(const GpsFix& f) {
-    FUZZ_CHECK(std::isfinite(f.latDeg) && std::fabs(f.latDeg) <= 90.0);
-    FUZZ_CHECK(std::isfinite(f.lonDeg) && std::fabs(f.lonDeg) <= 180.0);
+    FUZZ_CHECK(std::isfinite(f.latDeg()) && std::fabs(f.latDeg()) <= 90.0);
+    FUZZ_CHECK(std::isfinite(f.lonDeg()) && std::fabs(f.lonDeg()) <= 180.0);
     FUZZ_CHECK(f.latE7 >= -900000000 && f.latE7 <= 900000000);
     FUZZ_CHECK(f.lonE7 >= -1800000000 && f.lonE7 <= 1800000000);
     // alt and alt_ellipsoid are int32 millimetres; eph, epv, vel, cog 16-bit.
