@@ -725,8 +725,8 @@ class Ekf {
         return n > T(0) && std::abs(n - params_.gravity) <= params_.accelRejectThreshold;
     }
 
-    // At rest (EkfParams::restTimeS: every sensor steady): the tilt from the accelerometer's
-    // low-pass, gravity alone.
+    // While every sensor is steady (restTime > 0, not yet restTimeS): the tilt from the
+    // accelerometer's low-pass, when that is gravity alone (levelFromAccel).
     void levelAtRest() {
         if (state_.restTime > T(0) && state_.accelRestStarted)
             levelFromAccel(state_.accelRestFiltered);
