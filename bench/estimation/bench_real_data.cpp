@@ -85,6 +85,7 @@ bool setParam(const std::string& spec) {
         {"restTimeS", &EkfParams<double>::restTimeS},
         {"restGyroDeviation", &EkfParams<double>::restGyroDeviation},
         {"restMagDeviation", &EkfParams<double>::restMagDeviation},
+        {"restMagTurn", &EkfParams<double>::restMagTurn},
         {"accelFilterDriftLimit", &EkfParams<double>::accelFilterDriftLimit},
         {"accelRejectThreshold", &EkfParams<double>::accelRejectThreshold},
         {"magNormTolerance", &EkfParams<double>::magNormTolerance},

@@ -346,10 +346,11 @@ class Ekf {
         const Vec3 rate = state_.gyroRestFiltered - state_.x.template segment<3>(ekf::kB);
         const bool slow = rate.norm() < params_.restRateLimit ||
                           state_.gyroRestFiltered.norm() < params_.restRateLimit;
-        if (!steadyNow || !slow) {
+        if (!steadyNow || !slow || turnedSinceRestBegan()) {
             state_.restTime = T(0);
             return false;
         }
+        if (state_.restTime == T(0)) state_.magRestAnchor = state_.magRestFiltered;
         state_.restTime += state_.lastDt;
         if (state_.restTime < params_.restTimeS) return false;
         const T r = params_.restRateNoise * params_.restRateNoise;
@@ -530,6 +531,16 @@ class Ekf {
         }
         filtered += lowPassGain(params_.restFilterTimeS) * (z - filtered);
         return (z - filtered).norm() < deviation;
+    }
+
+    // EkfParams::restMagTurn: the magnetometer's low-pass has turned since the rest period began
+    // (small angle: |a x b| against angle |a| |b|).
+    bool turnedSinceRestBegan() const {
+        if (!(state_.restTime > T(0)) || !state_.magRestStarted || !(params_.restMagTurn > T(0)))
+            return false;
+        const Vec3& a = state_.magRestFiltered;
+        const Vec3& b = state_.magRestAnchor;
+        return a.dot(b) <= T(0) || a.cross(b).norm() > params_.restMagTurn * a.norm() * b.norm();
     }
 
     // See EkfParams::accelRecoveryVelocity: integrated only over readings of gravity alone.

@@ -156,9 +156,15 @@ struct EkfParams {
     // per axis at 100 Hz) broke the rest every 0.5 s on average, and rest was found in 12 % of
     // 10 s at rest (85 % now).
     T restGyroDeviation{T(0.035)};
-    T restAccelDeviation{T(0.5)};    // m/s^2
-    T restMagDeviation{T(1)};        // uT
-    T restRateLimit{T(0.1)};         // 5.7 deg/s
+    T restAccelDeviation{T(0.5)};  // m/s^2
+    T restMagDeviation{T(1)};      // uT
+    // A slow turn keeps every reading near its low-pass (a 1 deg/s yaw swing of the vibration
+    // profile was taken for rest, and the zero-rate updates put the turn into the bias: heading
+    // 5.5 deg behind). A rest period ends when the magnetometer's low-pass has turned by more
+    // than restMagTurn, rad, since the period began: no turn faster than 0.67 deg/s lasts
+    // restTimeS. Far above the low-pass's direction noise (0.1 deg). 0 disables.
+    T restMagTurn{T(0.0175)};
+    T restRateLimit{T(0.1)};  // 5.7 deg/s
     T restRateNoise{T(0.002)};
 
     // --- Time step handling ---

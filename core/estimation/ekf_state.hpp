@@ -42,7 +42,8 @@ struct EkfState {
     quat::Vec3<T> magRestFiltered{quat::Vec3<T>::Zero()};
     bool gyroSteady{false}, accelSteady{false}, magSteady{false};
     bool gyroRestStarted{false}, accelRestStarted{false}, magRestStarted{false};
-    T restTime{0};  // s at rest so far
+    T restTime{0};                                       // s at rest so far
+    quat::Vec3<T> magRestAnchor{quat::Vec3<T>::Zero()};  // magRestFiltered when the rest began
     // A gyro reading held as a jump (EkfParams::gyroJumpLimit) until the next one confirms it.
     quat::Vec3<T> gyroHeldReading{quat::Vec3<T>::Zero()};
     bool gyroHeld{false};

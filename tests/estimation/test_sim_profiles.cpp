@@ -117,8 +117,9 @@ TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
 // tap lasts one or two samples, so a sound filter barely moves: 5 deg max is generous (it
 // catches a filter thrown off by a spike or by the de-weighting giving up the tilt); 1 deg RMS.
 TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0,
-                 "seed 2 reaches 5.5 deg max, 1.49 deg RMS during the mixed 27/33/45 Hz section");
+    // Was 5.5 deg on seed 2 (heading): the slow yaw swing of the taps section (1 deg/s) was
+    // taken for rest and the zero-rate updates turned it into gyro bias (EkfParams::restMagTurn).
+    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0, nullptr, 2.0);
 }
 
 // The drive loop now starts like a car pulling away (3 m/s^2 for 2 s: 17 deg of apparent tilt)
