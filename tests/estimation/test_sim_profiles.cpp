@@ -129,7 +129,7 @@ TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
 // corners.
 TEST(SimProfileAccuracy, DriveStaysWithinFiveDegrees) {
     // Before issue 12's fix: 5.1-5.4 deg max and 2.4 deg RMS.
-    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5);
+    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, nullptr, 1.9);
 }
 
 }  // namespace
