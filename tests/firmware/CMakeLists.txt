@@ -7,7 +7,8 @@ imu_add_test(test_firmware
 target_include_directories(test_firmware PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 target_compile_definitions(test_firmware PRIVATE
   IMU_NMEA_CAPTURES="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  IMU_FUZZ_EKF_CORPUS="${CMAKE_SOURCE_DIR}/fuzz/corpus/ekf")
+  IMU_FUZZ_EKF_CORPUS="${CMAKE_SOURCE_DIR}/fuzz/corpus/ekf"
+  IMU_FUZZ_EKF_KNOWN="${CMAKE_SOURCE_DIR}/fuzz/known/ekf_recovery")
 
 # The portable firmware headers must compile without exceptions and RTTI (the bare-metal build).
 add_library(firmware_portability_check STATIC portability_check.cpp)

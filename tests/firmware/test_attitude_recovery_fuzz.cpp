@@ -22,38 +22,67 @@ std::vector<std::uint8_t> readBytes(const std::filesystem::path& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+struct Recovery {
+    double tiltAt2s = 0, tiltAt10s = 0;
+    unsigned implausible = 0;
+};
+
+// The input's garbage, then 10 s at rest, as fuzz_ekf_recovery runs it.
+Recovery replay(const std::filesystem::path& path) {
+    const std::vector<std::uint8_t> bytes = readBytes(path);
+    imu::fuzz::GarbageRun run;
+    imu::fuzz::feedGarbage(run, bytes.data(), bytes.size(), [](const auto& filter) {
+        ASSERT_TRUE(filter.attitude().allFinite());
+        ASSERT_NEAR(filter.attitude().norm(), 1.0f, 1e-3f);
+    });
+    const auto rest = imu::fuzz::restSample();
+    Recovery r;
+    for (int i = 0; i < 1000; ++i) {
+        run.nowUs += 10000;
+        run.filter.update(rest, run.nowUs);
+        if (i == 199) r.tiltAt2s = imu::fuzz::tiltDeg(run.filter.attitude());
+    }
+    EXPECT_TRUE(run.filter.attitude().allFinite()) << path;
+    r.tiltAt10s = imu::fuzz::tiltDeg(run.filter.attitude());
+    r.implausible = run.filter.ekf().status().counters.implausible;
+    std::printf(
+        "%s: tilt %.3f deg after 2 s, %.3f deg after 10 s at rest; %u implausible "
+        "readings refused\n",
+        path.filename().c_str(), r.tiltAt2s, r.tiltAt10s, r.implausible);
+    return r;
+}
+
 TEST(AttitudeRecoveryFuzz, SeedsRecoverTiltWithin2DegAtRest) {
     const std::filesystem::path dir = IMU_FUZZ_EKF_CORPUS;
     ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
     int inputs = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        const std::vector<std::uint8_t> bytes = readBytes(entry.path());
-        imu::fuzz::GarbageRun run;
-        imu::fuzz::feedGarbage(run, bytes.data(), bytes.size(), [](const auto& filter) {
-            ASSERT_TRUE(filter.attitude().allFinite());
-            ASSERT_NEAR(filter.attitude().norm(), 1.0f, 1e-3f);
-        });
-        const auto rest = imu::fuzz::restSample();
-        double tiltAt2s = 0;
-        for (int i = 0; i < 1000; ++i) {
-            run.nowUs += 10000;
-            run.filter.update(rest, run.nowUs);
-            if (i == 199) tiltAt2s = imu::fuzz::tiltDeg(run.filter.attitude());
-        }
-        ASSERT_TRUE(run.filter.attitude().allFinite());
-        const double tilt = imu::fuzz::tiltDeg(run.filter.attitude());
-        std::printf(
-            "%s: tilt %.3f deg after 2 s, %.3f deg after 10 s at rest; %u implausible "
-            "readings refused\n",
-            entry.path().filename().c_str(), tiltAt2s, tilt,
-            run.filter.ekf().status().counters.implausible);
-        EXPECT_LE(tilt, 2.0) << entry.path();
+        const Recovery r = replay(entry.path());
+        EXPECT_LE(r.tiltAt10s, 2.0) << entry.path();
         if (entry.path().filename().string().find("issue15") != std::string::npos) {
-            EXPECT_LE(tiltAt2s, 2.0) << entry.path();
+            EXPECT_LE(r.tiltAt2s, 2.0) << entry.path();
         }
         ++inputs;
     }
     EXPECT_GT(inputs, 0);
+}
+
+// fuzz/known/ekf_recovery/: findings not fixed yet (fuzz/CMakeLists.txt says why), reported as
+// skipped while they still miss the bound, and a failure once they meet it (then they move to
+// fuzz/corpus/ekf/ and the target back into the CI set).
+TEST(AttitudeRecoveryFuzz, KnownFindingsStillMissTheBound) {
+    const std::filesystem::path dir = IMU_FUZZ_EKF_KNOWN;
+    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no known findings";
+    std::string missing;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        const Recovery r = replay(entry.path());
+        if (r.tiltAt10s > 2.0)
+            missing += entry.path().filename().string() + " " + std::to_string(r.tiltAt10s) +
+                       " deg after 10 s; ";
+        else
+            ADD_FAILURE() << entry.path() << " now meets the bound: move it to fuzz/corpus/ekf/";
+    }
+    if (!missing.empty()) GTEST_SKIP() << "KNOWN FAILURE (issue #15): " << missing;
 }
 
 }  // namespace
