@@ -7,7 +7,9 @@
 // clean data at rest bring the tilt within kTiltBoundDeg of level. Its first finding (issue #15:
 // a 36.8 deg tilt still 1.6 deg off after 120 s at rest, fixed by the EKF's plausibility checks)
 // and its second (a 10 g reading that initialised the attitude upside down, 180 deg for good;
-// fixed by initialising from gravity alone and levelling at a recovery) are seeds in
+// fixed by initialising from gravity alone and levelling at a recovery), its third (21 deg,
+// confident, gated at rest: the recovery at rest) and fourth (12.6 deg, where only the field can
+// tell a wrong tilt from an acceleration: EkfParams::accelRecoveryDipMargin) are seeds in
 // fuzz/corpus/ekf/; tests/firmware/test_attitude_recovery_fuzz.cpp replays every seed with the
 // same bound.
 #include <cmath>

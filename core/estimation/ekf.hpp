@@ -543,6 +543,26 @@ class Ekf {
         return a.dot(b) <= T(0) || a.cross(b).norm() > params_.restMagTurn * a.norm() * b.norm();
     }
 
+    // EkfParams::accelRecoveryDipMargin: at rest, the field's angle to the vertical the
+    // accelerometer gives matches the reference's, and its angle to the estimated vertical does
+    // not (a wrong tilt; a real acceleration would leave the estimate the one that matches).
+    bool fieldConfirmsAccelTilt() const {
+        const T margin = params_.accelRecoveryDipMargin;
+        if (!(margin > T(0)) || !state_.magReferenceFixed || !state_.magRestStarted ||
+            !state_.accelRestStarted)
+            return false;
+        const Vec3& m = state_.magRestFiltered;
+        const auto angle = [](const Vec3& a, const Vec3& b) {
+            return std::atan2(a.cross(b).norm(), a.dot(b));
+        };
+        const Vec3 down(T(0), T(0), T(1));
+        const T reference = angle(state_.magReference, down);
+        const T estimated = angle(m, quat::rotateEarthToBody<T>(attitude(), down));
+        const T measured = angle(m, Vec3(-state_.accelRestFiltered));
+        const T before = std::abs(estimated - reference), after = std::abs(measured - reference);
+        return after < margin && before > T(2) * margin;
+    }
+
     // See EkfParams::accelRecoveryVelocity: integrated only over readings of gravity alone.
     void trackAccelDisagreement(bool disagrees, bool gravityOnly, const Vec3& zRaw) {
         if (!disagrees) {
@@ -561,8 +581,9 @@ class Ekf {
         const bool notHorizontal =
             !(c > T(0)) || params_.gravity / c - n > params_.accelRecoveryGravityTolerance;
         const bool atRest = params_.restTimeS > T(0) && state_.restTime >= params_.restTimeS;
-        state_.accelRestDisagreementTime =
-            atRest && notHorizontal ? state_.accelRestDisagreementTime + state_.lastDt : T(0);
+        state_.accelRestDisagreementTime = atRest && (notHorizontal || fieldConfirmsAccelTilt())
+                                               ? state_.accelRestDisagreementTime + state_.lastDt
+                                               : T(0);
         const bool tooFast =
             params_.accelRecoveryVelocity > T(0) &&
             state_.accelDisagreementVelocity.norm() > params_.accelRecoveryVelocity;

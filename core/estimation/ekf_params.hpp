@@ -105,6 +105,14 @@ struct EkfParams {
     // 2 m/s^2 reads 10.01 m/s^2 and never counts). A confident filter left 21 deg off by garbage
     // (a fuzz finding) waited 11 s for the velocity; 1 s after rest is found now. 0 disables.
     T accelRecoveryRestS{T(1)};
+    // A tilt error under 14 deg lengthens |a| by less than accelRecoveryGravityTolerance, so the
+    // magnitude cannot tell it from a horizontal acceleration (a fuzz finding: 12.6 deg, level
+    // only after 11.7 s by the velocity). The field is a second witness: at rest such readings
+    // count too when the magnetometer's angle to the accelerometer's vertical matches the
+    // reference's within accelRecoveryDipMargin, rad, and its angle to the estimated vertical is
+    // off by more than twice that. A real acceleration leaves the estimate the one that matches.
+    // Needs a fixed field reference (configured, or learned); 0 disables.
+    T accelRecoveryDipMargin{T(0.0175)};
     // When the heading update has been de-weighted (innovation test) for this long, s, the
     // heading uncertainty (only the rotation about the vertical) is raised to
     // initialAttitudeSigma, so a long-wrong heading turns to the field again. Disturbances

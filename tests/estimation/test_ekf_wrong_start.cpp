@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 
 #include "estimation/cycle_estimator.hpp"
 #include "estimation/ekf.hpp"
@@ -129,6 +130,52 @@ TEST_P(WrongStart, ConfidentTwentyDegreesOffLevelsSoonAfterRest) {
         ekf.status().counters.recoveries);
     ASSERT_GE(levelAfter, 0.0) << "never levelled";
     EXPECT_LE(levelAfter, 4.0);
+}
+
+// ekf_recovery's fourth finding (fuzz/corpus/ekf/gated_tilt_12deg_at_rest_session8): 12.6 deg
+// off and confident. Under 14 deg the magnitude cannot rule out a horizontal acceleration, so
+// without a second witness only the disagreement velocity brings it back (25 m/s at 2.1 m/s^2:
+// 12 s). The field is that witness (EkfParams::accelRecoveryDipMargin): it levels a few
+// seconds after rest is found. Tilted about east (the dip moves by the whole error) and about
+// north (the field's own horizontal, where the dip moves least: 2.9 deg for 12 deg).
+void confidentAndOff(Ekf<float>& ekf, std::mt19937* noise, const quat::Quat<float>& turn) {
+    ekf.setMagneticReference(kField);
+    ekf.initialise(quat::Quat<float>(1, 0, 0, 0));
+    for (int i = 0; i < 500; ++i) ekf.step(restSample(1.0 + i * 0.01, noise));  // confident
+    ASSERT_LE(tiltDeg(ekf.attitude()), kTiltBoundDeg);
+    EkfState<float> wrong = ekf.state();
+    const quat::Quat<float> q = wrong.x.segment<4>(ekf::kQ);
+    wrong.x.segment<4>(ekf::kQ) = quat::multiply(turn, q);
+    ekf.setState(wrong);
+}
+
+TEST_P(WrongStart, ConfidentTwelveDegreesOffLevelsSoonAfterRestByTheField) {
+    const float h = units::radPerDeg<float> * 6.0f;  // 12 deg
+    for (const auto& [axis, turn] :
+         {std::pair{"east", quat::Quat<float>(std::cos(h), 0, std::sin(h), 0)},
+          std::pair{"north", quat::Quat<float>(std::cos(h), std::sin(h), 0, 0)}}) {
+        std::mt19937 rng(11);
+        std::mt19937* noise = GetParam() ? &rng : nullptr;
+        Ekf<float> ekf;
+        confidentAndOff(ekf, noise, turn);
+        const double levelAfter = secondsToLevel(ekf, 15, noise, 6.0);
+        std::printf("confident, 12 deg off about %s (%s): level after %.2f s at rest\n", axis,
+                    noise ? "noise" : "noise-free", levelAfter);
+        ASSERT_GE(levelAfter, 0.0) << axis << ": never levelled";
+        EXPECT_LE(levelAfter, 5.0) << axis;
+    }
+}
+
+TEST(WrongStart, ConfidentTwelveDegreesOffWaitsForTheVelocityWithoutTheField) {
+    EkfParams<float> params;
+    params.accelRecoveryDipMargin = 0;
+    Ekf<float> ekf(params);
+    const float h = units::radPerDeg<float> * 6.0f;
+    confidentAndOff(ekf, nullptr, quat::Quat<float>(std::cos(h), 0, std::sin(h), 0));
+    const double levelAfter = secondsToLevel(ekf, 20, nullptr, 6.0);
+    std::printf("confident, 12 deg off, no field witness: level after %.2f s at rest\n",
+                levelAfter);
+    EXPECT_GT(levelAfter, 10.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Noise, WrongStart, ::testing::Bool(),
