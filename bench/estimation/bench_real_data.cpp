@@ -86,6 +86,8 @@ bool setParam(const std::string& spec) {
         {"restGyroDeviation", &EkfParams<double>::restGyroDeviation},
         {"restMagDeviation", &EkfParams<double>::restMagDeviation},
         {"restMagTurn", &EkfParams<double>::restMagTurn},
+        {"accelRecoveryDipMargin", &EkfParams<double>::accelRecoveryDipMargin},
+        {"accelRecoveryRestS", &EkfParams<double>::accelRecoveryRestS},
         {"accelFilterDriftLimit", &EkfParams<double>::accelFilterDriftLimit},
         {"accelRejectThreshold", &EkfParams<double>::accelRejectThreshold},
         {"magNormTolerance", &EkfParams<double>::magNormTolerance},
