@@ -601,6 +601,12 @@ class Ekf {
         StateMatrix& P = state_.P;
         const Quat u = state_.x.template segment<4>(ekf::kQ).normalized();
         const T sq = params_.initialAttitudeSigma, sb = params_.initialBiasSigma;
+        // The attitude is unknown again. Its old covariance and its correlation with rate and
+        // bias belong to an attitude the filter no longer holds (levelAtRest may have turned it
+        // by up to 180 deg): kept, they put a heading update's correction into the bias (a fuzz
+        // finding: 0.5 rad/s, and the tilt gated 4.7 deg off again).
+        P.template middleRows<4>(ekf::kQ).setZero();
+        P.template middleCols<4>(ekf::kQ).setZero();
         ekf::addTangentNoise(P, u, sq * sq);
         for (int i = 0; i < 3; ++i) P(ekf::kB + i, ekf::kB + i) += sb * sb;
     }
