@@ -605,8 +605,9 @@ class Ekf {
         // bias belong to an attitude the filter no longer holds (levelAtRest may have turned it
         // by up to 180 deg): kept, they put a heading update's correction into the bias (a fuzz
         // finding: 0.5 rad/s, and the tilt gated 4.7 deg off again).
-        P.template middleRows<4>(ekf::kQ).setZero();
-        P.template middleCols<4>(ekf::kQ).setZero();
+        // A plain loop: Eigen's row and column blocks cost 900 B of the STM32's flash.
+        for (int i = 0; i < ekf::kStateSize; ++i)
+            for (int j = ekf::kQ; j < ekf::kQ + 4; ++j) P(i, j) = P(j, i) = T(0);
         ekf::addTangentNoise(P, u, sq * sq);
         for (int i = 0; i < 3; ++i) P(ekf::kB + i, ekf::kB + i) += sb * sb;
     }
