@@ -69,6 +69,18 @@ double secondsToLevel(Ekf<float>& ekf, double limitS, std::mt19937* rng, double 
     return levelSince;
 }
 
+// Confident at rest and level, then the attitude turned by `turn` behind the filter's back.
+void confidentAndOff(Ekf<float>& ekf, std::mt19937* noise, const quat::Quat<float>& turn) {
+    ekf.setMagneticReference(kField);
+    ekf.initialise(quat::Quat<float>(1, 0, 0, 0));
+    for (int i = 0; i < 500; ++i) ekf.step(restSample(1.0 + i * 0.01, noise));  // confident
+    ASSERT_LE(tiltDeg(ekf.attitude()), kTiltBoundDeg);
+    EkfState<float> wrong = ekf.state();
+    const quat::Quat<float> q = wrong.x.segment<4>(ekf::kQ);
+    wrong.x.segment<4>(ekf::kQ) = quat::multiply(turn, q);
+    ekf.setState(wrong);
+}
+
 class WrongStart : public ::testing::TestWithParam<bool> {};
 
 TEST_P(WrongStart, UpsideDownLevelsAtRestKeepingHeading) {
@@ -112,16 +124,8 @@ TEST_P(WrongStart, ConfidentTwentyDegreesOffLevelsSoonAfterRest) {
     std::mt19937 rng(9);
     std::mt19937* noise = GetParam() ? &rng : nullptr;
     Ekf<float> ekf;
-    ekf.setMagneticReference(kField);
-    ekf.initialise(quat::Quat<float>(1, 0, 0, 0));
-    for (int i = 0; i < 500; ++i) ekf.step(restSample(1.0 + i * 0.01, noise));  // confident
-    ASSERT_LE(tiltDeg(ekf.attitude()), kTiltBoundDeg);
-    EkfState<float> wrong = ekf.state();
     const float h = units::radPerDeg<float> * 10.0f;  // 20 deg of roll
-    const quat::Quat<float> q = wrong.x.segment<4>(ekf::kQ);
-    wrong.x.segment<4>(ekf::kQ) =
-        quat::multiply(quat::Quat<float>(std::cos(h), std::sin(h), 0, 0), q);
-    ekf.setState(wrong);
+    confidentAndOff(ekf, noise, quat::Quat<float>(std::cos(h), std::sin(h), 0, 0));
     const double levelAfter = secondsToLevel(ekf, 15, noise, 6.0);
     std::printf(
         "confident, 20 deg off (%s): level after %.2f s at rest; tilt %.3f deg, %u "
@@ -138,17 +142,6 @@ TEST_P(WrongStart, ConfidentTwentyDegreesOffLevelsSoonAfterRest) {
 // 12 s). The field is that witness (EkfParams::accelRecoveryDipMargin): it levels a few
 // seconds after rest is found. Tilted about east (the dip moves by the whole error) and about
 // north (the field's own horizontal, where the dip moves least: 2.9 deg for 12 deg).
-void confidentAndOff(Ekf<float>& ekf, std::mt19937* noise, const quat::Quat<float>& turn) {
-    ekf.setMagneticReference(kField);
-    ekf.initialise(quat::Quat<float>(1, 0, 0, 0));
-    for (int i = 0; i < 500; ++i) ekf.step(restSample(1.0 + i * 0.01, noise));  // confident
-    ASSERT_LE(tiltDeg(ekf.attitude()), kTiltBoundDeg);
-    EkfState<float> wrong = ekf.state();
-    const quat::Quat<float> q = wrong.x.segment<4>(ekf::kQ);
-    wrong.x.segment<4>(ekf::kQ) = quat::multiply(turn, q);
-    ekf.setState(wrong);
-}
-
 TEST_P(WrongStart, ConfidentTwelveDegreesOffLevelsSoonAfterRestByTheField) {
     const float h = units::radPerDeg<float> * 6.0f;  // 12 deg
     for (const auto& [axis, turn] :
