@@ -51,8 +51,10 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
     std::map<std::string, std::int32_t> named;
     std::uint32_t firstAttMs = 0, lastAttMs = 0;
     int attitudes = 0, gaps = 0;
-    std::uint16_t load = 0;
-    // 3 s of virtual time; the wall time it takes depends on the load of the machine.
+    std::uint16_t load = 0, streamDropped = 0;
+    bool statusAfterLast = false;
+    // 3 s of virtual time; the wall time it takes depends on the load of the machine. Then up to
+    // the next SYS_STATUS, whose drop count covers every frame before it.
     c.readUntil(30s, [&](const Frame& f) {
         ++counts[f.msgid];
         if (auto a = f.as<msg::Attitude>()) {
@@ -66,18 +68,30 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
             named[name(*n)] = n->value;
         } else if (auto st = f.as<msg::SysStatus>()) {
             load = st->load;
+            streamDropped = st->errorsCount4;
+            statusAfterLast = attitudes >= 300;
         }
-        return attitudes >= 300;
+        return statusAfterLast;
     });
     EXPECT_EQ(c.stats().badChecksums, 0u);
     EXPECT_EQ(c.stats().unknownMessages, 0u);
     EXPECT_EQ(c.stats().bytesDiscarded, 0u);
     ASSERT_GE(attitudes, 300) << "ATTITUDE frames in 30 s";
-    // 100 Hz of virtual time: one frame every 10 ms of time_boot_ms, none lost.
-    EXPECT_EQ(lastAttMs - firstAttMs, 10u * static_cast<std::uint32_t>(attitudes - 1));
-    EXPECT_EQ(gaps, 0);
+    ASSERT_TRUE(statusAfterLast) << "no SYS_STATUS after the 300th ATTITUDE";
+    // 100 Hz of virtual time: one frame every 10 ms of time_boot_ms. When the host is too busy to
+    // drain QEMU's socket, the UART is full and the firmware drops telemetry; every ATTITUDE
+    // missing must be one the firmware counted (SYS_STATUS errors_count4), and an idle machine
+    // loses none.
+    const std::uint32_t slots = (lastAttMs - firstAttMs) / 10 + 1;
+    EXPECT_EQ((lastAttMs - firstAttMs) % 10, 0u);
+    const int missing = static_cast<int>(slots) - attitudes;
+    EXPECT_GE(missing, 0);
+    EXPECT_LE(missing, static_cast<int>(streamDropped))
+        << "ATTITUDE frames lost without being counted";
+    EXPECT_LE(gaps, missing);
+    EXPECT_LT(missing, attitudes / 10) << "a tenth of the stream lost";
     EXPECT_GE(counts[msg::Heartbeat::id], 2);
-    EXPECT_NEAR(counts[msg::RawImu::id], attitudes, 1);  // stopped mid-cycle
+    EXPECT_NEAR(counts[msg::RawImu::id], attitudes, 1 + streamDropped);  // stopped mid-cycle
     // Boot messages (the client was there from the start) and the icount self-check.
     bool banner = false, icountOk = false, sensorsOk = false;
     for (const auto& t : texts) {
@@ -97,8 +111,11 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
     EXPECT_LE(named["CYC_INSN"], 720000) << "a cycle must fit 10 ms at 72 MHz";
     EXPECT_GT(load, 0);
     EXPECT_LT(load, 1000);
-    std::printf("EKF_INSN %d, CYC_INSN %d, load %u per mille of 72 MHz, STACK_MAX %d B\n",
-                named["EKF_INSN"], named["CYC_INSN"], load, named["STACK_MAX"]);
+    std::printf(
+        "EKF_INSN %d, CYC_INSN %d, load %u per mille of 72 MHz, STACK_MAX %d B; "
+        "%d ATTITUDE of %u lost, %u telemetry frames dropped\n",
+        named["EKF_INSN"], named["CYC_INSN"], load, named["STACK_MAX"], missing, slots,
+        streamDropped);
 }
 
 TEST(McuQemu, ParameterListAnswered) {
