@@ -108,6 +108,7 @@ bool setParam(const std::string& spec) {
         {"restFilterTimeS", &EkfParams<double>::restFilterTimeS},
         {"accelRecoveryGravityTolerance", &EkfParams<double>::accelRecoveryGravityTolerance},
         {"restRateNoise", &EkfParams<double>::restRateNoise},
+        {"restBiasMismatch", &EkfParams<double>::restBiasMismatch},
     };
     for (const auto& f : fields)
         if (name == f.name) {

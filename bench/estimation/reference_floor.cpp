@@ -27,7 +27,7 @@ const estimation::AttitudeRecord* nearest(const std::vector<estimation::Attitude
 }
 
 double angleDeg(const Vec3& a, const Vec3& b) {
-    return units::radToDeg(std::atan2(a.cross(b).norm(), a.dot(b)));
+    return units::radToDeg(quat::angleBetweenVectors(a, b));
 }
 
 // The world's up in body axes for a body-to-(z-up world) attitude.

@@ -109,14 +109,14 @@ class Ekf {
         const int left = state_.initChecksLeft - 1;
         const Quat q = attitude();
         const Vec3 up = ekf::earthToBody<T>(q, Vec3(T(0), T(0), T(-1)));
-        bool agrees = angleBetween(accel, up) < params_.initAgreementAngle;
+        bool agrees = quat::angleBetweenVectors<T>(accel, up) < params_.initAgreementAngle;
         magOk =
             magOk && mag.allFinite() && !beyondRange(mag, params_.magRange) && mag.norm() > T(0);
         if (magOk && state_.hasMagReference) {
             const Vec3 expected = ekf::earthToBody<T>(q, state_.magReference);
             const T ratio = mag.norm() / expected.norm();
             agrees = agrees && std::abs(ratio - T(1)) < params_.magNormTolerance &&
-                     angleBetween(mag, expected) < T(2) * params_.magDipTolerance;
+                     quat::angleBetweenVectors<T>(mag, expected) < T(2) * params_.magDipTolerance;
         }
         if (agrees) {
             state_.initChecksLeft = 0;
@@ -353,6 +353,8 @@ class Ekf {
         if (state_.restTime == T(0)) state_.magRestAnchor = state_.magRestFiltered;
         state_.restTime += state_.lastDt;
         if (state_.restTime < params_.restTimeS) return false;
+        // Only as rest is found: later, the low-pass lags the start of a slow turn.
+        if (state_.restTime - state_.lastDt < params_.restTimeS && biasContradictsRest()) recover();
         const T r = params_.restRateNoise * params_.restRateNoise;
         StateMatrix& P = state_.P;
         ekf::ScalarUpdateSequence<T, 3> updates;
@@ -452,10 +454,6 @@ class Ekf {
         return range > T(0) && !(z.cwiseAbs().maxCoeff() <= range);
     }
 
-    static T angleBetween(const Vec3& a, const Vec3& b) {
-        return std::atan2(a.cross(b).norm(), a.dot(b));
-    }
-
     // EkfParams::gyroJumpLimit. False: the reading is held (or refused and counted).
     bool plausibleGyroStep(const Vec3& z, T r) {
         if (!(params_.gyroJumpLimit > T(0)) || !(state_.lastDt > T(0))) return true;
@@ -533,14 +531,22 @@ class Ekf {
         return (z - filtered).norm() < deviation;
     }
 
-    // EkfParams::restMagTurn: the magnetometer's low-pass has turned since the rest period began
-    // (small angle: |a x b| against angle |a| |b|).
+    // EkfParams::restMagTurn: the magnetometer's low-pass has turned since the rest period began.
     bool turnedSinceRestBegan() const {
         if (!(state_.restTime > T(0)) || !state_.magRestStarted || !(params_.restMagTurn > T(0)))
             return false;
-        const Vec3& a = state_.magRestFiltered;
-        const Vec3& b = state_.magRestAnchor;
-        return a.dot(b) <= T(0) || a.cross(b).norm() > params_.restMagTurn * a.norm() * b.norm();
+        return quat::angleBetweenVectors<T>(state_.magRestFiltered, state_.magRestAnchor) >
+               params_.restMagTurn;
+    }
+
+    // EkfParams::restBiasMismatch: at rest the gyro's low-pass is the bias.
+    bool biasContradictsRest() const {
+        if (!(params_.restBiasMismatch > T(0))) return false;
+        const Vec3 offset = state_.gyroRestFiltered - state_.x.template segment<3>(ekf::kB);
+        const T variance = state_.P(ekf::kB, ekf::kB) + state_.P(ekf::kB + 1, ekf::kB + 1) +
+                           state_.P(ekf::kB + 2, ekf::kB + 2);
+        const T d2 = offset.squaredNorm();
+        return d2 > params_.restBiasMismatch * params_.restBiasMismatch && d2 > T(36) * variance;
     }
 
     // EkfParams::accelRecoveryDipMargin: at rest, the field's angle to the vertical the
@@ -552,13 +558,11 @@ class Ekf {
             !state_.accelRestStarted)
             return false;
         const Vec3& m = state_.magRestFiltered;
-        const auto angle = [](const Vec3& a, const Vec3& b) {
-            return std::atan2(a.cross(b).norm(), a.dot(b));
-        };
         const Vec3 down(T(0), T(0), T(1));
-        const T reference = angle(state_.magReference, down);
-        const T estimated = angle(m, quat::rotateEarthToBody<T>(attitude(), down));
-        const T measured = angle(m, Vec3(-state_.accelRestFiltered));
+        const T reference = quat::angleBetweenVectors<T>(state_.magReference, down);
+        const T estimated =
+            quat::angleBetweenVectors<T>(m, quat::rotateEarthToBody<T>(attitude(), down));
+        const T measured = quat::angleBetweenVectors<T>(m, Vec3(-state_.accelRestFiltered));
         const T before = std::abs(estimated - reference), after = std::abs(measured - reference);
         return after < margin && before > T(2) * margin;
     }
@@ -590,9 +594,18 @@ class Ekf {
         const bool tooLongAtRest = params_.accelRecoveryRestS > T(0) &&
                                    state_.accelRestDisagreementTime > params_.accelRecoveryRestS;
         if (!tooFast && !tooLongAtRest) return;
+        recover();
+    }
+
+    // The filter went wrong (trackAccelDisagreement, biasContradictsRest): the tilt from the
+    // accelerometer at rest, the attitude and the bias uncertain again.
+    void recover() {
         state_.accelRestDisagreementTime = T(0);
         state_.accelDisagreementVelocity.setZero();
         state_.accelListening = true;
+        // The accelerometer's low-pass was held in a strapdown frame turned by the rates the
+        // filter no longer believes: it starts again from the next reading.
+        state_.accelFilterStarted = false;
         ++status_.counters.recoveries;
         // At rest the reading is gravity alone, and its direction is the tilt. Raising the
         // uncertainty alone cannot turn an attitude that is upside down: there the model's

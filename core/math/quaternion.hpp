@@ -4,6 +4,7 @@
 // body-frame vectors into the earth frame: v_earth = q * v_body * conj(q).
 // The paper's T(q) (eq. 8) is the transpose, earth to body: v_body = T(q) v_earth.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -86,8 +87,8 @@ Quat<T> fromRotationVector(const Vec3<T>& rv) {
     const T angle = rv.norm();
     if (angle < T(1e-8)) {
         // Second-order series keeps this exact to rounding for tiny angles.
-        return normalized(Quat<T>(T(1) - angle * angle / T(8), rv[0] / T(2), rv[1] / T(2),
-                                  rv[2] / T(2)));
+        return normalized(
+            Quat<T>(T(1) - angle * angle / T(8), rv[0] / T(2), rv[1] / T(2), rv[2] / T(2)));
     }
     const T s = std::sin(angle / T(2)) / angle;
     return Quat<T>(std::cos(angle / T(2)), rv[0] * s, rv[1] * s, rv[2] * s);
@@ -109,6 +110,12 @@ template <typename T>
 T angleBetween(const Quat<T>& a, const Quat<T>& b) {
     const T d = std::abs(a.normalized().dot(b.normalized()));
     return T(2) * std::acos(std::min(T(1), d));
+}
+
+// Angle (rad) between two directions; atan2 keeps it exact near 0 and pi, where acos is not.
+template <typename T>
+T angleBetweenVectors(const Vec3<T>& a, const Vec3<T>& b) {
+    return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 // Quaternion from a body-to-earth rotation matrix (Shepperd's method).

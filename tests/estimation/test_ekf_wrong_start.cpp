@@ -171,6 +171,68 @@ TEST(WrongStart, ConfidentTwelveDegreesOffWaitsForTheVelocityWithoutTheField) {
     EXPECT_GT(levelAfter, 10.0);
 }
 
+// ekf_recovery's sixth finding (fuzz/corpus/ekf/confident_wrong_bias_2_3deg_session8): garbage left
+// the gyro bias 0.02 rad/s off per axis while its covariance claimed 0.0008 rad/s. At rest the
+// filter took the gyro's zero for a turn at -0.02 rad/s, the accelerometer held it back with
+// the gain of a confident attitude, and the tilt stayed 2.3 deg off after 10 s. At rest the
+// gyro's low-pass is the bias (EkfParams::restBiasMismatch): the filter recovers at once.
+struct WrongBiasRun {
+    double worstTiltAfterDeg = 0, worstHeadingAfterDeg = 0, biasErrorAt3s = 0;
+    unsigned recoveries = 0;
+};
+
+// The bias made wrong behind a confident filter's back, then 10 s at rest; the worst errors
+// from 2 s on (rest is found after restTimeS, 1.5 s, of the 10).
+WrongBiasRun confidentWithWrongBias(const EkfParams<float>& params, std::mt19937* noise) {
+    Ekf<float> ekf(params);
+    confidentAndOff(ekf, noise, quat::Quat<float>(1, 0, 0, 0));
+    EkfState<float> wrong = ekf.state();
+    wrong.x.segment<3>(ekf::kB) += quat::Vec3<float>(0.02f, 0.02f, 0.02f);
+    wrong.restTime = 0;  // as after the garbage: rest is found again
+    ekf.setState(wrong);
+    WrongBiasRun run;
+    for (int i = 0; i < 1000; ++i) {
+        ekf.step(restSample(6.0 + i * 0.01, noise));
+        if (i == 299) run.biasErrorAt3s = ekf.state().x.segment<3>(ekf::kB).norm();
+        if (i < 200) continue;
+        run.worstTiltAfterDeg = std::max(run.worstTiltAfterDeg, tiltDeg(ekf.attitude()));
+        run.worstHeadingAfterDeg =
+            std::max(run.worstHeadingAfterDeg, std::abs(headingDeg(ekf.attitude())));
+    }
+    run.recoveries = ekf.status().counters.recoveries;
+    return run;
+}
+
+TEST_P(WrongStart, ConfidentWrongBiasRecoversWhenRestContradictsIt) {
+    std::mt19937 rng(12);
+    std::mt19937* noise = GetParam() ? &rng : nullptr;
+    const WrongBiasRun run = confidentWithWrongBias(EkfParams<float>(), noise);
+    std::printf(
+        "confident, bias 0.035 rad/s off (%s): from 2 s to 10 s at rest worst tilt %.3f deg, "
+        "heading %.3f deg; bias %.5f rad/s off at 3 s; %u recoveries\n",
+        noise ? "noise" : "noise-free", run.worstTiltAfterDeg, run.worstHeadingAfterDeg,
+        run.biasErrorAt3s, run.recoveries);
+    // With noise: the recovery learns the attitude anew from single readings, one ADXL345
+    // reading's tilt noise is 0.17 deg and one HMC5883L reading's heading noise 0.57 deg (0.2 uT
+    // across 20 uT); the bias is 1.5 s of the gyro's noise averaged (0.0008 rad/s).
+    EXPECT_LE(run.worstTiltAfterDeg, 0.5);
+    EXPECT_LE(run.worstHeadingAfterDeg, 1.5);
+    EXPECT_LE(run.biasErrorAt3s, 0.002);
+    EXPECT_EQ(run.recoveries, 1u);
+}
+
+TEST(WrongStart, ConfidentWrongBiasStaysOffWithoutTheRestTest) {
+    EkfParams<float> params;
+    params.restBiasMismatch = 0;
+    const WrongBiasRun run = confidentWithWrongBias(params, nullptr);
+    std::printf(
+        "confident, bias off, no rest test: worst tilt %.3f deg from 2 s on, bias %.5f off at "
+        "3 s\n",
+        run.worstTiltAfterDeg, run.biasErrorAt3s);
+    EXPECT_GT(run.worstTiltAfterDeg, 1.0);
+    EXPECT_GT(run.biasErrorAt3s, 0.005);
+}
+
 INSTANTIATE_TEST_SUITE_P(Noise, WrongStart, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "Noisy" : "NoiseFree"; });
 

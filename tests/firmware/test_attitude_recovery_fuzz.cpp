@@ -2,7 +2,8 @@
 // finding of issue #15: 54 cycles of glitchy counts that left the tilt 36.8 deg for 5 s and 4.0
 // deg after 10 s at rest; and its second, shock_reinit_upside_down_ci_run_1: 180 deg for good,
 // test_ekf_wrong_start.cpp; the third and fourth, gated_tilt_*: a confident filter 21 and 12.6 deg
-// off at rest): after the garbage, 10 s of clean data at rest must bring the
+// off at rest; the fifth, recovery_stale_covariance_*; the sixth, confident_wrong_bias_*: a bias
+// 0.02 rad/s off and confident): after the garbage, 10 s of clean data at rest must bring the
 // firmware's tilt within 2 deg (the fuzz target's invariant), and 2 s within 2 deg for the
 // issue's finding. The attitude stays finite and unit throughout.
 #include <gtest/gtest.h>

@@ -57,6 +57,20 @@ TEST(Quaternion, MatrixRoundTrip) {
     }
 }
 
+TEST(Quaternion, AngleBetweenVectorsExactNearZeroAndPi) {
+    const V a(0, 0, 2);
+    EXPECT_NEAR(quat::angleBetweenVectors(a, V(1e-9, 0, 1)), 1e-9, 1e-18);
+    EXPECT_NEAR(quat::angleBetweenVectors(a, V(1e-9, 0, -1)), M_PI - 1e-9, 1e-15);
+    EXPECT_NEAR(quat::angleBetweenVectors(a, V(0, 3, 0)), M_PI / 2, 1e-15);
+    std::mt19937 rng(5);
+    for (int i = 0; i < 100; ++i) {
+        const Q q = randomQuat(rng);
+        // A rotation turns no direction further than its own angle.
+        EXPECT_LE(quat::angleBetweenVectors(a, quat::rotateBodyToEarth(q, a)),
+                  quat::angleBetween(q, quat::identity<double>()) + 1e-12);
+    }
+}
+
 TEST(Frames, EnuFluOfLevelNorthIsYawNinety) {
     // Level, nose north in NED/FRD is level, nose north in ENU/FLU: a +90 deg ENU yaw.
     const Q enu = frames::nedFrdToEnuFlu(quat::identity<double>());
