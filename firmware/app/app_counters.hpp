@@ -6,7 +6,9 @@ namespace imu::fw::app {
 
 struct AppCounters {
     uint32_t cycles{0};
-    uint32_t overruns{0};  // cycles started more than one period late
+    // 100 Hz cycles that never ran: the loop came back more than one period late and started
+    // again from then (reported as NAMED_VALUE_INT CYC_SKIP).
+    uint32_t cyclesSkipped{0};
     uint32_t paramSets{0};
     uint32_t paramRejected{0};
     uint32_t unknownParams{0};

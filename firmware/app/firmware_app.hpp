@@ -82,7 +82,8 @@ class FirmwareApp {
         pollCom1(now);
         if (now >= nextCycleUs_) {
             if (now >= nextCycleUs_ + kLoopPeriodUs) {
-                ++counters_.overruns;
+                counters_.cyclesSkipped +=
+                    static_cast<uint32_t>((now - nextCycleUs_) / kLoopPeriodUs);
                 nextCycleUs_ = now;
             }
             runCycle(nextCycleUs_);
@@ -133,7 +134,7 @@ class FirmwareApp {
         if (schedule_.due(Stream::ScaledImu, nowUs)) tx_.send(t.scaledImu(nowUs), Priority::Stream);
         if (hal_.cycleCounter != nullptr && nowUs >= nextCostReportUs_) {
             nextCostReportUs_ = nowUs + kCostReportUs;
-            t.sendCost(nowUs, cost_);
+            t.sendCost(nowUs, cost_, counters_.cyclesSkipped);
         }
         if (gpsEpochDone_) {
             gpsEpochDone_ = false;

@@ -224,13 +224,15 @@ class TelemetryMessages {
     }
 
     // EKF_INSN, CYC_INSN (the last EKF step and whole cycle), EKF_MAX, CYC_MAX (the largest
-    // since the last report, then reset), in counts of the port's cycle counter.
-    void sendCost(uint64_t nowUs, CycleCost& cost) {
+    // since the last report, then reset), in counts of the port's cycle counter; CYC_SKIP, the
+    // cycles skipped since boot (AppCounters::cyclesSkipped).
+    void sendCost(uint64_t nowUs, CycleCost& cost, uint32_t cyclesSkipped) {
         const uint32_t ms = static_cast<uint32_t>(nowUs / 1000);
         sendNamedInt(ms, "EKF_INSN", cost.ekfLast);
         sendNamedInt(ms, "CYC_INSN", cost.cycleLast);
         sendNamedInt(ms, "EKF_MAX", cost.ekfMax);
         sendNamedInt(ms, "CYC_MAX", cost.cycleMax);
+        sendNamedInt(ms, "CYC_SKIP", cyclesSkipped);
         cost.ekfMax = 0;
         cost.cycleMax = 0;
     }

@@ -49,47 +49,53 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
     std::map<std::uint32_t, int> counts;
     std::vector<std::string> texts;
     std::map<std::string, std::int32_t> named;
-    std::uint32_t firstAttMs = 0, lastAttMs = 0;
-    int attitudes = 0, gaps = 0;
+    std::uint32_t lastAttMs = 0;
+    int attitudes = 0, missing = 0, repeated = 0;
     std::uint16_t load = 0, streamDropped = 0;
-    bool statusAfterLast = false;
+    bool statusAfterLast = false, skipsAfterLast = false;
     // 3 s of virtual time; the wall time it takes depends on the load of the machine. Then up to
-    // the next SYS_STATUS, whose drop count covers every frame before it.
+    // the next SYS_STATUS and CYC_SKIP, whose counts cover every cycle before them.
     c.readUntil(30s, [&](const Frame& f) {
         ++counts[f.msgid];
         if (auto a = f.as<msg::Attitude>()) {
-            if (attitudes > 0 && a->timeBootMs - lastAttMs != 10) ++gaps;
-            if (attitudes == 0) firstAttMs = a->timeBootMs;
+            // A skipped cycle restarts the 10 ms grid from the late one: floor(gap / 10) - 1.
+            if (attitudes > 0 && attitudes < 300) {
+                const std::uint32_t gap = a->timeBootMs - lastAttMs;
+                if (gap < 10)
+                    ++repeated;
+                else
+                    missing += static_cast<int>(gap / 10) - 1;
+            }
             lastAttMs = a->timeBootMs;
             ++attitudes;
         } else if (auto s = f.as<msg::Statustext>()) {
             texts.push_back(text(*s));
         } else if (auto n = f.as<msg::NamedValueInt>()) {
             named[name(*n)] = n->value;
+            if (name(*n) == "CYC_SKIP") skipsAfterLast = attitudes >= 300;
         } else if (auto st = f.as<msg::SysStatus>()) {
             load = st->load;
             streamDropped = st->errorsCount4;
             statusAfterLast = attitudes >= 300;
         }
-        return statusAfterLast;
+        return statusAfterLast && skipsAfterLast;
     });
     EXPECT_EQ(c.stats().badChecksums, 0u);
     EXPECT_EQ(c.stats().unknownMessages, 0u);
     EXPECT_EQ(c.stats().bytesDiscarded, 0u);
     ASSERT_GE(attitudes, 300) << "ATTITUDE frames in 30 s";
-    ASSERT_TRUE(statusAfterLast) << "no SYS_STATUS after the 300th ATTITUDE";
-    // 100 Hz of virtual time: one frame every 10 ms of time_boot_ms. When the host is too busy to
-    // drain QEMU's socket, the UART is full and the firmware drops telemetry; every ATTITUDE
-    // missing must be one the firmware counted (SYS_STATUS errors_count4), and an idle machine
-    // loses none.
-    const std::uint32_t slots = (lastAttMs - firstAttMs) / 10 + 1;
-    EXPECT_EQ((lastAttMs - firstAttMs) % 10, 0u);
-    const int missing = static_cast<int>(slots) - attitudes;
-    EXPECT_GE(missing, 0);
-    EXPECT_LE(missing, static_cast<int>(streamDropped))
+    ASSERT_TRUE(statusAfterLast && skipsAfterLast)
+        << "no SYS_STATUS and CYC_SKIP after the 300th ATTITUDE";
+    // 100 Hz of virtual time: one frame every 10 ms of time_boot_ms. Under QEMU's -icount
+    // sleep=on the virtual clock runs on while the host does not schedule QEMU, so on a busy host
+    // the loop comes back late and skips cycles (CYC_SKIP), or QEMU's socket drains late and the
+    // UART is full, so telemetry is dropped (SYS_STATUS errors_count4). Every ATTITUDE missing
+    // must be one of those; an idle machine loses none.
+    const int skipped = named["CYC_SKIP"];
+    EXPECT_EQ(repeated, 0) << "ATTITUDE frames less than 10 ms apart";
+    EXPECT_LE(missing, static_cast<int>(streamDropped) + skipped)
         << "ATTITUDE frames lost without being counted";
-    EXPECT_LE(gaps, missing);
-    EXPECT_LT(missing, attitudes / 10) << "a tenth of the stream lost";
+    EXPECT_LT(missing, 30) << "a tenth of the stream lost";
     EXPECT_GE(counts[msg::Heartbeat::id], 2);
     EXPECT_NEAR(counts[msg::RawImu::id], attitudes, 1 + streamDropped);  // stopped mid-cycle
     // Boot messages (the client was there from the start) and the icount self-check.
@@ -113,9 +119,9 @@ TEST(McuQemu, StreamsValidFramesWithAttitudeAt100HzAndInstructionCounts) {
     EXPECT_LT(load, 1000);
     std::printf(
         "EKF_INSN %d, CYC_INSN %d, load %u per mille of 72 MHz, STACK_MAX %d B; "
-        "%d ATTITUDE of %u lost, %u telemetry frames dropped\n",
-        named["EKF_INSN"], named["CYC_INSN"], load, named["STACK_MAX"], missing, slots,
-        streamDropped);
+        "%d ATTITUDE of 300 missing, %u telemetry frames dropped, %d cycles skipped\n",
+        named["EKF_INSN"], named["CYC_INSN"], load, named["STACK_MAX"], missing, streamDropped,
+        skipped);
 }
 
 TEST(McuQemu, ParameterListAnswered) {
