@@ -30,16 +30,22 @@ void setQuaternionBlock(StateMatrix<T>& P, const Mat4<T>& M) {
 // P = Phi P Phi^T with Phi = [[A B 0], [0 I 0], [0 0 I]] (A = dq/dq 4x4, B = dq/dw 4x3).
 template <typename T>
 void propagateCovariance(StateMatrix<T>& P, const Mat4<T>& A, const Mat43<T>& B) {
-    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :).
-    const Eigen::Matrix<T, 4, kStateSize> R =
-        A.lazyProduct(P.template topRows<4>()) + B.lazyProduct(P.template middleRows<3>(kW));
+    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :), a column of P at a time (each
+    // column's quaternion and rate parts are contiguous, so the products vectorise).
+    Eigen::Matrix<T, 4, kStateSize> R;
+    for (int j = 0; j < kStateSize; ++j)
+        R.col(j) = A * P.col(j).template head<4>() + B * P.col(j).template segment<3>(kW);
     // Rate and bias columns of the quaternion rows: R as it is (Phi^T leaves them alone).
     P.template topRightCorner<4, kStateSize - 4>() = R.template rightCols<kStateSize - 4>();
     P.template bottomLeftCorner<kStateSize - 4, 4>() =
         R.template rightCols<kStateSize - 4>().transpose();
-    // Quaternion block: R(:, q) A^T + R(:, w) B^T.
-    setQuaternionBlock<T>(P, R.template leftCols<4>().lazyProduct(A.transpose()) +
-                                 R.template middleCols<3>(kW).lazyProduct(B.transpose()));
+    // Quaternion block: R(:, q) A^T + R(:, w) B^T, column k = R(:, q) A(k, :)^T + R(:, w) B(k,
+    // :)^T.
+    Mat4<T> M;
+    for (int k = 0; k < 4; ++k)
+        M.col(k) = R.template leftCols<4>() * A.row(k).transpose() +
+                   R.template middleCols<3>(kW) * B.row(k).transpose();
+    setQuaternionBlock<T>(P, M);
 }
 
 // P(q, q) += scale * (I - u u^T): noise or uncertainty on the quaternion's tangent space.
