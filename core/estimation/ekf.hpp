@@ -11,7 +11,6 @@
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
 // along the (meaningless) norm direction. The covariance arithmetic uses P's symmetry and the
 // models' sparsity (ekf_covariance.hpp).
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -735,7 +734,7 @@ class Ekf {
         if (softThreshold > T(0) || params_.innovationGate > T(0)) {
             const quat::Mat3<T> s =
                 h.lazyProduct(pht.template topRows<4>()) + r * quat::Mat3<T>::Identity();
-            const T d2 = y.dot(s.inverse() * y);
+            const T d2 = ekf::mahalanobisSquared<T>(s, y);
             if (params_.innovationGate > T(0) && !state_.accelListening &&
                 d2 > params_.innovationGate)
                 return false;

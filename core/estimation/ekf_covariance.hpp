@@ -139,6 +139,19 @@ void projectNormalisation(StateMatrix<T>& P, const quat::Quat<T>& u, T inv) {
                                  (inv * inv));
 }
 
+// y^T S^-1 y for a symmetric positive definite 3x3 S (its lower triangle), by S = L D L^T:
+// no inverse. A singular or indefinite S gives inf or NaN, as the inverse would.
+template <typename T>
+T mahalanobisSquared(const Eigen::Matrix<T, 3, 3>& S, const Eigen::Matrix<T, 3, 1>& y) {
+    const T d0 = S(0, 0);
+    const T l10 = S(1, 0) / d0, l20 = S(2, 0) / d0;
+    const T d1 = S(1, 1) - l10 * S(1, 0);
+    const T l21 = (S(2, 1) - l20 * S(1, 0)) / d1;
+    const T d2 = S(2, 2) - l20 * S(2, 0) - l21 * l21 * d1;
+    const T z0 = y[0], z1 = y[1] - l10 * z0, z2 = y[2] - l20 * z0 - l21 * z1;
+    return z0 * z0 / d0 + z1 * z1 / d1 + z2 * z2 / d2;
+}
+
 // x and P finite: v * 0 is 0 for every finite v and NaN for inf or NaN, so the sum is 0
 // exactly when all are finite (no overflow possible; vectorised, unlike isfinite per element).
 template <typename T>
