@@ -30,21 +30,32 @@ void setQuaternionBlock(StateMatrix<T>& P, const Mat4<T>& M) {
 // P = Phi P Phi^T with Phi = [[A B 0], [0 I 0], [0 0 I]] (A = dq/dq 4x4, B = dq/dw 4x3).
 template <typename T>
 void propagateCovariance(StateMatrix<T>& P, const Mat4<T>& A, const Mat43<T>& B) {
-    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :), a column of P at a time (each
-    // column's quaternion and rate parts are contiguous, so the products vectorise).
+    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :), a column of P at a time. Plain loops
+    // over contiguous columns: they vectorise on the host, and stay small on the Cortex-M3
+    // (Eigen's unrolled products cost 800 B of its flash).
     Eigen::Matrix<T, 4, kStateSize> R;
-    for (int j = 0; j < kStateSize; ++j)
-        R.col(j) = A * P.col(j).template head<4>() + B * P.col(j).template segment<3>(kW);
+    for (int j = 0; j < kStateSize; ++j) {
+        T r[4] = {T(0), T(0), T(0), T(0)};
+        for (int k = 0; k < 4; ++k)
+            for (int i = 0; i < 4; ++i) r[i] += A(i, k) * P(k, j);
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < 4; ++i) r[i] += B(i, k) * P(kW + k, j);
+        for (int i = 0; i < 4; ++i) R(i, j) = r[i];
+    }
     // Rate and bias columns of the quaternion rows: R as it is (Phi^T leaves them alone).
     P.template topRightCorner<4, kStateSize - 4>() = R.template rightCols<kStateSize - 4>();
     P.template bottomLeftCorner<kStateSize - 4, 4>() =
         R.template rightCols<kStateSize - 4>().transpose();
-    // Quaternion block: R(:, q) A^T + R(:, w) B^T, column k = R(:, q) A(k, :)^T + R(:, w) B(k,
-    // :)^T.
+    // Quaternion block: column k = R(:, q) A(k, :)^T + R(:, w) B(k, :)^T.
     Mat4<T> M;
-    for (int k = 0; k < 4; ++k)
-        M.col(k) = R.template leftCols<4>() * A.row(k).transpose() +
-                   R.template middleCols<3>(kW) * B.row(k).transpose();
+    for (int k = 0; k < 4; ++k) {
+        T m[4] = {T(0), T(0), T(0), T(0)};
+        for (int l = 0; l < 4; ++l)
+            for (int i = 0; i < 4; ++i) m[i] += R(i, l) * A(k, l);
+        for (int l = 0; l < 3; ++l)
+            for (int i = 0; i < 4; ++i) m[i] += R(i, kW + l) * B(k, l);
+        for (int i = 0; i < 4; ++i) M(i, k) = m[i];
+    }
     setQuaternionBlock<T>(P, M);
 }
 
