@@ -260,10 +260,9 @@ class Ekf {
         advanceStrapdown(state_.x.template segment<3>(ekf::kW));
         if (jump == StepCheck::Confirmed) filteredAccel(state_.accelHeldReading);
         const Vec3 z = filteredAccel(zRaw);
-        const bool gravityOnly =
-            std::abs(zRaw.norm() - params_.gravity) < params_.accelRecoveryGravityTolerance;
-        const T e =
-            std::max(std::abs(z.norm() - params_.gravity), std::abs(zRaw.norm() - params_.gravity));
+        const T rawDeviation = std::abs(zRaw.norm() - params_.gravity);
+        const bool gravityOnly = rawDeviation < params_.accelRecoveryGravityTolerance;
+        const T e = std::max(std::abs(z.norm() - params_.gravity), rawDeviation);
         const T ratio = e / params_.accelDeweightScale;
         status_.accelWeight = T(1) / (T(1) + ratio * ratio);
         if (params_.accelActivityScale > T(0) && params_.accelTimeConstant > T(0))
@@ -312,10 +311,15 @@ class Ekf {
         const T zNorm = z.norm();
         status_.magNormRatio = zNorm / refNorm;
         const Quat q = state_.x.template segment<4>(ekf::kQ);
-        const Vec3 downBody = ekf::earthToBody<T>(q, Vec3(T(0), T(0), T(1)));
+        // T(q) [0 0 1]: the matrix's last column.
+        const Vec3 downBody = quat::paperEarthToBody(q).col(2);
         const T dipMeasured = asinViaAtan2(z.dot(downBody) / (zNorm + T(1e-30)));
-        const T dipReference = asinViaAtan2(ref[2] / refNorm);
-        status_.magDipError = dipMeasured - dipReference;
+        if (!dipReferenceCached_ || !(ref == dipReferenceOf_)) {
+            dipReference_ = asinViaAtan2(ref[2] / refNorm);
+            dipReferenceOf_ = ref;
+            dipReferenceCached_ = true;
+        }
+        status_.magDipError = dipMeasured - dipReference_;
         if (std::abs(status_.magNormRatio - T(1)) > params_.magNormTolerance) {
             ++status_.counters.magRejected;
             return verdict(status_.mag, SensorVerdict::NormMismatch);
@@ -841,6 +845,11 @@ class Ekf {
     EkfParams<T> params_;
     EkfState<T> state_;
     EkfStatus<T> status_;
+    // The reference's dip angle, rad, for the reference it was computed from (updateMag): it
+    // changes only while the reference is averaged.
+    Vec3 dipReferenceOf_{Vec3::Zero()};
+    T dipReference_{0};
+    bool dipReferenceCached_{false};
 };
 
 }  // namespace imu
