@@ -35,8 +35,9 @@ void propagateCovariance(StateMatrix<T>& P, const Mat4<T>& A, const Mat43<T>& B)
     // (Eigen's unrolled products cost 800 B of its flash).
     Eigen::Matrix<T, 4, kStateSize> R;
     for (int j = 0; j < kStateSize; ++j) {
-        T r[4] = {T(0), T(0), T(0), T(0)};
-        for (int k = 0; k < 4; ++k)
+        T r[4];
+        for (int i = 0; i < 4; ++i) r[i] = A(i, 0) * P(0, j);
+        for (int k = 1; k < 4; ++k)
             for (int i = 0; i < 4; ++i) r[i] += A(i, k) * P(k, j);
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < 4; ++i) r[i] += B(i, k) * P(kW + k, j);
@@ -49,8 +50,9 @@ void propagateCovariance(StateMatrix<T>& P, const Mat4<T>& A, const Mat43<T>& B)
     // Quaternion block: column k = R(:, q) A(k, :)^T + R(:, w) B(k, :)^T.
     Mat4<T> M;
     for (int k = 0; k < 4; ++k) {
-        T m[4] = {T(0), T(0), T(0), T(0)};
-        for (int l = 0; l < 4; ++l)
+        T m[4];
+        for (int i = 0; i < 4; ++i) m[i] = R(i, 0) * A(k, 0);
+        for (int l = 1; l < 4; ++l)
             for (int i = 0; i < 4; ++i) m[i] += R(i, l) * A(k, l);
         for (int l = 0; l < 3; ++l)
             for (int i = 0; i < 4; ++i) m[i] += R(i, kW + l) * B(k, l);
