@@ -30,16 +30,35 @@ void setQuaternionBlock(StateMatrix<T>& P, const Mat4<T>& M) {
 // P = Phi P Phi^T with Phi = [[A B 0], [0 I 0], [0 0 I]] (A = dq/dq 4x4, B = dq/dw 4x3).
 template <typename T>
 void propagateCovariance(StateMatrix<T>& P, const Mat4<T>& A, const Mat43<T>& B) {
-    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :).
-    const Eigen::Matrix<T, 4, kStateSize> R =
-        A.lazyProduct(P.template topRows<4>()) + B.lazyProduct(P.template middleRows<3>(kW));
+    // R = (Phi P) quaternion rows = A P(q, :) + B P(w, :), a column of P at a time. Plain loops
+    // over contiguous columns: they vectorise on the host, and stay small on the Cortex-M3
+    // (Eigen's unrolled products cost 800 B of its flash).
+    Eigen::Matrix<T, 4, kStateSize> R;
+    for (int j = 0; j < kStateSize; ++j) {
+        T r[4];
+        for (int i = 0; i < 4; ++i) r[i] = A(i, 0) * P(0, j);
+        for (int k = 1; k < 4; ++k)
+            for (int i = 0; i < 4; ++i) r[i] += A(i, k) * P(k, j);
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < 4; ++i) r[i] += B(i, k) * P(kW + k, j);
+        for (int i = 0; i < 4; ++i) R(i, j) = r[i];
+    }
     // Rate and bias columns of the quaternion rows: R as it is (Phi^T leaves them alone).
     P.template topRightCorner<4, kStateSize - 4>() = R.template rightCols<kStateSize - 4>();
     P.template bottomLeftCorner<kStateSize - 4, 4>() =
         R.template rightCols<kStateSize - 4>().transpose();
-    // Quaternion block: R(:, q) A^T + R(:, w) B^T.
-    setQuaternionBlock<T>(P, R.template leftCols<4>().lazyProduct(A.transpose()) +
-                                 R.template middleCols<3>(kW).lazyProduct(B.transpose()));
+    // Quaternion block: column k = R(:, q) A(k, :)^T + R(:, w) B(k, :)^T.
+    Mat4<T> M;
+    for (int k = 0; k < 4; ++k) {
+        T m[4];
+        for (int i = 0; i < 4; ++i) m[i] = R(i, 0) * A(k, 0);
+        for (int l = 1; l < 4; ++l)
+            for (int i = 0; i < 4; ++i) m[i] += R(i, l) * A(k, l);
+        for (int l = 0; l < 3; ++l)
+            for (int i = 0; i < 4; ++i) m[i] += R(i, kW + l) * B(k, l);
+        for (int i = 0; i < 4; ++i) M(i, k) = m[i];
+    }
+    setQuaternionBlock<T>(P, M);
 }
 
 // P(q, q) += scale * (I - u u^T): noise or uncertainty on the quaternion's tangent space.
@@ -131,6 +150,19 @@ void projectNormalisation(StateMatrix<T>& P, const quat::Quat<T>& u, T inv) {
     setQuaternionBlock<T>(P, (P.template topLeftCorner<4, 4>() - u.lazyProduct(v.transpose()) -
                               w.lazyProduct(u.transpose())) *
                                  (inv * inv));
+}
+
+// y^T S^-1 y for a symmetric positive definite 3x3 S (its lower triangle), by S = L D L^T:
+// no inverse. A singular or indefinite S gives inf or NaN, as the inverse would.
+template <typename T>
+T mahalanobisSquared(const Eigen::Matrix<T, 3, 3>& S, const Eigen::Matrix<T, 3, 1>& y) {
+    const T d0 = S(0, 0);
+    const T l10 = S(1, 0) / d0, l20 = S(2, 0) / d0;
+    const T d1 = S(1, 1) - l10 * S(1, 0);
+    const T l21 = (S(2, 1) - l20 * S(1, 0)) / d1;
+    const T d2 = S(2, 2) - l20 * S(2, 0) - l21 * l21 * d1;
+    const T z0 = y[0], z1 = y[1] - l10 * z0, z2 = y[2] - l20 * z0 - l21 * z1;
+    return z0 * z0 / d0 + z1 * z1 / d1 + z2 * z2 / d2;
 }
 
 // x and P finite: v * 0 is 0 for every finite v and NaN for inf or NaN, so the sum is 0
