@@ -38,21 +38,19 @@ add_library(fuzzcore STATIC
 target_include_directories(fuzzcore PUBLIC ${IMU_ROOT}/core ${IMU_ROOT}/firmware)
 target_link_libraries(fuzzcore PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
-set(IMU_FUZZ_TARGETS mavlink nmea param_storage tlog imu_csv cal_json link_spec ekf)
-foreach(target ${IMU_FUZZ_TARGETS})
+set(IMU_FUZZ_TARGETS mavlink nmea param_storage tlog imu_csv cal_json link_spec ekf ekf_recovery)
+set(one_source_targets ${IMU_FUZZ_TARGETS})
+list(REMOVE_ITEM one_source_targets ekf_recovery)
+foreach(target ${one_source_targets})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE fuzzcore)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
 # Known failures, run by scripts/fuzz only when named: set(IMU_FUZZ_KNOWN_FAILING TARGET...) with
-# the issue that tracks them, their inputs in known/TARGET/. ekf_recovery (issue #15): six
-# findings are fixed (seeds in corpus/ekf/); the seventh, found by CI's 30 s run after 136
-# executions, known/ekf_recovery/gated_tilt_9deg_ci_session9, leaves a confident filter 9.3 deg
-# off at rest with every clean reading gated and no recovery (under 14 deg |a| cannot rule out a
-# horizontal acceleration, and the field witness does not fire).
-# AttitudeRecoveryFuzz.KnownFindingsStillMissTheBound reports it.
-set(IMU_FUZZ_KNOWN_FAILING ekf_recovery)
+# the issue that tracks them, their inputs in known/TARGET/. None now: ekf_recovery's seven
+# findings (issue #15) are fixed and are seeds in corpus/ekf/.
+set(IMU_FUZZ_KNOWN_FAILING)
 # The EKF's recovery after garbage: fuzz_ekf.cpp with the tilt bound after the clean data.
 add_executable(fuzz_ekf_recovery fuzz_ekf.cpp)
 target_compile_definitions(fuzz_ekf_recovery PRIVATE IMU_FUZZ_EKF_RECOVERY)

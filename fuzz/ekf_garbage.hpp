@@ -86,4 +86,35 @@ inline double tiltDeg(const quat::Quat<float>& q) {
     return std::acos(std::clamp(double(down[2]), -1.0, 1.0)) * 180.0 / 3.141592653589793;
 }
 
+// Feeds `seconds` of restSample() after what came before.
+inline void restFor(GarbageRun& run, double seconds) {
+    const fw::app::BodySample rest = restSample();
+    for (int i = 0, n = int(seconds * 100); i < n; ++i) {
+        run.nowUs += 10000;
+        run.filter.update(rest, run.nowUs);
+    }
+}
+
+// The recovery's bound (fuzz_ekf_recovery and its regression test): the tilt within 2 deg after
+// 10 s at rest, or after longer for the one error that no reading at rest can tell from a steady
+// acceleration. A tilt that lengthens |a| by less than EkfParams::accelRecoveryGravityTolerance
+// (under 14 deg), about an axis that moves the field's angle to the vertical by less than twice
+// accelRecoveryDipMargin (about magnetic north), reads exactly as gravity plus a steady
+// horizontal acceleration along magnetic east or west. The filter may then wait until that
+// acceleration would have reached accelRecoveryVelocity, as a car pulling away does. Returns
+// those extra seconds for the filter's tilt now, 0 when the readings can tell.
+inline double extraSecondsTheReadingsCannotTell(const fw::app::AttitudeFilter& filter) {
+    const EkfParams<float>& p = filter.ekf().params();
+    const double tilt = tiltDeg(filter.attitude()) * 3.141592653589793 / 180.0;
+    const double g = p.gravity;
+    if (!(tilt > 0) || g / std::cos(tilt) - g >= p.accelRecoveryGravityTolerance) return 0;
+    const quat::Vec3<float> field = restSample().mag, down(0, 0, 1);
+    const quat::Vec3<float> estimatedDown = quat::rotateEarthToBody(filter.attitude(), down);
+    const double dipShift = std::abs(quat::angleBetweenVectors<float>(field, estimatedDown) -
+                                     quat::angleBetweenVectors<float>(field, down));
+    if (dipShift >= 2 * p.accelRecoveryDipMargin) return 0;
+    // The disagreement integrated as velocity: gravity turned by the tilt, less gravity.
+    return p.accelRecoveryVelocity / (2 * g * std::sin(tilt / 2)) + 1;
+}
+
 }  // namespace imu::fuzz

@@ -162,6 +162,7 @@ class Ekf {
         state_.gyroHeld = false;
         state_.accelHeld = false;
         state_.accelListening = true;
+        state_.accelConsistent = true;
         state_.initChecksLeft = 0;
         state_.initialised = true;
     }
@@ -277,6 +278,7 @@ class Ekf {
         const Vec3 ref(T(0), T(0), -params_.gravity);
         const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold,
                                        status_.accelInnovation, status_.accelInnovationWeight);
+        state_.accelConsistent = used && status_.accelInnovationWeight >= T(1);
         if (used && status_.accelInnovationWeight >= T(0.5)) state_.accelListening = false;
         trackAccelDisagreement(!used || status_.accelInnovationWeight < T(0.5),
                                gravityOnly && state_.restTime > T(0), zRaw);
@@ -328,7 +330,9 @@ class Ekf {
             ++status_.counters.magRejected;
             return verdict(status_.mag, SensorVerdict::DipMismatch);
         }
-        if (!state_.magReferenceFixed) accumulateMagReference(z);
+        // Learned in a wrong tilt, the reference would hold the error (a fuzz finding: 1.4 deg
+        // of dip, enough to hide a 9 deg tilt from fieldConfirmsAccelTilt).
+        if (!state_.magReferenceFixed && state_.accelConsistent) accumulateMagReference(z);
         const bool used = headingUpdate(z);
         trackHeadingDisagreement(used && status_.magInnovationWeight < T(0.5));
         if (!used) {
@@ -557,7 +561,7 @@ class Ekf {
     // not (a wrong tilt; a real acceleration would leave the estimate the one that matches).
     bool fieldConfirmsAccelTilt() const {
         const T margin = params_.accelRecoveryDipMargin;
-        if (!(margin > T(0)) || !state_.magReferenceFixed || !state_.magRestStarted ||
+        if (!(margin > T(0)) || !state_.hasMagReference || !state_.magRestStarted ||
             !state_.accelRestStarted)
             return false;
         const Vec3& m = state_.magRestFiltered;

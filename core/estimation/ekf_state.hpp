@@ -55,6 +55,10 @@ struct EkfState {
     // The hard innovation gate is open (EkfParams::innovationGate) from the initialisation or a
     // recovery until the accelerometer first agrees with the attitude.
     bool accelListening{true};
+    // The last accelerometer update agreed with the attitude within its noise and the
+    // attitude's uncertainty (not gated, not de-weighted by the innovation test). Only then is
+    // the field reference learned from the data: learned in a wrong tilt, it would hold it.
+    bool accelConsistent{true};
     // The initialisation's readings, until a later one agrees (EkfParams::initCheckSamples).
     quat::Vec3<T> initAccel{quat::Vec3<T>::Zero()};
     quat::Vec3<T> initMag{quat::Vec3<T>::Zero()};

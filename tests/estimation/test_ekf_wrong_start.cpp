@@ -233,6 +233,42 @@ TEST(WrongStart, ConfidentWrongBiasStaysOffWithoutTheRestTest) {
     EXPECT_GT(run.biasErrorAt3s, 0.005);
 }
 
+// ekf_recovery's seventh finding (fuzz/corpus/ekf/gated_tilt_9deg_learned_reference_session9):
+// with the field learned from the data, garbage left a confident filter 9.3 deg off while the
+// reference was still averaged. The clean readings after it were gated, and the field samples
+// it went on averaging, seen through the wrong tilt, moved the reference's dip by 1.4 deg:
+// enough to hide the error from the field witness (accelRecoveryDipMargin), so only the
+// velocity recovered it, after 16 s. The reference is now learned only while the
+// accelerometer agrees with the attitude (EkfState::accelConsistent).
+TEST_P(WrongStart, ConfidentTwelveDegreesOffWhileTheFieldIsLearnedKeepsItsReference) {
+    std::mt19937 rng(13);
+    std::mt19937* noise = GetParam() ? &rng : nullptr;
+    Ekf<float> confident;
+    confidentAndOff(confident, noise, quat::Quat<float>(1, 0, 0, 0));
+    Ekf<float> ekf;  // no reference given: learned from the first magReferenceSamples
+    for (int i = 0; i < 50; ++i) ekf.step(restSample(1.0 + i * 0.01, noise));
+    ASSERT_FALSE(ekf.state().magReferenceFixed);
+    EkfState<float> wrong = ekf.state();
+    const float h = units::radPerDeg<float> * 6.0f;  // 12 deg about north: the dip moves 2.7 deg
+    wrong.x.segment<4>(ekf::kQ) = quat::multiply(quat::Quat<float>(std::cos(h), std::sin(h), 0, 0),
+                                                 quat::Quat<float>(wrong.x.segment<4>(ekf::kQ)));
+    wrong.P = confident.state().P;
+    ekf.setState(wrong);
+    const double levelAfter = secondsToLevel(ekf, 15, noise, 1.5);
+    const quat::Vec3<float>& ref = ekf.state().magReference;
+    const double dipError =
+        (std::atan2(double(ref[2]), std::hypot(double(ref[0]), double(ref[1]))) -
+         std::atan2(double(kField[2]), double(kField[0]))) /
+        units::radPerDeg<double>;
+    std::printf(
+        "confident, 12 deg off about north while the field is learned (%s): level after %.2f s "
+        "at rest; the learned reference's dip %.3f deg off; %u recoveries\n",
+        noise ? "noise" : "noise-free", levelAfter, dipError, ekf.status().counters.recoveries);
+    ASSERT_GE(levelAfter, 0.0) << "never levelled";
+    EXPECT_LE(levelAfter, 5.0);
+    EXPECT_LE(std::abs(dipError), 0.3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Noise, WrongStart, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "Noisy" : "NoiseFree"; });
 
