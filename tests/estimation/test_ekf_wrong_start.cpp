@@ -171,6 +171,26 @@ TEST(WrongStart, ConfidentTwelveDegreesOffWaitsForTheVelocityWithoutTheField) {
     EXPECT_GT(levelAfter, 10.0);
 }
 
+// The one error no reading at rest can tell from a steady acceleration: a tilt under 14 deg
+// (|a| stays within accelRecoveryGravityTolerance of g) about magnetic north (the dip moves
+// 0.5 deg for 6 deg, under the witness's margin) reads as gravity plus 1.0 m/s^2 along magnetic
+// east. The filter holds it until that would have reached accelRecoveryVelocity (25 m/s: 24 s),
+// as it must for a car pulling away; fuzz/ekf_garbage.hpp gives the fuzz bound that long.
+TEST(WrongStart, ConfidentSixDegreesOffAboutNorthWaitsForTheVelocity) {
+    Ekf<float> ekf;
+    const float h = units::radPerDeg<float> * 3.0f;
+    confidentAndOff(ekf, nullptr, quat::Quat<float>(std::cos(h), std::sin(h), 0, 0));
+    const double levelAfter = secondsToLevel(ekf, 40, nullptr, 6.0);
+    const double velocityS =
+        ekf.params().accelRecoveryVelocity / (2 * kG * std::sin(units::radPerDeg<double> * 3.0));
+    std::printf(
+        "confident, 6 deg off about north: level after %.2f s at rest (the velocity's %.1f s)\n",
+        levelAfter, velocityS);
+    ASSERT_GE(levelAfter, 0.0) << "never levelled";
+    EXPECT_GT(levelAfter, 10.0);
+    EXPECT_LE(levelAfter, velocityS + 1.0);
+}
+
 // ekf_recovery's sixth finding (fuzz/corpus/ekf/confident_wrong_bias_2_3deg_session8): garbage left
 // the gyro bias 0.02 rad/s off per axis while its covariance claimed 0.0008 rad/s. At rest the
 // filter took the gyro's zero for a turn at -0.02 rad/s, the accelerometer held it back with
