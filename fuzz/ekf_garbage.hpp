@@ -86,12 +86,15 @@ inline double tiltDeg(const quat::Quat<float>& q) {
     return std::acos(std::clamp(double(down[2]), -1.0, 1.0)) * 180.0 / 3.141592653589793;
 }
 
-// Feeds `seconds` of restSample() after what came before.
-inline void restFor(GarbageRun& run, double seconds) {
+// Feeds `seconds` of restSample() after what came before; calls eachCycle(i, filter) after the
+// i-th cycle.
+template <typename EachCycle>
+void restFor(GarbageRun& run, double seconds, EachCycle&& eachCycle) {
     const fw::app::BodySample rest = restSample();
     for (int i = 0, n = int(seconds * 100); i < n; ++i) {
         run.nowUs += 10000;
         run.filter.update(rest, run.nowUs);
+        eachCycle(i, run.filter);
     }
 }
 

@@ -46,23 +46,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::feedGarbage(run, data, size, checkAttitude);
     // IMU_FUZZ_EKF_TRACE=SECONDS (running one input): print the tilt each second for longer.
     static const char* trace = std::getenv("IMU_FUZZ_EKF_TRACE");
-    const int cycles = int((trace ? std::atof(trace) : kRecoverySeconds) * 100);
-    const fw::app::BodySample rest = fuzz::restSample();
-    for (int i = 0; i < cycles; ++i) {
-        run.nowUs += 10000;
-        run.filter.update(rest, run.nowUs);
-        checkAttitude(run.filter);
-        if (trace && i % 100 == 99)
-            std::fprintf(stderr, "t %3d s tilt %.3f deg\n", (i + 1) / 100,
-                         fuzz::tiltDeg(run.filter.attitude()));
-    }
+    fuzz::restFor(run, trace ? std::atof(trace) : kRecoverySeconds,
+                  [](int i, const fw::app::AttitudeFilter& filter) {
+                      checkAttitude(filter);
+                      if (trace && i % 100 == 99)
+                          std::fprintf(stderr, "t %3d s tilt %.3f deg\n", (i + 1) / 100,
+                                       fuzz::tiltDeg(filter.attitude()));
+                  });
     if (trace) return 0;
     FUZZ_CHECK(run.filter.initialised());
 #ifdef IMU_FUZZ_EKF_RECOVERY
     const double tilt = fuzz::tiltDeg(run.filter.attitude());
     if (!(tilt <= kTiltBoundDeg)) {
         const double extra = fuzz::extraSecondsTheReadingsCannotTell(run.filter);
-        fuzz::restFor(run, extra);
+        fuzz::restFor(run, extra, [](int, const auto& filter) { checkAttitude(filter); });
         const double after = fuzz::tiltDeg(run.filter.attitude());
         if (!(after <= kTiltBoundDeg)) {
             std::fprintf(stderr, "tilt %.3f deg after %.0f s at rest, %.3f after %.1f s more\n",

@@ -42,19 +42,16 @@ Recovery replay(const std::filesystem::path& path) {
         ASSERT_TRUE(filter.attitude().allFinite());
         ASSERT_NEAR(filter.attitude().norm(), 1.0f, 1e-3f);
     });
-    const auto rest = imu::fuzz::restSample();
     Recovery r;
-    for (int i = 0; i < 1000; ++i) {
-        run.nowUs += 10000;
-        run.filter.update(rest, run.nowUs);
-        if (i == 199) r.tiltAt2s = imu::fuzz::tiltDeg(run.filter.attitude());
-    }
+    imu::fuzz::restFor(run, 10, [&r](int i, const auto& filter) {
+        if (i == 199) r.tiltAt2s = imu::fuzz::tiltDeg(filter.attitude());
+    });
     EXPECT_TRUE(run.filter.attitude().allFinite()) << path;
     r.tiltAt10s = r.tiltAtBound = imu::fuzz::tiltDeg(run.filter.attitude());
     r.implausible = run.filter.ekf().status().counters.implausible;
     if (r.tiltAt10s > 2.0) {
         r.extraS = imu::fuzz::extraSecondsTheReadingsCannotTell(run.filter);
-        imu::fuzz::restFor(run, r.extraS);
+        imu::fuzz::restFor(run, r.extraS, [](int, const auto&) {});
         r.tiltAtBound = imu::fuzz::tiltDeg(run.filter.attitude());
     }
     std::printf(
