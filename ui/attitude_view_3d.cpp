@@ -350,10 +350,14 @@ bool AttitudeView3D::eventFilter(QObject* watched, QEvent* event) {
     if (type == QEvent::Show || type == QEvent::Expose) {
         startEngine();
         // A first frame loads buffers and shaders; the second one has everything in place.
-        if (window_->isExposed()) requestFrames(started_ && framesRendered_ == 0 ? 3 : 1);
+        if (window_->isExposed()) {
+            ++windowSystemRedraws_;
+            requestFrames(started_ && framesRendered_ == 0 ? 3 : 1);
+        }
     } else if (type == QEvent::Resize) {
         const QSize size = static_cast<QResizeEvent*>(event)->size();
         camera_->setAspectRatio(float(size.width()) / float(std::max(1, size.height())));
+        ++windowSystemRedraws_;
         requestFrames(1);
     } else if (isInput(type)) {
         // The camera controller moves by speed x frame time: after a pause, the frame time of

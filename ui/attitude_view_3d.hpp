@@ -63,6 +63,9 @@ class AttitudeView3D : public QWidget {
     unsigned long framesRendered() const { return framesRendered_; }
     // True while a frame is due (a change not drawn yet, or the camera animation after input).
     bool framePending() const { return frameTimer_.isActive(); }
+    // Expose, show and resize events seen from the window system: each one asks for a frame,
+    // whether or not the scene changed (a late Expose on a loaded X server does).
+    unsigned long windowSystemRedraws() const { return windowSystemRedraws_; }
     // The OpenGL renderer string (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), once the view has
     // rendered; empty before.
     QString glRenderer() const;
@@ -103,6 +106,7 @@ class AttitudeView3D : public QWidget {
     int framesDue_ = 0;
     unsigned long sceneUpdates_ = 0;
     unsigned long framesRendered_ = 0;
+    unsigned long windowSystemRedraws_ = 0;
 };
 
 }  // namespace imu::ui

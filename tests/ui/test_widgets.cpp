@@ -92,10 +92,12 @@ TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
     view.setAttitude(yawBy(0));  // the first attitude shows the board
     ASSERT_NO_FATAL_FAILURE(showUntilDrawn(view));
 
-    // Nothing changes: no frames at all (Qt3D's own loop would draw about 60 a second).
+    // Nothing changes: no frames at all (Qt3D's own loop would draw about 60 a second). A window
+    // system event (a late Expose under load) asks for one frame each, and is not a change.
     const unsigned long idle0 = view.framesRendered();
+    const unsigned long redraws0 = view.windowSystemRedraws();
     QTest::qWait(400);
-    EXPECT_EQ(view.framesRendered(), idle0);
+    EXPECT_LE(view.framesRendered(), idle0 + (view.windowSystemRedraws() - redraws0));
 
     // A 0.01 deg turn is below kMinTurnRad: no scene update, no frame.
     const unsigned long updates0 = view.sceneUpdates();
@@ -110,8 +112,10 @@ TEST(AttitudeView3D, DrawsOnlyWhenSomethingChanged) {
     EXPECT_TRUE(waitUntil([&] { return !view.framePending(); }, 2000));
     EXPECT_GT(view.framesRendered(), idle0);
     const unsigned long after = view.framesRendered();
+    const unsigned long redrawsAfter = view.windowSystemRedraws();
     QTest::qWait(200);
-    EXPECT_EQ(view.framesRendered(), after) << "frames kept coming after the change was drawn";
+    EXPECT_LE(view.framesRendered(), after + (view.windowSystemRedraws() - redrawsAfter))
+        << "frames kept coming after the change was drawn";
 }
 
 TEST(AttitudeView3D, CameraInputKeepsFramesComingForAMoment) {
