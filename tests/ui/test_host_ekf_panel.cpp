@@ -82,10 +82,11 @@ TEST(HostEkfPanel, FollowsTheFirmwareOnTheRateTableAndTakesNoiseChanges) {
         (unsigned long long)s.samples, (unsigned long long)s.lost, (unsigned long long)s.compared,
         qPrintable(panel->differenceText()), qPrintable(panel->hostText()));
     EXPECT_GE(settled.samples, 40);
-    // The max over 10 s may still hold the start. Known failure (issue #12): a host filter started
-    // mid-stream now needs longer to meet the firmware's (0.55 deg after 8 s); reported at the end.
-    const bool agrees = settled.worstDeg < 0.5 && s.differenceRmsDeg < 0.5;
-    const double settledRmsDeg = s.differenceRmsDeg;
+    // Connected from imu-sitl's start, the host filter replays every sample the firmware's saw
+    // (the vehicle keeps about 40 s) with its parameters: 0.00000 deg on every run. 0.5 deg over
+    // the last 3 s is what a session joined later must reach as well.
+    EXPECT_LT(settled.worstDeg, 0.5);
+    EXPECT_LT(s.differenceRmsDeg, 0.5);
     EXPECT_TRUE(s.firmwareParameters) << "MAG_*/EKF_* taken from the firmware";
     EXPECT_EQ(s.lost, 0u);
     EXPECT_TRUE(panel->differenceText().endsWith(QChar(0xB0)))
@@ -124,8 +125,5 @@ TEST(HostEkfPanel, FollowsTheFirmwareOnTheRateTableAndTakesNoiseChanges) {
     EXPECT_FALSE(w.view3d()->referenceVisible());
     w.disconnectSource();
     sitl.stop();
-    if (!agrees)
-        GTEST_SKIP() << "KNOWN FAILURE (issue #12): host vs firmware worst " << settled.worstDeg
-                     << " deg, RMS " << settledRmsDeg << " deg after 8 s (bound 0.5)";
 #endif
 }
