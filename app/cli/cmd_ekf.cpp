@@ -123,9 +123,9 @@ int runEkf(const std::vector<std::string>& argv) {
     if (options.kind == estimation::FilterKind::Ekf) {
         std::fprintf(stderr,
                      "; accel rejected %u, mag rejected %u, implausible %u, bad time %u, "
-                     "backwards %u, gaps %u, recoveries %u",
+                     "backwards %u, gaps %u, recoveries %u, field relearnt %u",
                      c.accelRejected, c.magRejected, c.implausible, c.badTime, c.negativeDt,
-                     c.longDt, c.recoveries);
+                     c.longDt, c.recoveries, c.referenceRelearns);
     }
     const quat::Vec3<double> b = result.finalGyroBias * units::kDegPerRad;
     std::fprintf(stderr, "; gyro bias %.3f %.3f %.3f deg/s\n", b[0], b[1], b[2]);

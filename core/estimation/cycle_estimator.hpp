@@ -9,11 +9,10 @@
 //   - initialisation (TRIAD) on the first sample with a good accelerometer, dt from the cycle
 //     time stamps, each sensor applied only when its reading is good;
 //   - a state that became non-finite restarts the filter (initialised again from this sample);
-//   - a learned reference that every magnetometer sample has contradicted for
-//     kMismatchRelearnSamples is learned again, keeping heading, rate and bias, the tilt set
-//     from the accelerometer when at rest (Ekf::relearnMagneticReference). It
-//     used to restart the whole filter, which made yaw and rate jump every few seconds when
-//     the magnetometer is not calibrated and the board tumbles.
+//   - a learned reference is learned again when the magnetometer calibration changes, and (in
+//     the EKF itself, EkfParams::magRelearnS) when every reading has contradicted it for 3 s,
+//     keeping heading, rate and bias. That used to restart the whole filter, which made yaw and
+//     rate jump every few seconds when the magnetometer is not calibrated and the board tumbles.
 // Header-only, no heap, no exceptions.
 #include <cmath>
 #include <cstdint>
@@ -44,7 +43,7 @@ struct MagneticSetup {
 struct CycleEstimatorCounters {
     std::uint32_t restarts{0};           // every (re)start, the first one included
     std::uint32_t divergences{0};        // non-finite state
-    std::uint32_t referenceRelearns{0};  // learned reference contradicted, learned again
+    std::uint32_t referenceRelearns{0};  // learned reference contradicted or recalibrated
 };
 
 template <typename T>
@@ -52,8 +51,6 @@ class CycleEstimator {
   public:
     using Vec3 = quat::Vec3<T>;
     using Quat = quat::Quat<T>;
-
-    static constexpr std::uint32_t kMismatchRelearnSamples = 300;  // 3 s at 100 Hz
 
     // Noise and gating; applies to the running filter (nothing restarts).
     void setParams(const EkfParams<T>& params) { ekf_.setParams(params); }
@@ -85,7 +82,6 @@ class CycleEstimator {
                                            T(0),
                                            magnetic_.fieldUt * std::sin(magnetic_.inclinationRad)));
         hasTime_ = false;
-        magMismatchRun_ = 0;
         relearnPending_ = false;
         ++counters_.restarts;
     }
@@ -104,6 +100,7 @@ class CycleEstimator {
         const T dt = hasTime_ ? static_cast<T>(nowUs - lastUs_) * T(1e-6) : T(0);
         lastUs_ = nowUs;
         hasTime_ = true;
+        const std::uint32_t relearnsBefore = ekf_.status().counters.referenceRelearns;
         ekf_.predict(dt);
         if (s.gyroOk) ekf_.updateGyro(s.gyro);
         if (s.accelOk) ekf_.updateAccel(s.accel);
@@ -115,16 +112,11 @@ class CycleEstimator {
             initialiseFrom(s, nowUs);
             return;
         }
-        const SensorVerdict v = ekf_.status().mag;
-        const bool mismatch = v == SensorVerdict::NormMismatch || v == SensorVerdict::DipMismatch;
-        if (s.magOk) magMismatchRun_ = mismatch ? magMismatchRun_ + 1 : 0;
-        if (magnetic_.fieldUt <= T(0) &&
-            (relearnPending_ || magMismatchRun_ >= kMismatchRelearnSamples)) {
-            ++counters_.referenceRelearns;
+        if (magnetic_.fieldUt <= T(0) && relearnPending_) {
             ekf_.relearnMagneticReference();
-            magMismatchRun_ = 0;
             relearnPending_ = false;
         }
+        counters_.referenceRelearns += ekf_.status().counters.referenceRelearns - relearnsBefore;
     }
 
     bool initialised() const { return ekf_.initialised(); }
@@ -152,7 +144,6 @@ class CycleEstimator {
     T declinationRad_{0};
     std::uint64_t lastUs_{0};
     bool hasTime_{false};
-    std::uint32_t magMismatchRun_{0};
     bool relearnPending_{false};
     CycleEstimatorCounters counters_{};
 };

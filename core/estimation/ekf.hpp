@@ -204,6 +204,7 @@ class Ekf {
             P(ekf::kB + i, ekf::kB + i) += qb;
         }
         state_.strapdownDt += dt;
+        if (state_.magMismatching) state_.magMismatchTime += dt;
         return true;
     }
 
@@ -322,14 +323,17 @@ class Ekf {
             dipReferenceCached_ = true;
         }
         status_.magDipError = dipMeasured - dipReference_;
-        if (std::abs(status_.magNormRatio - T(1)) > params_.magNormTolerance) {
+        const bool strengthFits = std::abs(status_.magNormRatio - T(1)) <= params_.magNormTolerance;
+        const bool dipFits = std::abs(status_.magDipError) <= params_.magDipTolerance;
+        if (!strengthFits || !dipFits) {
             ++status_.counters.magRejected;
-            return verdict(status_.mag, SensorVerdict::NormMismatch);
+            const SensorVerdict v =
+                strengthFits ? SensorVerdict::DipMismatch : SensorVerdict::NormMismatch;
+            relearnWhenLongRefused();
+            return verdict(status_.mag, v);
         }
-        if (std::abs(status_.magDipError) > params_.magDipTolerance) {
-            ++status_.counters.magRejected;
-            return verdict(status_.mag, SensorVerdict::DipMismatch);
-        }
+        state_.magMismatching = false;
+        state_.magMismatchTime = T(0);
         // Learned in a wrong tilt, the reference would hold the error (a fuzz finding: 1.4 deg
         // of dip, enough to hide a 9 deg tilt from fieldConfirmsAccelTilt).
         if (!state_.magReferenceFixed && state_.accelConsistent) accumulateMagReference(z);
@@ -647,6 +651,17 @@ class Ekf {
         ekf::addQuaternionRankOne(state_.P, g, sq * sq);
     }
 
+    // See EkfParams::magRelearnS: called on each reading the reference refuses by strength or
+    // dip (the time runs in predict()).
+    void relearnWhenLongRefused() {
+        if (state_.magReferenceExternal) return;
+        state_.magMismatching = true;
+        if (!(params_.magRelearnS > T(0)) || state_.magMismatchTime < params_.magRelearnS) return;
+        state_.magMismatching = false;
+        state_.magMismatchTime = T(0);
+        relearnMagneticReference();
+    }
+
     // First-order low-pass gain for the last step's dt and time constant tau, s (0: no filter).
     T lowPassGain(T tau) const {
         const T dt = state_.lastDt;
@@ -823,6 +838,8 @@ class Ekf {
     }
 
     void startMagReference(bool keepEast) {
+        state_.magMismatching = false;
+        state_.magMismatchTime = T(0);
         state_.magReferenceSum.setZero();
         state_.magReferenceCount = 0;
         state_.magReferenceFixed = false;

@@ -118,6 +118,14 @@ struct EkfParams {
     // initialAttitudeSigma, so a long-wrong heading turns to the field again. Disturbances
     // shorter than this cannot turn it. 0 disables.
     T magRecoveryS{T(60)};
+    // A reference learned from the data (no external one) that has refused every magnetometer
+    // reading by strength or dip for magRelearnS, s, no longer fits: the board left the iron it
+    // was started next to, was carried into another room, or its calibration changed. It is
+    // learned again (relearnMagneticReference: heading, rate and bias kept). Kept, it refused
+    // the field for good and the heading ran on the gyro alone. Iron brought close for longer
+    // costs a relearn when it comes and one when it goes, the heading held by the gyro meanwhile.
+    // 0 disables. (Until issue 12 this was the firmware's rule only, 300 samples.)
+    T magRelearnS{T(3)};
 
     // --- Plausibility (issue 15): readings no sensor or motion produces ---
     // Refused before they reach any filter, counted (EkfCounters::implausible) and reported

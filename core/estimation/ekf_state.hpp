@@ -36,6 +36,10 @@ struct EkfState {
     quat::Vec3<T> accelDisagreementVelocity{quat::Vec3<T>::Zero()};
     T accelRestDisagreementTime{0};  // s of it at rest (EkfParams::accelRecoveryRestS)
     T magOutlierTime{0};             // s the heading update has been de-weighted
+    // s since the magnetometer last fitted a learned reference's strength and dip (grows in
+    // predict() while every reading since has refused it; EkfParams::magRelearnS)
+    T magMismatchTime{0};
+    bool magMismatching{false};
     // Rest detection: each sensor's low-pass and whether this step's reading stayed near it.
     quat::Vec3<T> gyroRestFiltered{quat::Vec3<T>::Zero()};
     quat::Vec3<T> accelRestFiltered{quat::Vec3<T>::Zero()};

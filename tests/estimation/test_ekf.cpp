@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -209,6 +210,56 @@ TEST(Ekf, RejectsMagnetometerDuringDisturbance) {
     EXPECT_TRUE(sawRejection);
     EXPECT_EQ(ekf.status().mag, SensorVerdict::Used);  // back after the disturbance
     EXPECT_LT(worst, 1.0);
+}
+
+// Started next to iron, a learned reference holds the iron's field: once the board leaves it,
+// strength and dip refuse every reading. Kept (magRelearnS 0), the heading ran on the gyro alone,
+// and the gyro's bias drifting as it warms up (0.3 deg/s over 30 s here; the ITG-3205's offset
+// moves by tens of deg/s over its temperature range) turned it for good. Learned again after
+// magRelearnS, the heading stays where the start put it (north = the disturbed field's).
+TEST(Ekf, AReferenceLearnedNextToIronIsLearnedAgainOnceTheBoardLeavesIt) {
+    test::SyntheticConfig c;
+    c.durationS = 120;
+    // Turning about the vertical, as a vehicle does: nothing but the field sees the z bias.
+    c.bodyRate = [](double t) { return quat::Vec3<double>(0, 0, 0.3 * std::sin(0.5 * t)); };
+    c.gyroBias = quat::Vec3<double>(0.002, -0.003, 0.01);
+    c.magDisturbance = [](double t) {
+        return t < 5 ? quat::Vec3<double>(0, 15.0, 15.0) : quat::Vec3<double>::Zero();
+    };
+    auto run = test::makeSynthetic(c);
+    for (auto& s : run.samples) s.gyro[2] += 0.005 * std::clamp((s.t - 30) / 30, 0.0, 1.0);
+    struct Figures {
+        double headingSpreadDeg = 0;  // max - min of the heading error from 10 s on
+        std::uint32_t relearns = 0;
+        SensorVerdict lastMag = SensorVerdict::NotPresent;
+    };
+    auto runWith = [&](double relearnS) {
+        EkfParams<double> p;
+        p.magRelearnS = relearnS;
+        Ekf<double> ekf(p);
+        double lo = 1e9, hi = -1e9;
+        for (std::size_t k = 0; k < run.samples.size(); ++k) {
+            ekf.step(run.samples[k]);
+            if (run.samples[k].t < 10) continue;
+            const auto e = quat::multiply(ekf.attitude(), quat::conjugate(run.truth[k].q));
+            const double yaw = quat::toEuler(e).yaw / units::kRadPerDeg;
+            lo = std::min(lo, yaw);
+            hi = std::max(hi, yaw);
+        }
+        return Figures{hi - lo, ekf.status().counters.referenceRelearns, ekf.status().mag};
+    };
+    const Figures kept = runWith(0);
+    const Figures relearnt = runWith(EkfParams<double>{}.magRelearnS);
+    std::printf(
+        "started next to iron (21 uT for 5 s), 120 s of motion: heading error spread %.2f deg "
+        "with the relearn (%u relearns, last verdict %s), %.2f deg without (last verdict %s)\n",
+        relearnt.headingSpreadDeg, relearnt.relearns, toString(relearnt.lastMag),
+        kept.headingSpreadDeg, toString(kept.lastMag));
+    EXPECT_EQ(relearnt.relearns, 1u);
+    EXPECT_EQ(relearnt.lastMag, SensorVerdict::Used);
+    EXPECT_LT(relearnt.headingSpreadDeg, 2.0);
+    EXPECT_NE(kept.lastMag, SensorVerdict::Used);
+    EXPECT_GT(kept.headingSpreadDeg, 10.0);
 }
 
 TEST(Ekf, HandlesBadTimeSteps) {
