@@ -257,9 +257,9 @@ TEST(Ekf, AReferenceLearnedNextToIronIsLearnedAgainOnceTheBoardLeavesIt) {
         kept.headingSpreadDeg, toString(kept.lastMag));
     EXPECT_EQ(relearnt.relearns, 1u);
     EXPECT_EQ(relearnt.lastMag, SensorVerdict::Used);
-    EXPECT_LT(relearnt.headingSpreadDeg, 2.0);
+    EXPECT_LT(relearnt.headingSpreadDeg, 1.0);  // the README's figures
     EXPECT_NE(kept.lastMag, SensorVerdict::Used);
-    EXPECT_GT(kept.headingSpreadDeg, 10.0);
+    EXPECT_GT(kept.headingSpreadDeg, 20.0);
 }
 
 TEST(Ekf, HandlesBadTimeSteps) {
