@@ -96,6 +96,7 @@ bool setParam(const std::string& spec) {
         {"magInnovationThreshold", &EkfParams<double>::magInnovationThreshold},
         {"accelRecoveryVelocity", &EkfParams<double>::accelRecoveryVelocity},
         {"magRecoveryS", &EkfParams<double>::magRecoveryS},
+        {"magRelearnS", &EkfParams<double>::magRelearnS},
         {"accelJumpLimit", &EkfParams<double>::accelJumpLimit},
         {"innovationGate", &EkfParams<double>::innovationGate},
         {"gyroRange", &EkfParams<double>::gyroRange},

@@ -10,7 +10,7 @@
 //     time stamps, each sensor applied only when its reading is good;
 //   - a state that became non-finite restarts the filter (initialised again from this sample);
 //   - a learned reference is learned again when the magnetometer calibration changes, and (in
-//     the EKF itself, EkfParams::magRelearnS) when every reading has contradicted it for 3 s,
+//     the EKF itself, EkfParams::magRelearnS) when every reading has contradicted it for 20 s,
 //     keeping heading, rate and bias. That used to restart the whole filter, which made yaw and
 //     rate jump every few seconds when the magnetometer is not calibrated and the board tumbles.
 // Header-only, no heap, no exceptions.

@@ -120,12 +120,14 @@ struct EkfParams {
     T magRecoveryS{T(60)};
     // A reference learned from the data (no external one) that has refused every magnetometer
     // reading by strength or dip for magRelearnS, s, no longer fits: the board left the iron it
-    // was started next to, was carried into another room, or its calibration changed. It is
-    // learned again (relearnMagneticReference: heading, rate and bias kept). Kept, it refused
-    // the field for good and the heading ran on the gyro alone. Iron brought close for longer
-    // costs a relearn when it comes and one when it goes, the heading held by the gyro meanwhile.
-    // 0 disables. (Until issue 12 this was the firmware's rule only, 300 samples.)
-    T magRelearnS{T(3)};
+    // was started next to, was carried into another room, or its magnetometer is not
+    // calibrated. It is learned again (relearnMagneticReference: heading, rate and bias kept).
+    // Kept, it refused the field for good and the heading ran on the gyro alone. Iron brought
+    // close for less than this is left out, the heading held by the gyro: with 3 s (the
+    // firmware's rule until issue 12, 300 samples) the magdisturbance profile's 6-8 s of iron
+    // were learned and unlearned, heading RMS 0.33 / 0.40 deg instead of 0.24 / 0.29. 20 s is
+    // VQF's magNewTime. 0 disables.
+    T magRelearnS{T(20)};
 
     // --- Plausibility (issue 15): readings no sensor or motion produces ---
     // Refused before they reach any filter, counted (EkfCounters::implausible) and reported
