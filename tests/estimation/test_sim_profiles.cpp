@@ -57,11 +57,9 @@ Figures runEkf(sim::ProfileKind kind, double durationS, std::uint64_t seed) {
 }
 
 // Runs every seed, prints and records the figures, checks the bounds on each seed.
-// knownFailure: the bound is the goal and the filter does not meet it yet (issue #12 open); the
-// figures are printed and the test is reported as skipped with the reason instead of passing.
 // todayMaxDeg: the README's "Today" figure, the worst max over the seeds at one decimal.
 void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, double rmsBoundDeg,
-                  const char* knownFailure = nullptr, double todayMaxDeg = -1) {
+                  double todayMaxDeg) {
     Figures worst;
     for (std::uint64_t seed : kSeeds) {
         const Figures f = runEkf(kind, durationS, seed);
@@ -69,21 +67,14 @@ void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, d
             "%s seed %llu: EKF total error max %.2f deg, RMS %.3f deg (bounds %.1f / %.2f)\n",
             sim::profileName(kind), static_cast<unsigned long long>(seed), f.maxDeg, f.rmsDeg,
             maxBoundDeg, rmsBoundDeg);
-        if (!knownFailure) {
-            EXPECT_LT(f.maxDeg, maxBoundDeg) << sim::profileName(kind) << " seed " << seed;
-            EXPECT_LT(f.rmsDeg, rmsBoundDeg) << sim::profileName(kind) << " seed " << seed;
-        }
+        EXPECT_LT(f.maxDeg, maxBoundDeg) << sim::profileName(kind) << " seed " << seed;
+        EXPECT_LT(f.rmsDeg, rmsBoundDeg) << sim::profileName(kind) << " seed " << seed;
         worst.maxDeg = std::max(worst.maxDeg, f.maxDeg);
         worst.rmsDeg = std::max(worst.rmsDeg, f.rmsDeg);
     }
     ::testing::Test::RecordProperty("max_total_error_deg", std::to_string(worst.maxDeg));
     ::testing::Test::RecordProperty("rms_total_error_deg", std::to_string(worst.rmsDeg));
-    if (todayMaxDeg >= 0) {
-        EXPECT_NEAR(worst.maxDeg, todayMaxDeg, 0.05) << "the README's figure for today";
-    }
-    if (knownFailure && (worst.maxDeg >= maxBoundDeg || worst.rmsDeg >= rmsBoundDeg))
-        GTEST_SKIP() << "KNOWN FAILURE (issue #12): " << knownFailure;
-    if (knownFailure) ADD_FAILURE() << "known failure now passes: remove the known-failure mark";
+    EXPECT_NEAR(worst.maxDeg, todayMaxDeg, 0.05) << "the README's figure for today";
 }
 
 // Shaken at up to 3.4 g and pushed at 0.5-0.7 g for a second at a time, attitude within a few
@@ -92,7 +83,7 @@ void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, d
 // the rest) and drifts well under 1 deg per burst. 5 deg max leaves room for the partial trust
 // that is needed to recover; 1.5 deg RMS: most of the run is spent in or near bursts.
 TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, nullptr, 2.2);
+    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, 2.2);
 }
 
 // Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). 2 deg of
@@ -100,7 +91,7 @@ TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
 // acceleration during strokes of a third of a second; 1.5 deg RMS because half of the run is
 // fast motion. Two cycles (60 s) so the second starts with whatever the first left.
 TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5, nullptr, 2.2);
+    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5, 2.2);
 }
 
 // Gentle rotations (below 15 deg/s) while the field is distorted by 20-60 % and 10-40 deg for
@@ -109,7 +100,7 @@ TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
 // up to the distortion (10-40 deg). 5 deg max allows the ramps' first second to leak in a little;
 // 1 deg RMS because most of the time the field is clean or clearly wrong.
 TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, nullptr, 1.4);
+    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, 1.4);
 }
 
 // A level-ish, nearly still board on a support vibrating at 20-45 Hz and 0.5-2 g (zero mean),
@@ -119,7 +110,7 @@ TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
 TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
     // Was 5.5 deg on seed 2 (heading): the slow yaw swing of the taps section (1 deg/s) was
     // taken for rest and the zero-rate updates turned it into gyro bias (EkfParams::restMagTurn).
-    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0, nullptr, 2.0);
+    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0, 2.0);
 }
 
 // The drive loop now starts like a car pulling away (3 m/s^2 for 2 s: 17 deg of apparent tilt)
@@ -129,7 +120,7 @@ TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
 // corners.
 TEST(SimProfileAccuracy, DriveStaysWithinFiveDegrees) {
     // Before issue 12's fix: 5.1-5.4 deg max and 2.4 deg RMS.
-    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, nullptr, 1.9);
+    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, 1.9);
 }
 
 }  // namespace
