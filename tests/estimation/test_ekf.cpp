@@ -260,6 +260,14 @@ TEST(Ekf, AReferenceLearnedNextToIronIsLearnedAgainOnceTheBoardLeavesIt) {
     EXPECT_LT(relearnt.headingSpreadDeg, 1.0);  // the README's figures
     EXPECT_NE(kept.lastMag, SensorVerdict::Used);
     EXPECT_GT(kept.headingSpreadDeg, 20.0);
+
+    // A configured reference (the WMM's field) is never relearned: a field that refuses it is
+    // the disturbance, however long it lasts.
+    Ekf<double> configured;
+    configured.setMagneticReference(c.earthField + quat::Vec3<double>(0, 15.0, 15.0));
+    for (const auto& s : run.samples) configured.step(s);
+    EXPECT_EQ(configured.status().counters.referenceRelearns, 0u);
+    EXPECT_NE(configured.status().mag, SensorVerdict::Used);
 }
 
 TEST(Ekf, HandlesBadTimeSteps) {
