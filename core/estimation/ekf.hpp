@@ -657,9 +657,7 @@ class Ekf {
         if (state_.magReferenceExternal) return;
         state_.magMismatching = true;
         if (!(params_.magRelearnS > T(0)) || state_.magMismatchTime < params_.magRelearnS) return;
-        state_.magMismatching = false;
-        state_.magMismatchTime = T(0);
-        relearnMagneticReference();
+        relearnMagneticReference();  // startMagReference clears the mismatch time
     }
 
     // First-order low-pass gain for the last step's dt and time constant tau, s (0: no filter).
