@@ -1,4 +1,5 @@
-// ns per EKF step (predict + gyro, accelerometer and magnetometer updates), float and double.
+// ns per EKF step (predict + gyro, accelerometer and magnetometer updates), float and double,
+// and the covariance arithmetic alone.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -82,6 +83,71 @@ void BM_EkfAccelUpdate(benchmark::State& state) {
     }
 }
 
+// The covariance arithmetic of one step and nothing else (no model evaluation, gating logic,
+// heuristics or library calls): Phi P Phi^T with the process noise, the gyro's, accelerometer's
+// and magnetometer's scalar updates folded into their passes over P, and the three
+// normalisation projections, on a converged filter's P. The floor the 10-state model's step
+// cannot go below with this arithmetic; P is reset to the same matrix each iteration (a 10x10
+// copy, counted in).
+template <typename T>
+void BM_EkfCovarianceArithmetic(benchmark::State& state) {
+    namespace ekf = imu::ekf;
+    using Vec3 = imu::quat::Vec3<T>;
+    using Vec4 = Eigen::Matrix<T, 4, 1>;
+    imu::Ekf<T> filter;
+    filter.setMagneticReference(Vec3(T(38.77), T(-1.18), T(24.15)));
+    for (const auto& s : makeSamples<T>(2000)) filter.step(s);
+    const ekf::StateVector<T> x0 = filter.state().x;
+    const ekf::StateMatrix<T> P0 = filter.state().P;
+    const imu::quat::Quat<T> q = x0.template segment<4>(ekf::kQ);
+    const ekf::TransitionBlocks<T> phi =
+        ekf::transitionBlocks(q, ekf::rotationStep<T>(x0.template segment<3>(ekf::kW), T(0.01)));
+    const ekf::Mat34<T> ha =
+        ekf::paperEarthToBodyJacobian<T>(q, Vec3(T(0), T(0), T(-imu::units::kStandardGravity)));
+    const Vec4 hm = T(2) * Vec4(-q[3], -q[2], q[1], q[0]);
+    const T r = T(1e-4), noise = T(1e-8);
+    for (auto _ : state) {
+        ekf::StateMatrix<T> P = P0;
+        ekf::StateVector<T> x = x0;
+        ekf::propagateCovariance(P, phi.dqdq, phi.dqdw);
+        ekf::addTangentNoise(P, q, noise);
+        for (int i = 0; i < 3; ++i) {
+            P(ekf::kW + i, ekf::kW + i) += noise;
+            P(ekf::kB + i, ekf::kB + i) += noise;
+        }
+        ekf::ScalarUpdateSequence<T, 3> gyro;
+        for (int i = 0; i < 3; ++i) {
+            const int w = ekf::kW + i, b = ekf::kB + i;
+            gyro.add(
+                x, ekf::StateVector<T>(P.col(w) + P.col(b)),
+                [w, b](const auto& v) { return v[w] + v[b]; }, r, T(0));
+        }
+        gyro.apply(P);
+        ekf::projectNormalisation(P, q, T(1));
+        const Eigen::Matrix<T, ekf::kStateSize, 3> pht =
+            P.template leftCols<4>().lazyProduct(ha.transpose());
+        const imu::quat::Mat3<T> S =
+            ha.lazyProduct(pht.template topRows<4>()) + r * imu::quat::Mat3<T>::Identity();
+        benchmark::DoNotOptimize(ekf::mahalanobisSquared<T>(S, Vec3(T(0.01), T(0.02), T(0.03))));
+        ekf::ScalarUpdateSequence<T, 3> accel;
+        for (int i = 0; i < 3; ++i) {
+            const Vec4 hi = ha.row(i).transpose();
+            accel.add(
+                x, ekf::StateVector<T>(pht.col(i)),
+                [&hi](const auto& v) { return hi.dot(v.template head<4>()); }, r, T(0));
+        }
+        accel.apply(P);
+        ekf::projectNormalisation(P, q, T(1));
+        const ekf::StateVector<T> phm = ekf::covarianceTimesQuaternionRow(P, hm);
+        ekf::ScalarUpdateSequence<T, 1> mag;
+        mag.add(x, phm, hm.dot(phm.template head<4>()) + r, T(0));
+        mag.apply(P);
+        ekf::projectNormalisation(P, q, T(1));
+        benchmark::DoNotOptimize(P(0, 0));
+        benchmark::DoNotOptimize(x[0]);
+    }
+}
+
 template <typename T>
 void BM_Madgwick(benchmark::State& state) {
     imu::Madgwick<T> f;
@@ -102,5 +168,7 @@ BENCHMARK_TEMPLATE(BM_EkfPredict, double);
 BENCHMARK_TEMPLATE(BM_EkfPredict, float);
 BENCHMARK_TEMPLATE(BM_EkfAccelUpdate, double);
 BENCHMARK_TEMPLATE(BM_EkfAccelUpdate, float);
+BENCHMARK_TEMPLATE(BM_EkfCovarianceArithmetic, double);
+BENCHMARK_TEMPLATE(BM_EkfCovarianceArithmetic, float);
 BENCHMARK_TEMPLATE(BM_Madgwick, double);
 BENCHMARK_TEMPLATE(BM_Mahony, double);
