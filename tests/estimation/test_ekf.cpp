@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "estimation/accuracy.hpp"
 #include "estimation/ekf.hpp"
@@ -268,6 +269,103 @@ TEST(Ekf, AReferenceLearnedNextToIronIsLearnedAgainOnceTheBoardLeavesIt) {
     for (const auto& s : run.samples) configured.step(s);
     EXPECT_EQ(configured.status().counters.referenceRelearns, 0u);
     EXPECT_NE(configured.status().mag, SensorVerdict::Used);
+}
+
+// EkfParams::accelFilterDriftLimit. A gyro not zeroed at power-up (a turn-on bias of 4 deg/s on
+// the tilt axes; the ITG-3205's can reach 40) on a board that turns slowly and never rests: the
+// accelerometer's low-pass runs in a strapdown frame integrated from that gyro, so over a 3 s
+// window the frame turns with the attitude's own drift and the filtered vector agrees with the
+// wrong tilt. The window is shortened while the bias is uncertain.
+TEST(Ekf, AnUnzeroedGyroDoesNotTiltTheFilteredAccelerometerWithTheAttitude) {
+    test::SyntheticConfig c;
+    c.durationS = 60;
+    c.bodyRate = [](double t) { return quat::Vec3<double>(0, 0, 0.2 * std::sin(0.3 * t)); };
+    c.gyroBias = quat::Vec3<double>(4.0, -4.0, 1.0) * units::kRadPerDeg;
+    const auto run = test::makeSynthetic(c);
+    struct Figures {
+        double maxInclinationDeg = 0;  // from 2 s on (settling)
+        double rmsInclinationDeg = 0;
+        double biasErrorDegS = 0;  // largest axis at the end
+    };
+    auto runWith = [&](double driftLimit) {
+        EkfParams<double> p;
+        p.accelFilterDriftLimit = driftLimit;
+        Ekf<double> ekf(p);
+        ekf.setMagneticReference(c.earthField);
+        std::vector<estimation::AttitudeRecord> estimate;
+        for (const auto& s : run.samples) {
+            ekf.step(s);
+            estimate.push_back({s.t, ekf.attitude()});
+        }
+        const auto report = estimation::compareAttitudes(run.truth, estimate, 2.0);
+        Figures f;
+        f.maxInclinationDeg = units::radToDeg(report.inclination.max);
+        f.rmsInclinationDeg = units::radToDeg(report.inclination.rms);
+        f.biasErrorDegS = ((ekf.gyroBias() - c.gyroBias) / units::kRadPerDeg).cwiseAbs().maxCoeff();
+        return f;
+    };
+    const Figures limited = runWith(EkfParams<double>{}.accelFilterDriftLimit);
+    const Figures unlimited = runWith(0);
+    std::printf(
+        "turn-on bias 4 deg/s, 60 s of slow turning: inclination max / RMS %.2f / %.2f deg, bias "
+        "error %.3f deg/s with the drift limit; %.2f / %.2f deg, %.3f deg/s without\n",
+        limited.maxInclinationDeg, limited.rmsInclinationDeg, limited.biasErrorDegS,
+        unlimited.maxInclinationDeg, unlimited.rmsInclinationDeg, unlimited.biasErrorDegS);
+    EXPECT_LT(limited.maxInclinationDeg, 1.0);  // the README's figures
+    EXPECT_GT(unlimited.maxInclinationDeg, 30.0);
+}
+
+// EkfParams::accelActivityScale. Shaken along north at 1 Hz for 30 s while turning slowly. The
+// readings come near g each time the shake's acceleration crosses zero, which is where the
+// low-pass's residue (about A / (w tau)) peaks, and the de-weighting by each reading's own
+// deviation lets just those through; the window's RMS deviation de-weights them as well. At 1 g
+// that halves the tilt. At 2-3 g it does the opposite (an open failure, in the README): the
+// accelerometer is then weighted so little that the small pull of its residue moves the bias
+// estimate by 15 of its sigmas and the tilt drifts with it, while without the rule the readings
+// near g hold the tilt.
+TEST(Ekf, ShakingAtOneHertzAgainstTheActivityRule) {
+    struct Figures {
+        double withDeg = 0, withoutDeg = 0;  // max inclination error from 2 s on
+    };
+    auto shake = [](double amplitude) {
+        test::SyntheticConfig c;
+        c.durationS = 50;
+        c.bodyRate = [](double t) { return quat::Vec3<double>(0, 0, 0.2 * std::sin(0.3 * t)); };
+        c.linearAccel = [amplitude](double t) {
+            return t > 10 && t < 40 ? quat::Vec3<double>(amplitude * std::sin(2 * M_PI * t), 0, 0)
+                                    : quat::Vec3<double>::Zero();
+        };
+        const auto run = test::makeSynthetic(c);
+        auto maxInclinationDeg = [&](double activityScale) {
+            EkfParams<double> p;
+            p.accelActivityScale = activityScale;
+            Ekf<double> ekf(p);
+            ekf.setMagneticReference(c.earthField);
+            std::vector<estimation::AttitudeRecord> estimate;
+            for (const auto& s : run.samples) {
+                ekf.step(s);
+                estimate.push_back({s.t, ekf.attitude()});
+            }
+            return units::radToDeg(
+                estimation::compareAttitudes(run.truth, estimate, 2.0).inclination.max);
+        };
+        const Figures f{maxInclinationDeg(EkfParams<double>{}.accelActivityScale),
+                        maxInclinationDeg(0)};
+        std::printf(
+            "shaken %.0f m/s^2 at 1 Hz for 30 s: inclination max %.2f deg with the activity rule, "
+            "%.2f without\n",
+            amplitude, f.withDeg, f.withoutDeg);
+        return f;
+    };
+    const Figures one = shake(10), two = shake(20), three = shake(30);
+    EXPECT_LT(one.withDeg, 2.0);  // the README's figures
+    EXPECT_GT(one.withoutDeg, 3.0);
+    EXPECT_GT(two.withDeg, 5.0);  // the open failure: 5.2 and 6.7 deg, over the 5 deg aim
+    EXPECT_LT(two.withDeg, 6.0);
+    EXPECT_GT(three.withDeg, 6.0);
+    EXPECT_LT(three.withDeg, 7.0);
+    EXPECT_LT(two.withoutDeg, 2.0);
+    EXPECT_LT(three.withoutDeg, 2.0);
 }
 
 TEST(Ekf, HandlesBadTimeSteps) {
