@@ -22,6 +22,21 @@ double attitudeErrorDeg(const quat::Quat<double>& a, const quat::Quat<double>& b
     return quat::angleBetween(a, b) / units::kRadPerDeg;
 }
 
+// Steps an EKF with these parameters and the run's field as its reference through the run; the
+// attitude error from 2 s on (settling), scored as compare does.
+estimation::AccuracyReport scoreEkf(const test::SyntheticConfig& c, const test::SyntheticRun& run,
+                                    const EkfParams<double>& p, Ekf<double>* out = nullptr) {
+    Ekf<double> ekf(p);
+    ekf.setMagneticReference(c.earthField);
+    std::vector<estimation::AttitudeRecord> estimate;
+    for (const auto& s : run.samples) {
+        ekf.step(s);
+        estimate.push_back({s.t, ekf.attitude()});
+    }
+    if (out) *out = ekf;
+    return estimation::compareAttitudes(run.truth, estimate, 2.0);
+}
+
 quat::Vec3<double> wobble(double t) {
     return quat::Vec3<double>(0.3 * std::sin(0.7 * t), 0.25 * std::cos(0.5 * t),
                               0.4 * std::sin(0.3 * t + 1.0));
@@ -290,14 +305,8 @@ TEST(Ekf, AnUnzeroedGyroDoesNotTiltTheFilteredAccelerometerWithTheAttitude) {
     auto runWith = [&](double driftLimit) {
         EkfParams<double> p;
         p.accelFilterDriftLimit = driftLimit;
-        Ekf<double> ekf(p);
-        ekf.setMagneticReference(c.earthField);
-        std::vector<estimation::AttitudeRecord> estimate;
-        for (const auto& s : run.samples) {
-            ekf.step(s);
-            estimate.push_back({s.t, ekf.attitude()});
-        }
-        const auto report = estimation::compareAttitudes(run.truth, estimate, 2.0);
+        Ekf<double> ekf;
+        const auto report = scoreEkf(c, run, p, &ekf);
         Figures f;
         f.maxInclinationDeg = units::radToDeg(report.inclination.max);
         f.rmsInclinationDeg = units::radToDeg(report.inclination.rms);
@@ -321,8 +330,8 @@ TEST(Ekf, AnUnzeroedGyroDoesNotTiltTheFilteredAccelerometerWithTheAttitude) {
 // deviation lets just those through; the window's RMS deviation de-weights them as well. At 1 g
 // that halves the tilt. At 2-3 g it does the opposite (an open failure, in the README): the
 // accelerometer is then weighted so little that the small pull of its residue moves the bias
-// estimate by 15 of its sigmas and the tilt drifts with it, while without the rule the readings
-// near g hold the tilt.
+// estimate by about 15 of its sigmas and the tilt drifts with it, while without the rule the
+// readings near g hold the tilt.
 TEST(Ekf, ShakingAtOneHertzAgainstTheActivityRule) {
     struct Figures {
         double withDeg = 0, withoutDeg = 0;  // max inclination error from 2 s on
@@ -339,15 +348,7 @@ TEST(Ekf, ShakingAtOneHertzAgainstTheActivityRule) {
         auto maxInclinationDeg = [&](double activityScale) {
             EkfParams<double> p;
             p.accelActivityScale = activityScale;
-            Ekf<double> ekf(p);
-            ekf.setMagneticReference(c.earthField);
-            std::vector<estimation::AttitudeRecord> estimate;
-            for (const auto& s : run.samples) {
-                ekf.step(s);
-                estimate.push_back({s.t, ekf.attitude()});
-            }
-            return units::radToDeg(
-                estimation::compareAttitudes(run.truth, estimate, 2.0).inclination.max);
+            return units::radToDeg(scoreEkf(c, run, p).inclination.max);
         };
         const Figures f{maxInclinationDeg(EkfParams<double>{}.accelActivityScale),
                         maxInclinationDeg(0)};
