@@ -36,18 +36,23 @@ std::vector<imu::ImuSample<T>> makeSamples(int n) {
     return out;
 }
 
-template <typename Filter, typename T>
-void runSteps(benchmark::State& state, Filter& filter) {
+// Steps a filter from makeFilter() through the stream, a fresh one each time the stream starts
+// again: the stream's last attitude is not its first, and a filter kept across the jump is left
+// wrong (until session 13 this bench kept it: the EKF then gated the accelerometer and refused
+// the magnetometer on almost every timed step, and the figures were those of a cheaper step).
+template <typename T, typename MakeFilter>
+void runSteps(benchmark::State& state, MakeFilter makeFilter) {
     const auto samples = makeSamples<T>(4096);
+    auto filter = makeFilter();
     filter.step(samples[0]);
     std::size_t i = 1;
     for (auto _ : state) {
         filter.step(samples[i]);
         benchmark::DoNotOptimize(filter.attitude());
         if (++i == samples.size()) {
-            // Keep time increasing: restart the stream 41 s later.
             i = 1;
             state.PauseTiming();
+            filter = makeFilter();
             filter.step(samples[0]);
             state.ResumeTiming();
         }
@@ -57,9 +62,11 @@ void runSteps(benchmark::State& state, Filter& filter) {
 
 template <typename T>
 void BM_EkfStep(benchmark::State& state) {
-    imu::Ekf<T> ekf;
-    ekf.setMagneticReference(imu::quat::Vec3<T>(T(38.77), T(-1.18), T(24.15)));
-    runSteps<imu::Ekf<T>, T>(state, ekf);
+    runSteps<T>(state, [] {
+        imu::Ekf<T> ekf;
+        ekf.setMagneticReference(imu::quat::Vec3<T>(T(38.77), T(-1.18), T(24.15)));
+        return ekf;
+    });
 }
 
 template <typename T>
@@ -150,14 +157,12 @@ void BM_EkfCovarianceArithmetic(benchmark::State& state) {
 
 template <typename T>
 void BM_Madgwick(benchmark::State& state) {
-    imu::Madgwick<T> f;
-    runSteps<imu::Madgwick<T>, T>(state, f);
+    runSteps<T>(state, [] { return imu::Madgwick<T>(); });
 }
 
 template <typename T>
 void BM_Mahony(benchmark::State& state) {
-    imu::Mahony<T> f;
-    runSteps<imu::Mahony<T>, T>(state, f);
+    runSteps<T>(state, [] { return imu::Mahony<T>(); });
 }
 
 }  // namespace

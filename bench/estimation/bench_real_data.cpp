@@ -81,7 +81,6 @@ bool setParam(const std::string& spec) {
         {"initialBiasSigma", &EkfParams<double>::initialBiasSigma},
         {"accelTimeConstant", &EkfParams<double>::accelTimeConstant},
         {"accelDeweightScale", &EkfParams<double>::accelDeweightScale},
-        {"accelActivityScale", &EkfParams<double>::accelActivityScale},
         {"restTimeS", &EkfParams<double>::restTimeS},
         {"restGyroDeviation", &EkfParams<double>::restGyroDeviation},
         {"restMagDeviation", &EkfParams<double>::restMagDeviation},

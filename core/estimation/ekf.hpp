@@ -267,9 +267,6 @@ class Ekf {
         const T e = std::max(std::abs(z.norm() - params_.gravity), rawDeviation);
         const T ratio = e / params_.accelDeweightScale;
         status_.accelWeight = T(1) / (T(1) + ratio * ratio);
-        if (params_.accelActivityScale > T(0) && params_.accelTimeConstant > T(0))
-            status_.accelWeight /= T(1) + state_.accelActivity / (params_.accelActivityScale *
-                                                                  params_.accelActivityScale);
         if (e > params_.accelRejectThreshold) {
             status_.accelWeight = T(0);
             ++status_.counters.accelRejected;
@@ -277,7 +274,14 @@ class Ekf {
         }
         const T r = params_.accelNoise * params_.accelNoise / status_.accelWeight;
         const Vec3 ref(T(0), T(0), -params_.gravity);
-        const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold,
+        // See EkfParams::innovationGate: open while listening, and for a reading that gravity
+        // alone explains and no horizontal acceleration could.
+        auto gateOpen = [&] {
+            return state_.accelListening ||
+                   (gravityOnly && beyondHorizontalAcceleration(
+                                       zRaw, quat::rotateBodyToEarth<T>(attitude(), zRaw)));
+        };
+        const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold, gateOpen,
                                        status_.accelInnovation, status_.accelInnovationWeight);
         state_.accelConsistent = used && status_.accelInnovationWeight >= T(1);
         if (used && status_.accelInnovationWeight >= T(0.5)) state_.accelListening = false;
@@ -578,6 +582,15 @@ class Ekf {
         return after < margin && before > T(2) * margin;
     }
 
+    // A horizontal acceleration h tilts the reading by atan(h / g) and makes it g / cos of that:
+    // a reading z of g's magnitude (m: z in the earth frame of the current attitude) further off
+    // the estimated vertical than that cannot be one.
+    bool beyondHorizontalAcceleration(const Vec3& z, const Vec3& m) const {
+        const T n = z.norm();
+        const T c = -m[2] / n;  // cosine of the disagreement with the estimated vertical
+        return !(c > T(0)) || params_.gravity / c - n > params_.accelRecoveryGravityTolerance;
+    }
+
     // See EkfParams::accelRecoveryVelocity: integrated only over readings of gravity alone.
     void trackAccelDisagreement(bool disagrees, bool gravityOnly, const Vec3& zRaw) {
         if (!disagrees) {
@@ -589,12 +602,7 @@ class Ekf {
         const Vec3 m = quat::rotateBodyToEarth<T>(attitude(), zRaw);
         const Vec3 a = m + Vec3(T(0), T(0), params_.gravity);
         state_.accelDisagreementVelocity += a * state_.lastDt;
-        // A horizontal acceleration h tilts the reading by atan(h / g) and makes it g / cos of
-        // that: a reading of g's magnitude further off than that cannot be one.
-        const T n = zRaw.norm();
-        const T c = -m[2] / n;  // cosine of the disagreement with the estimated vertical
-        const bool notHorizontal =
-            !(c > T(0)) || params_.gravity / c - n > params_.accelRecoveryGravityTolerance;
+        const bool notHorizontal = beyondHorizontalAcceleration(zRaw, m);
         const bool atRest = params_.restTimeS > T(0) && state_.restTime >= params_.restTimeS;
         state_.accelRestDisagreementTime = atRest && (notHorizontal || fieldConfirmsAccelTilt())
                                                ? state_.accelRestDisagreementTime + state_.lastDt
@@ -687,20 +695,12 @@ class Ekf {
         if (params_.accelFilterDriftLimit > T(0) && biasVariance > T(0))
             tau = std::min(tau, params_.accelFilterDriftLimit / (T(3) * std::sqrt(biasVariance)));
         const Vec3 inFrame = quat::rotateBodyToEarth<T>(state_.strapdown, z);
-        const T deviation = z.norm() - params_.gravity;
-        // One shock or glitch must not hold the weight down for seconds: each reading's
-        // deviation counts up to the rejection threshold.
-        const T activity = std::min(deviation * deviation,
-                                    params_.accelRejectThreshold * params_.accelRejectThreshold);
         if (!state_.accelFilterStarted) {
-            if (!(std::abs(deviation) <= params_.accelRejectThreshold)) return z;
+            if (!(std::abs(z.norm() - params_.gravity) <= params_.accelRejectThreshold)) return z;
             state_.accelFiltered = inFrame;
-            state_.accelActivity = activity;
             state_.accelFilterStarted = true;
         } else {
-            const T alpha = lowPassGain(tau);
-            state_.accelFiltered += alpha * (inFrame - state_.accelFiltered);
-            state_.accelActivity += alpha * (activity - state_.accelActivity);
+            state_.accelFiltered += lowPassGain(tau) * (inFrame - state_.accelFiltered);
         }
         return quat::rotateEarthToBody<T>(state_.strapdown, state_.accelFiltered);
     }
@@ -740,8 +740,9 @@ class Ekf {
 
     // Sequential scalar updates of z = T(q) ref, linearised once at the prior state (equal to
     // the batch update with a diagonal R).
-    bool vectorUpdate(const Vec3& z, const Vec3& ref, T r, T softThreshold, Vec3& innovationOut,
-                      T& weightOut) {
+    template <typename GateOpen>
+    bool vectorUpdate(const Vec3& z, const Vec3& ref, T r, T softThreshold, GateOpen gateOpen,
+                      Vec3& innovationOut, T& weightOut) {
         const StateVector x0 = state_.x;
         const Quat q0 = x0.template segment<4>(ekf::kQ);
         const ekf::Mat34<T> h = ekf::paperEarthToBodyJacobian<T>(q0, ref);
@@ -756,8 +757,7 @@ class Ekf {
             const quat::Mat3<T> s =
                 h.lazyProduct(pht.template topRows<4>()) + r * quat::Mat3<T>::Identity();
             const T d2 = ekf::mahalanobisSquared<T>(s, y);
-            if (params_.innovationGate > T(0) && !state_.accelListening &&
-                d2 > params_.innovationGate)
+            if (params_.innovationGate > T(0) && d2 > params_.innovationGate && !gateOpen())
                 return false;
             if (softThreshold > T(0) && d2 > softThreshold) {
                 weightOut = softThreshold / d2;

@@ -48,14 +48,12 @@ struct EkfParams {
     // turn-on bias of a few deg/s tilts the filtered vector with the attitude and hides itself.
     T accelFilterDriftLimit{T(0.01)};
 
-    // RMS of | |a| - g | over the same window (raw readings) at which the filtered accelerometer's
-    // weight halves, m/s^2: sustained or violent linear acceleration (a push, a run, a car
-    // pulling away, shaking) leaves a residue in any average; the gyro carries the attitude
-    // then. 0 disables.
-    T accelActivityScale{T(1)};
-
     // --- Accelerometer de-weighting under linear acceleration ---
-    // The accel variance is multiplied by 1 + (e / accelDeweightScale)^2, e = | |a| - g |, m/s^2.
+    // The accel variance is multiplied by 1 + (e / accelDeweightScale)^2, e = | |a| - g |, m/s^2
+    // (the larger of the filtered vector's and the raw reading's). A second factor for the
+    // window's RMS deviation was tried and removed: weighted that little, a shake's residue,
+    // +-A / (w tau) at the readings that pass, locked the tilt onto one side (5-7 deg at 2-3 g,
+    // 1 Hz), and every simulated and real data set scored better without it (README).
     T accelDeweightScale{T(0.15)};
     // Above this e (m/s^2) the accelerometer is skipped altogether.
     T accelRejectThreshold{T(4.0)};
@@ -83,8 +81,11 @@ struct EkfParams {
     // skipped; 0 disables. A sustained acceleration (2 m/s^2 for 10 s: 11 deg of apparent tilt)
     // is soft-weighted only by 16 / d^2 and still pulls the tilt 6 deg over 10 s; gated it
     // pulls 1.5 deg. The gate is open from the initialisation or a recovery until the
-    // accelerometer first agrees (a wrong start converges as before); a filter that went wrong
-    // later comes back through accelRecoveryVelocity.
+    // accelerometer first agrees (a wrong start converges as before), and for a raw reading of
+    // gravity's magnitude (within accelRecoveryGravityTolerance) further off the estimated
+    // vertical than any horizontal acceleration could tilt it: only a wrong attitude explains
+    // that (a filter left 26 deg off by garbage stayed gated at rest). A filter that went wrong
+    // by less comes back through accelRecoveryVelocity.
     T innovationGate{T(30)};
     // Recovery: while the filtered accelerometer disagrees with the attitude (innovation weight
     // below 1/2) and the raw readings have the magnitude of gravity alone (within

@@ -29,7 +29,6 @@ struct EkfState {
     // so linear acceleration, which integrates to a bounded velocity, averages out.
     quat::Quat<T> strapdown{quat::identity<T>()};        // strapdown frame <- body
     quat::Vec3<T> accelFiltered{quat::Vec3<T>::Zero()};  // m/s^2, strapdown frame
-    T accelActivity{0};  // (m/s^2)^2, low-pass of (|a| - g)^2 over the same window
     bool accelFilterStarted{false};
     T strapdownDt{0};  // s predicted but not yet integrated into the strapdown frame
     // m/s, the accelerometer's disagreement as a velocity (see accelRecoveryVelocity)

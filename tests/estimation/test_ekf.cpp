@@ -321,52 +321,38 @@ TEST(Ekf, AnUnzeroedGyroDoesNotTiltTheFilteredAccelerometerWithTheAttitude) {
         limited.maxInclinationDeg, limited.rmsInclinationDeg, limited.biasErrorDegS,
         unlimited.maxInclinationDeg, unlimited.rmsInclinationDeg, unlimited.biasErrorDegS);
     EXPECT_LT(limited.maxInclinationDeg, 1.0);  // the README's figures
-    EXPECT_GT(unlimited.maxInclinationDeg, 30.0);
+    EXPECT_GT(unlimited.maxInclinationDeg, 10.0);
 }
 
-// EkfParams::accelActivityScale. Shaken along north at 1 Hz for 30 s while turning slowly. The
-// readings come near g each time the shake's acceleration crosses zero, which is where the
-// low-pass's residue (about A / (w tau)) peaks, and the de-weighting by each reading's own
-// deviation lets just those through; the window's RMS deviation de-weights them as well. At 1 g
-// that halves the tilt. At 2-3 g it does the opposite (an open failure, in the README): the
-// accelerometer is then weighted so little that the small pull of its residue moves the bias
-// estimate by about 15 of its sigmas and the tilt drifts with it, while without the rule the
-// readings near g hold the tilt.
-TEST(Ekf, ShakingAtOneHertzAgainstTheActivityRule) {
-    struct Figures {
-        double withDeg = 0, withoutDeg = 0;  // max inclination error from 2 s on
-    };
-    auto shake = [](double amplitude) {
+// Shaken along north for 30 s while turning slowly. The readings come near g each time the
+// shake's acceleration crosses zero, which is where the low-pass's residue (about A / (w tau),
+// alternately on either side) peaks, and the de-weighting by each reading's own deviation lets
+// just those through. A second rule that also de-weighted by the window's RMS deviation (removed
+// in session 13) halved the tilt at 1 g but made the innovation weighting pick one side of that
+// residue at 2-3 g: 5.2 and 6.7 deg at 1 Hz, against 1.7 and 1.8 without it.
+TEST(Ekf, ShakingStaysUnderFiveDegrees) {
+    auto maxInclinationDeg = [](double amplitude, double hz) {
         test::SyntheticConfig c;
         c.durationS = 50;
         c.bodyRate = [](double t) { return quat::Vec3<double>(0, 0, 0.2 * std::sin(0.3 * t)); };
-        c.linearAccel = [amplitude](double t) {
-            return t > 10 && t < 40 ? quat::Vec3<double>(amplitude * std::sin(2 * M_PI * t), 0, 0)
-                                    : quat::Vec3<double>::Zero();
+        c.linearAccel = [amplitude, hz](double t) {
+            return t > 10 && t < 40
+                       ? quat::Vec3<double>(amplitude * std::sin(2 * M_PI * hz * t), 0, 0)
+                       : quat::Vec3<double>::Zero();
         };
         const auto run = test::makeSynthetic(c);
-        auto maxInclinationDeg = [&](double activityScale) {
-            EkfParams<double> p;
-            p.accelActivityScale = activityScale;
-            return units::radToDeg(scoreEkf(c, run, p).inclination.max);
-        };
-        const Figures f{maxInclinationDeg(EkfParams<double>{}.accelActivityScale),
-                        maxInclinationDeg(0)};
-        std::printf(
-            "shaken %.0f m/s^2 at 1 Hz for 30 s: inclination max %.2f deg with the activity rule, "
-            "%.2f without\n",
-            amplitude, f.withDeg, f.withoutDeg);
-        return f;
+        const double deg = units::radToDeg(scoreEkf(c, run, EkfParams<double>{}).inclination.max);
+        std::printf("shaken %.0f m/s^2 at %.0f Hz for 30 s: inclination max %.2f deg\n", amplitude,
+                    hz, deg);
+        return deg;
     };
-    const Figures one = shake(10), two = shake(20), three = shake(30);
-    EXPECT_LT(one.withDeg, 2.0);  // the README's figures
-    EXPECT_GT(one.withoutDeg, 3.0);
-    EXPECT_GT(two.withDeg, 5.0);  // the open failure: 5.2 and 6.7 deg, over the 5 deg aim
-    EXPECT_LT(two.withDeg, 6.0);
-    EXPECT_GT(three.withDeg, 6.0);
-    EXPECT_LT(three.withDeg, 7.0);
-    EXPECT_LT(two.withoutDeg, 2.0);
-    EXPECT_LT(three.withoutDeg, 2.0);
+    const double readmeDeg[2][3] = {{3.5, 1.7, 1.8}, {1.5, 3.6, 1.5}};  // 1 and 2 Hz; 1, 2, 3 g
+    for (int f = 0; f < 2; ++f)
+        for (int g = 0; g < 3; ++g) {
+            const double deg = maxInclinationDeg(10.0 * (g + 1), f + 1.0);
+            EXPECT_LT(deg, 5.0) << g + 1 << " g, " << f + 1 << " Hz";
+            EXPECT_NEAR(deg, readmeDeg[f][g], 0.05) << g + 1 << " g, " << f + 1 << " Hz";
+        }
 }
 
 TEST(Ekf, HandlesBadTimeSteps) {

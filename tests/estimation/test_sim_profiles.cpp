@@ -83,7 +83,7 @@ void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, d
 // the rest) and drifts well under 1 deg per burst. 5 deg max leaves room for the partial trust
 // that is needed to recover; 1.5 deg RMS: most of the run is spent in or near bursts.
 TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, 2.2);
+    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, 1.7);
 }
 
 // Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). 2 deg of
