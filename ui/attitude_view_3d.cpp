@@ -208,15 +208,22 @@ bool isInput(QEvent::Type type) {
 
 }  // namespace
 
+// Qt3D's OpenGL renderer, not its RHI one (the Qt 6 default): in Qt 6.4 the RHI renderer samples
+// a material's diffuse texture as black, and the scene's colours are a palette texture.
+// QT3D_RENDERER is how Qt3D picks its renderer plugin; a user's choice is kept.
+// Qt3DExtras::setupWindowSurface(OpenGL) then sets QSG_RHI_BACKEND itself, in every view's
+// constructor. Set here first, that write replaces the variable's value in place; adding a new
+// variable instead reallocates the environment's array under any thread reading it.
+void selectQt3dRenderer() {
+    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
+    if (qEnvironmentVariableIsEmpty("QSG_RHI_BACKEND")) qputenv("QSG_RHI_BACKEND", "opengl");
+}
+
 AttitudeView3D::AttitudeView3D(QWidget* parent) : QWidget(parent) {
     // What Qt3DExtras::Qt3DWindow sets up, except that the frame loop is ours (Manual run mode):
     // under Xvfb or without vsync, Qt3D's own loop runs its aspect jobs at 60 Hz even with
     // nothing to draw. The render aspect submits right after the jobs of each processFrame().
-    //
-    // Qt3D's OpenGL renderer, not its RHI one (the Qt 6 default): in Qt 6.4 the RHI renderer
-    // samples a material's diffuse texture as black, and the scene's colours are a palette
-    // texture. QT3D_RENDERER is how Qt3D picks its renderer plugin; a user's choice is kept.
-    if (qEnvironmentVariableIsEmpty("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
+    selectQt3dRenderer();  // a no-op when main() or the tests called it first, as they should
     window_ = new QWindow();
     Qt3DExtras::setupWindowSurface(window_, Qt3DRender::API::OpenGL);
     // setupWindowSurface asks for 4x MSAA; on a software rasteriser that multiplies the fill cost

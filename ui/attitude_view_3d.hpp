@@ -31,6 +31,12 @@ class QRenderSettings;
 
 namespace imu::ui {
 
+// Picks Qt3D's OpenGL renderer (QT3D_RENDERER, unless the user set one; see AttitudeView3D). Call
+// it before any thread starts: it writes the environment, and setenv while another thread reads
+// it can crash that thread (it did: libserialport's port listing, on the port watcher's thread,
+// read freed memory while the first AttitudeView3D set the variable).
+void selectQt3dRenderer();
+
 class AttitudeView3D : public QWidget {
     Q_OBJECT
   public:

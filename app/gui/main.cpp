@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "bench.hpp"
+#include "ui/attitude_view_3d.hpp"
 #include "ui/main_window.hpp"
 #include "ui/screenshot.hpp"
 #include "ui/sitl_launcher.hpp"
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
         parser.process(core);  // prints the help and exits
         return 0;
     }
+    imu::ui::selectQt3dRenderer();  // before any thread starts
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("imustation"));
     QApplication::setApplicationName(QStringLiteral("imustation"));

@@ -3,6 +3,8 @@
 #include <QApplication>
 #include <QStandardPaths>
 
+#include "ui/attitude_view_3d.hpp"
+
 inline QApplication& qtApp() {
     static int argc = 1;
     static char name[] = "test_ui";
@@ -11,6 +13,7 @@ inline QApplication& qtApp() {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
             qputenv("QT_QPA_PLATFORM",
                     qEnvironmentVariableIsEmpty("DISPLAY") ? "offscreen" : "xcb");
+        imu::ui::selectQt3dRenderer();  // before any thread starts (it writes the environment)
         QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's
         auto* a = new QApplication(argc, argv);
         QApplication::setOrganizationName(QStringLiteral("imustation-test"));

@@ -2,10 +2,12 @@
 // in, and a screenshot is written.
 #include <gtest/gtest.h>
 
+#include <unistd.h>  // environ
 #include <QFileInfo>
 #include <QImage>
 #include <QTest>
 #include <cmath>
+#include <string>
 
 #include "qt_app.hpp"
 #include "qt_wait.hpp"
@@ -96,6 +98,26 @@ TEST(MainWindow, NoFixIsSaidPlainly) {
     ASSERT_TRUE(w.connectTo(QStringLiteral("synthetic:100")));
     EXPECT_TRUE(waitUntil([&] { return w.gpsPanel()->fixText() == QLatin1String("NO FIX"); }, 5000))
         << w.gpsPanel()->fixText().toStdString();
+}
+
+// The window starts threads (the serial port watcher, the magnetic model's loader) that read the
+// environment; the 3D view's renderer choice writes it. Written while they read it, a getenv in
+// libserialport crashed (about 1 run in 60 of NoFixIsSaidPlainly on a loaded machine), so it is
+// written once before any thread starts (qtApp() here, main() in imustation), and building a
+// window writes nothing.
+TEST(MainWindow, BuildingItLeavesTheEnvironmentAlone) {
+    qtApp();
+    EXPECT_FALSE(qEnvironmentVariableIsEmpty("QT3D_RENDERER"));
+    char** const before = environ;
+    const std::string renderer = qgetenv("QT3D_RENDERER").toStdString();
+    {
+        vehicle::Vehicle v;
+        ui::MainWindow w(v, syntheticFactory());
+        w.show();
+        QTest::qWait(50);
+    }
+    EXPECT_EQ(environ, before);
+    EXPECT_EQ(qgetenv("QT3D_RENDERER").toStdString(), renderer);
 }
 
 TEST(MainWindow, UnknownLinkSaysWhy) {
