@@ -31,10 +31,10 @@ class QRenderSettings;
 
 namespace imu::ui {
 
-// Picks Qt3D's OpenGL renderer (QT3D_RENDERER, unless the user set one; see AttitudeView3D). Call
-// it before any thread starts: it writes the environment, and setenv while another thread reads
-// it can crash that thread (it did: libserialport's port listing, on the port watcher's thread,
-// read freed memory while the first AttitudeView3D set the variable).
+// Picks Qt3D's OpenGL renderer (QT3D_RENDERER, unless the user set one) and sets QSG_RHI_BACKEND,
+// which Qt3DExtras::setupWindowSurface writes in every view. Call it before any thread starts: a
+// new variable reallocates the environment, and a thread reading it then can crash (it did:
+// libserialport's port listing, on the port watcher's thread, read the freed array).
 void selectQt3dRenderer();
 
 class AttitudeView3D : public QWidget {
