@@ -92,8 +92,8 @@ void BM_EkfAccelUpdate(benchmark::State& state) {
 
 // The covariance arithmetic of one step and nothing else (no model evaluation, gating logic,
 // heuristics or library calls): Phi P Phi^T with the process noise, the gyro's, accelerometer's
-// and magnetometer's scalar updates folded into their passes over P, and the three
-// normalisation projections, on a converged filter's P. The floor the 10-state model's step
+// and magnetometer's scalar updates folded into their passes over P, and the one normalisation
+// projection after them, on a converged filter's P. The floor the 10-state model's step
 // cannot go below with this arithmetic; P is reset to the same matrix each iteration (a 10x10
 // copy, counted in).
 template <typename T>
@@ -130,7 +130,6 @@ void BM_EkfCovarianceArithmetic(benchmark::State& state) {
                 [w, b](const auto& v) { return v[w] + v[b]; }, r, T(0));
         }
         gyro.apply(P);
-        ekf::projectNormalisation(P, q, T(1));
         const Eigen::Matrix<T, ekf::kStateSize, 3> pht =
             P.template leftCols<4>().lazyProduct(ha.transpose());
         const imu::quat::Mat3<T> S =
@@ -144,7 +143,6 @@ void BM_EkfCovarianceArithmetic(benchmark::State& state) {
                 [&hi](const auto& v) { return hi.dot(v.template head<4>()); }, r, T(0));
         }
         accel.apply(P);
-        ekf::projectNormalisation(P, q, T(1));
         const ekf::StateVector<T> phm = ekf::covarianceTimesQuaternionRow(P, hm);
         ekf::ScalarUpdateSequence<T, 1> mag;
         mag.add(x, phm, hm.dot(phm.template head<4>()) + r, T(0));

@@ -102,10 +102,14 @@ class CycleEstimator {
         hasTime_ = true;
         const std::uint32_t relearnsBefore = ekf_.status().counters.referenceRelearns;
         ekf_.predict(dt);
-        if (s.gyroOk) ekf_.updateGyro(s.gyro);
-        if (s.accelOk) ekf_.updateAccel(s.accel);
-        if (s.magOk) ekf_.updateMag(s.mag);
-        ekf_.updateRest();
+        ImuSample<T> readings;
+        readings.gyro = s.gyro;
+        readings.accel = s.accel;
+        readings.mag = s.mag;
+        readings.gyroValid = s.gyroOk;
+        readings.accelValid = s.accelOk;
+        readings.magValid = s.magOk;
+        ekf_.correct(readings);
         if (!ekf_.state().x.allFinite()) {
             ++counters_.divergences;
             restart();

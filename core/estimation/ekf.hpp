@@ -7,10 +7,11 @@
 // independent), each taking the rank-1 term (P h)(P h)^T / s off P, not the Joseph form (the
 // two agree for the optimal gain; ekf_covariance.hpp). The magnetometer is used for heading
 // only (one scalar update about the earth vertical); the accelerometer is low-passed in a
-// strapdown frame first (see EkfParams). After each sensor the quaternion is
+// strapdown frame first (see EkfParams). Once per cycle, after every sensor, the quaternion is
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
-// along the (meaningless) norm direction. The covariance arithmetic uses P's symmetry and the
-// models' sparsity (ekf_covariance.hpp).
+// along the (meaningless) norm direction (after each sensor instead: the same attitude to four
+// digits on every data set, and 13 % more time). The covariance arithmetic uses P's symmetry
+// and the models' sparsity (ekf_covariance.hpp).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -208,8 +209,93 @@ class Ekf {
         return true;
     }
 
+    // One sensor's update on its own, q renormalised after it; correct() is the whole cycle.
+    bool updateGyro(const Vec3& z) { return renormalised(gyroUpdate(z)); }
+    bool updateAccel(const Vec3& z) { return renormalised(accelUpdate(z)); }
+    bool updateMag(const Vec3& z) { return renormalised(magUpdate(z)); }
+
+    // One cycle's measurements after predict(): each valid sensor of s (its time is not used),
+    // then the rest update, with q renormalised once, at the end.
+    void correct(const ImuSample<T>& s) {
+        if (s.gyroValid) {
+            gyroUpdate(s.gyro);
+        } else {
+            status_.gyro = SensorVerdict::NotPresent;
+        }
+        if (s.accelValid) {
+            accelUpdate(s.accel);
+        } else {
+            status_.accel = SensorVerdict::NotPresent;
+        }
+        if (s.magValid) {
+            magUpdate(s.mag);
+        } else {
+            status_.mag = SensorVerdict::NotPresent;
+        }
+        restUpdate();
+        renormalise();
+    }
+
+    // One sample: initialises on the first usable one, then predicts by the time stamp
+    // difference and applies the valid sensors. Bad time stamps never crash: non-finite t is
+    // counted and ignored, a backwards step restarts the time base, long gaps are clamped.
+    void step(const ImuSample<T>& s) {
+        ++status_.counters.steps;
+        if (!state_.initialised) {
+            if (s.accelValid && s.accel.allFinite()) {
+                initialise(s.accel, s.mag, s.magValid);
+                if (std::isfinite(s.t)) {
+                    state_.lastTime = s.t;
+                    state_.hasTime = true;
+                }
+            }
+            return;
+        }
+        if (checkInitialisation(s.accel, s.accelValid, s.mag, s.magValid)) {
+            if (std::isfinite(s.t)) {
+                state_.lastTime = s.t;
+                state_.hasTime = true;
+            }
+            return;
+        }
+        const StateVector before = state_.x;
+        if (!std::isfinite(s.t)) {
+            ++status_.counters.badTime;
+        } else if (!state_.hasTime) {
+            state_.lastTime = s.t;
+            state_.hasTime = true;
+        } else {
+            const T dt = s.t - state_.lastTime;
+            state_.lastTime = s.t;
+            if (dt < T(0)) {
+                ++status_.counters.negativeDt;
+            } else {
+                predict(dt);
+            }
+        }
+        correct(s);
+        if (!ekf::stateFinite(state_.x, state_.P)) {
+            // Numerical failure: back to the last good attitude and bias, initial uncertainty.
+            const Quat q = before.template segment<4>(ekf::kQ);
+            initialise(q, before.template segment<3>(ekf::kB));
+            ++status_.counters.divergenceResets;
+        }
+    }
+
+    // Body-to-earth (NED) attitude, unit, scalar part >= 0.
+    Quat attitude() const { return quat::normalized<T>(state_.x.template segment<4>(ekf::kQ)); }
+    Euler<T> euler() const { return quat::toEuler(attitude()); }
+    Vec3 rate() const { return state_.x.template segment<3>(ekf::kW); }      // rad/s, body
+    Vec3 gyroBias() const { return state_.x.template segment<3>(ekf::kB); }  // rad/s, body
+    const Vec3& magneticReference() const { return state_.magReference; }
+
+    const EkfState<T>& state() const { return state_; }
+    void setState(const EkfState<T>& s) { state_ = s; }
+    const EkfStatus<T>& status() const { return status_; }
+
+  private:
     // Gyroscope, rad/s, body FRD: z = w + b.
-    bool updateGyro(const Vec3& z) {
+    bool gyroUpdate(const Vec3& z) {
         if (!state_.initialised) return verdict(status_.gyro, SensorVerdict::NotInitialised);
         if (!z.allFinite()) {
             ++status_.counters.nonFinite;
@@ -237,7 +323,7 @@ class Ekf {
                 [w, b](const auto& v) { return v[w] + v[b]; }, r, innov);
         }
         updates.apply(P);
-        finishUpdate();
+        renormalisePending_ = true;
         advanceStrapdown(z - state_.x.template segment<3>(ekf::kB));
         return verdict(status_.gyro, SensorVerdict::Used);
     }
@@ -245,7 +331,7 @@ class Ekf {
     // Accelerometer, m/s^2 specific force, body FRD: z = T(q) [0 0 -g]. The reading is first
     // low-pass filtered in the strapdown frame (EkfParams::accelTimeConstant); the filtered
     // vector is de-weighted smoothly as | |a| - g | grows and skipped above accelRejectThreshold.
-    bool updateAccel(const Vec3& zRaw) {
+    bool accelUpdate(const Vec3& zRaw) {
         if (!state_.initialised) return verdict(status_.accel, SensorVerdict::NotInitialised);
         if (!zRaw.allFinite()) {
             ++status_.counters.nonFinite;
@@ -296,7 +382,7 @@ class Ekf {
 
     // Magnetometer, uT, body FRD, calibrated: z = T(q) m_earth. Skipped when the field strength
     // or the dip angle departs from the reference (nearby iron).
-    bool updateMag(const Vec3& z) {
+    bool magUpdate(const Vec3& z) {
         if (!state_.initialised) return verdict(status_.mag, SensorVerdict::NotInitialised);
         if (!z.allFinite()) {
             ++status_.counters.nonFinite;
@@ -351,8 +437,8 @@ class Ekf {
     }
 
     // Zero-rate update when the gyro, accelerometer and magnetometer have all been steady for
-    // restTimeS (EkfParams). Call once per cycle, after the sensor updates.
-    bool updateRest() {
+    // restTimeS (EkfParams), once per cycle after the sensor updates.
+    bool restUpdate() {
         status_.atRest = false;
         const bool steadyNow =
             state_.gyroSteady && state_.accelSteady && (state_.magSteady || !state_.magRestStarted);
@@ -380,85 +466,12 @@ class Ekf {
                 -state_.x[w]);
         }
         updates.apply(P);
-        finishUpdate();
+        renormalisePending_ = true;
         ++status_.counters.restUpdates;
         status_.atRest = true;
         return true;
     }
 
-    // One sample: initialises on the first usable one, then predicts by the time stamp
-    // difference and applies the valid sensors. Bad time stamps never crash: non-finite t is
-    // counted and ignored, a backwards step restarts the time base, long gaps are clamped.
-    void step(const ImuSample<T>& s) {
-        ++status_.counters.steps;
-        if (!state_.initialised) {
-            if (s.accelValid && s.accel.allFinite()) {
-                initialise(s.accel, s.mag, s.magValid);
-                if (std::isfinite(s.t)) {
-                    state_.lastTime = s.t;
-                    state_.hasTime = true;
-                }
-            }
-            return;
-        }
-        if (checkInitialisation(s.accel, s.accelValid, s.mag, s.magValid)) {
-            if (std::isfinite(s.t)) {
-                state_.lastTime = s.t;
-                state_.hasTime = true;
-            }
-            return;
-        }
-        const StateVector before = state_.x;
-        if (!std::isfinite(s.t)) {
-            ++status_.counters.badTime;
-        } else if (!state_.hasTime) {
-            state_.lastTime = s.t;
-            state_.hasTime = true;
-        } else {
-            const T dt = s.t - state_.lastTime;
-            state_.lastTime = s.t;
-            if (dt < T(0)) {
-                ++status_.counters.negativeDt;
-            } else {
-                predict(dt);
-            }
-        }
-        if (s.gyroValid) {
-            updateGyro(s.gyro);
-        } else {
-            status_.gyro = SensorVerdict::NotPresent;
-        }
-        if (s.accelValid) {
-            updateAccel(s.accel);
-        } else {
-            status_.accel = SensorVerdict::NotPresent;
-        }
-        if (s.magValid) {
-            updateMag(s.mag);
-        } else {
-            status_.mag = SensorVerdict::NotPresent;
-        }
-        updateRest();
-        if (!ekf::stateFinite(state_.x, state_.P)) {
-            // Numerical failure: back to the last good attitude and bias, initial uncertainty.
-            const Quat q = before.template segment<4>(ekf::kQ);
-            initialise(q, before.template segment<3>(ekf::kB));
-            ++status_.counters.divergenceResets;
-        }
-    }
-
-    // Body-to-earth (NED) attitude, unit, scalar part >= 0.
-    Quat attitude() const { return quat::normalized<T>(state_.x.template segment<4>(ekf::kQ)); }
-    Euler<T> euler() const { return quat::toEuler(attitude()); }
-    Vec3 rate() const { return state_.x.template segment<3>(ekf::kW); }      // rad/s, body
-    Vec3 gyroBias() const { return state_.x.template segment<3>(ekf::kB); }  // rad/s, body
-    const Vec3& magneticReference() const { return state_.magReference; }
-
-    const EkfState<T>& state() const { return state_; }
-    void setState(const EkfState<T>& s) { state_ = s; }
-    const EkfStatus<T>& status() const { return status_; }
-
-  private:
     static bool verdict(SensorVerdict& slot, SensorVerdict v) {
         slot = v;
         return v == SensorVerdict::Used;
@@ -734,7 +747,7 @@ class Ekf {
         ekf::ScalarUpdateSequence<T, 1> update;
         update.add(state_.x, pht, s, y);
         update.apply(P);
-        finishUpdate();
+        renormalisePending_ = true;
         return true;
     }
 
@@ -774,8 +787,19 @@ class Ekf {
                 [&hi](const auto& v) { return hi.dot(v.template head<4>()); }, r, innov);
         }
         updates.apply(P);
-        finishUpdate();
+        renormalisePending_ = true;
         return true;
+    }
+
+    // After the updates that changed q.
+    void renormalise() {
+        if (renormalisePending_) finishUpdate();
+        renormalisePending_ = false;
+    }
+
+    bool renormalised(bool used) {
+        renormalise();
+        return used;
     }
 
     // Renormalises q and projects P through d(q/|q|)/dq = (I - u u^T) / |q|.
@@ -869,6 +893,7 @@ class Ekf {
     Vec3 dipReferenceOf_{Vec3::Zero()};
     T dipReference_{0};
     bool dipReferenceCached_{false};
+    bool renormalisePending_{false};  // an update changed q since the last renormalisation
 };
 
 }  // namespace imu

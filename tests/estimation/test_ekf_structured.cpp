@@ -2,7 +2,8 @@
 // transition, sparse measurement rows, sequential scalar updates) against a plain dense
 // reference of the same filter kept here: Phi P Phi^T + Q with the dense 10x10 Phi, batch
 // updates K = P H^T (H P H^T + R)^-1 with the Joseph form, and the normalisation projection
-// J P J^T as 10x10 products. Same filter to 1e-9 on random states and samples.
+// J P J^T as 10x10 products, once per cycle. Same filter to rounding on random states and
+// samples.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -64,7 +65,6 @@ struct DenseFilter {
         x += K * y;
         const StateMatrix IKH = StateMatrix::Identity() - K * H;
         P = IKH * P * IKH.transpose() + K * R * K.transpose();
-        normalise();
     }
 
     void step(double dt, const Vec3& gyro, const Vec3& accel, const Vec3& mag) {
@@ -107,6 +107,7 @@ struct DenseFilter {
         const double soft = p.magInnovationThreshold / 3;
         if (ym * ym / s > soft) rm /= soft * s / (ym * ym);
         update<1>(Hm, Eigen::Matrix<double, 1, 1>(ym), rm);
+        normalise();  // once per cycle, after every sensor
     }
 };
 
