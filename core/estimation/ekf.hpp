@@ -399,20 +399,14 @@ class Ekf {
             if (!state_.magReferenceExternal && zNormPositive(z)) accumulateMagReference(z);
             return verdict(status_.mag, SensorVerdict::NoReference);
         }
-        const Vec3& ref = state_.magReference;
-        const T refNorm = ref.norm();
+        const ReferenceFigures& ref = referenceFigures();
         const T zNorm = z.norm();
-        status_.magNormRatio = zNorm / refNorm;
+        status_.magNormRatio = zNorm / ref.norm;
         const Quat q = state_.x.template segment<4>(ekf::kQ);
         // T(q) [0 0 1]: the matrix's last column.
         const Vec3 downBody = quat::paperEarthToBody(q).col(2);
         const T dipMeasured = asinViaAtan2(z.dot(downBody) / (zNorm + T(1e-30)));
-        if (!dipReferenceCached_ || !(ref == dipReferenceOf_)) {
-            dipReference_ = asinViaAtan2(ref[2] / refNorm);
-            dipReferenceOf_ = ref;
-            dipReferenceCached_ = true;
-        }
-        status_.magDipError = dipMeasured - dipReference_;
+        status_.magDipError = dipMeasured - ref.dip;
         const bool strengthFits = std::abs(status_.magNormRatio - T(1)) <= params_.magNormTolerance;
         const bool dipFits = std::abs(status_.magDipError) <= params_.magDipTolerance;
         if (!strengthFits || !dipFits) {
@@ -445,8 +439,9 @@ class Ekf {
         state_.gyroSteady = state_.accelSteady = false;
         if (!state_.initialised || !(params_.restTimeS > T(0))) return false;
         const Vec3 rate = state_.gyroRestFiltered - state_.x.template segment<3>(ekf::kB);
-        const bool slow = rate.norm() < params_.restRateLimit ||
-                          state_.gyroRestFiltered.norm() < params_.restRateLimit;
+        const T limit = params_.restRateLimit;
+        const bool slow = limit > T(0) && (rate.squaredNorm() < limit * limit ||
+                                           state_.gyroRestFiltered.squaredNorm() < limit * limit);
         if (!steadyNow || !slow || turnedSinceRestBegan()) {
             state_.restTime = T(0);
             return false;
@@ -488,13 +483,15 @@ class Ekf {
         const StateMatrix& P = state_.P;
         const Vec3 y = z - ekf::gyroModel<T>(state_.x);
         const T step = params_.gyroJumpLimit * state_.lastDt;
-        T bound[3];
+        T variance[3];
         bool jump = false;
         for (int i = 0; i < 3; ++i) {
             const int w = ekf::kW + i, b = ekf::kB + i;
             const T s = P(w, w) + P(b, b) + T(2) * P(w, b) + r;
-            bound[i] = step + T(6) * std::sqrt(s > T(0) ? s : T(0));
-            jump = jump || !(std::abs(y[i]) <= bound[i]);
+            variance[i] = s > T(0) ? s : T(0);
+            // Within six sigma: inside the bound, no square root needed.
+            jump = jump || !(y[i] * y[i] <= T(36) * variance[i] ||
+                             std::abs(y[i]) <= step + T(6) * std::sqrt(variance[i]));
         }
         const bool wasHeld = state_.gyroHeld;
         state_.gyroHeld = false;
@@ -502,6 +499,8 @@ class Ekf {
             if (wasHeld) ++status_.counters.implausible;  // the held reading was a glitch
             return true;
         }
+        T bound[3];
+        for (int i = 0; i < 3; ++i) bound[i] = step + T(6) * std::sqrt(variance[i]);
         bool confirmed = wasHeld;
         for (int i = 0; i < 3; ++i)
             confirmed = confirmed && std::abs(z[i] - state_.gyroHeldReading[i]) <= bound[i];
@@ -531,8 +530,8 @@ class Ekf {
         state_.accelHeld = false;
         StepCheck out = StepCheck::Plausible;
         if (limit > T(0) && state_.accelLastValid &&
-            !((z - state_.accelLastReading).norm() <= limit)) {
-            if (wasHeld && (z - state_.accelHeldReading).norm() <= limit) {
+            !((z - state_.accelLastReading).squaredNorm() <= limit * limit)) {
+            if (wasHeld && (z - state_.accelHeldReading).squaredNorm() <= limit * limit) {
                 out = StepCheck::Confirmed;
             } else {
                 if (wasHeld) ++status_.counters.implausible;
@@ -556,7 +555,7 @@ class Ekf {
             return false;
         }
         filtered += lowPassGain(params_.restFilterTimeS) * (z - filtered);
-        return (z - filtered).norm() < deviation;
+        return deviation > T(0) && (z - filtered).squaredNorm() < deviation * deviation;
     }
 
     // EkfParams::restMagTurn: the magnetometer's low-pass has turned since the rest period began.
@@ -705,8 +704,10 @@ class Ekf {
         if (!(tau > T(0))) return z;
         const T biasVariance =
             state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().maxCoeff();
-        if (params_.accelFilterDriftLimit > T(0) && biasVariance > T(0))
-            tau = std::min(tau, params_.accelFilterDriftLimit / (T(3) * std::sqrt(biasVariance)));
+        // tau at most accelFilterDriftLimit / (3 sigma_b), without a square root while it is not.
+        const T limit = params_.accelFilterDriftLimit;
+        if (limit > T(0) && biasVariance > T(0) && T(9) * biasVariance * tau * tau > limit * limit)
+            tau = limit / (T(3) * std::sqrt(biasVariance));
         const Vec3 inFrame = quat::rotateBodyToEarth<T>(state_.strapdown, z);
         if (!state_.accelFilterStarted) {
             if (!(std::abs(z.norm() - params_.gravity) <= params_.accelRejectThreshold)) return z;
@@ -726,14 +727,15 @@ class Ekf {
         const Quat q = state_.x.template segment<4>(ekf::kQ);
         const Vec3 m = quat::rotateBodyToEarth<T>(q, z);
         const Vec3& ref = state_.magReference;
-        const T horizontal = std::sqrt(m[0] * m[0] + m[1] * m[1]);
-        const T refHorizontal = std::sqrt(ref[0] * ref[0] + ref[1] * ref[1]);
+        const T horizontal2 = m[0] * m[0] + m[1] * m[1];
+        const T refHorizontal = referenceFigures().horizontal;
         status_.magInnovationWeight = T(1);
-        if (!(horizontal > T(0.1) * refHorizontal) || !(refHorizontal > T(0))) return false;
+        if (!(horizontal2 > T(0.01) * refHorizontal * refHorizontal) || !(refHorizontal > T(0)))
+            return false;
         // The angle from m's horizontal direction to the reference's, in (-pi, pi].
         const T y = std::atan2(m[0] * ref[1] - m[1] * ref[0], m[0] * ref[0] + m[1] * ref[1]);
         status_.magInnovation = Vec3(T(0), T(0), y);
-        T r = params_.magNoise * params_.magNoise / (horizontal * horizontal);
+        T r = params_.magNoise * params_.magNoise / horizontal2;
         const Vec4 h = T(2) * verticalTurn(q);  // d(heading)/dq: 1 per radian turned
         StateMatrix& P = state_.P;
         const StateVector pht = ekf::covarianceTimesQuaternionRow(P, h);
@@ -789,6 +791,27 @@ class Ekf {
         updates.apply(P);
         renormalisePending_ = true;
         return true;
+    }
+
+    // The magnetic reference's strength, horizontal part (uT) and dip (rad), computed once per
+    // reference: it changes only while it is averaged.
+    struct ReferenceFigures {
+        Vec3 of{Vec3::Zero()};
+        T norm{0};
+        T horizontal{0};
+        T dip{0};
+        bool valid{false};
+    };
+    const ReferenceFigures& referenceFigures() {
+        const Vec3& ref = state_.magReference;
+        ReferenceFigures& f = referenceFigures_;
+        if (f.valid && ref == f.of) return f;
+        f.of = ref;
+        f.norm = ref.norm();
+        f.horizontal = std::sqrt(ref[0] * ref[0] + ref[1] * ref[1]);
+        f.dip = asinViaAtan2(ref[2] / f.norm);
+        f.valid = true;
+        return f;
     }
 
     // After the updates that changed q.
@@ -888,11 +911,7 @@ class Ekf {
     EkfParams<T> params_;
     EkfState<T> state_;
     EkfStatus<T> status_;
-    // The reference's dip angle, rad, for the reference it was computed from (updateMag): it
-    // changes only while the reference is averaged.
-    Vec3 dipReferenceOf_{Vec3::Zero()};
-    T dipReference_{0};
-    bool dipReferenceCached_{false};
+    ReferenceFigures referenceFigures_;
     bool renormalisePending_{false};  // an update changed q since the last renormalisation
 };
 
