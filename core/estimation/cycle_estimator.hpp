@@ -102,14 +102,7 @@ class CycleEstimator {
         hasTime_ = true;
         const std::uint32_t relearnsBefore = ekf_.status().counters.referenceRelearns;
         ekf_.predict(dt);
-        ImuSample<T> readings;
-        readings.gyro = s.gyro;
-        readings.accel = s.accel;
-        readings.mag = s.mag;
-        readings.gyroValid = s.gyroOk;
-        readings.accelValid = s.accelOk;
-        readings.magValid = s.magOk;
-        ekf_.correct(readings);
+        ekf_.correct(s.gyro, s.gyroOk, s.accel, s.accelOk, s.mag, s.magOk);
         if (!ekf_.state().x.allFinite()) {
             ++counters_.divergences;
             restart();

@@ -9,8 +9,8 @@
 // only (one scalar update about the earth vertical); the accelerometer is low-passed in a
 // strapdown frame first (see EkfParams). Once per cycle, after every sensor, the quaternion is
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
-// along the (meaningless) norm direction (after each sensor instead: the same attitude to four
-// digits on every data set, and 13 % more time). The covariance arithmetic uses P's symmetry
+// along the (meaningless) norm direction (after each sensor instead: the same accuracy figures
+// on every data set, and 13 % more time). The covariance arithmetic uses P's symmetry
 // and the models' sparsity (ekf_covariance.hpp).
 #include <algorithm>
 #include <cmath>
@@ -214,21 +214,22 @@ class Ekf {
     bool updateAccel(const Vec3& z) { return renormalised(accelUpdate(z)); }
     bool updateMag(const Vec3& z) { return renormalised(magUpdate(z)); }
 
-    // One cycle's measurements after predict(): each valid sensor of s (its time is not used),
-    // then the rest update, with q renormalised once, at the end.
-    void correct(const ImuSample<T>& s) {
-        if (s.gyroValid) {
-            gyroUpdate(s.gyro);
+    // One cycle's measurements after predict(): each sensor whose reading is valid, then the
+    // rest update, with q renormalised once, at the end.
+    void correct(const Vec3& gyro, bool gyroValid, const Vec3& accel, bool accelValid,
+                 const Vec3& mag, bool magValid) {
+        if (gyroValid) {
+            gyroUpdate(gyro);
         } else {
             status_.gyro = SensorVerdict::NotPresent;
         }
-        if (s.accelValid) {
-            accelUpdate(s.accel);
+        if (accelValid) {
+            accelUpdate(accel);
         } else {
             status_.accel = SensorVerdict::NotPresent;
         }
-        if (s.magValid) {
-            magUpdate(s.mag);
+        if (magValid) {
+            magUpdate(mag);
         } else {
             status_.mag = SensorVerdict::NotPresent;
         }
@@ -273,7 +274,7 @@ class Ekf {
                 predict(dt);
             }
         }
-        correct(s);
+        correct(s.gyro, s.gyroValid, s.accel, s.accelValid, s.mag, s.magValid);
         if (!ekf::stateFinite(state_.x, state_.P)) {
             // Numerical failure: back to the last good attitude and bias, initial uncertainty.
             const Quat q = before.template segment<4>(ekf::kQ);
