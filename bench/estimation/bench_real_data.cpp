@@ -88,6 +88,7 @@ bool setParam(const std::string& spec) {
         {"accelRecoveryDipMargin", &EkfParams<double>::accelRecoveryDipMargin},
         {"accelRecoveryRestS", &EkfParams<double>::accelRecoveryRestS},
         {"accelFilterDriftLimit", &EkfParams<double>::accelFilterDriftLimit},
+        {"accelFilterBiasCoupling", &EkfParams<double>::accelFilterBiasCoupling},
         {"accelRejectThreshold", &EkfParams<double>::accelRejectThreshold},
         {"magNormTolerance", &EkfParams<double>::magNormTolerance},
         {"magDipTolerance", &EkfParams<double>::magDipTolerance},

@@ -347,8 +347,9 @@ class Ekf {
         state_.accelSteady = steady(state_.accelRestFiltered, state_.accelRestStarted, zRaw,
                                     params_.restAccelDeviation);
         advanceStrapdown(state_.x.template segment<3>(ekf::kW));
-        if (jump == StepCheck::Confirmed) filteredAccel(state_.accelHeldReading);
-        const Vec3 z = filteredAccel(zRaw);
+        AccelBiasModel model;
+        if (jump == StepCheck::Confirmed) filteredAccel(state_.accelHeldReading, model);
+        const Vec3 z = filteredAccel(zRaw, model);
         const T rawDeviation = std::abs(zRaw.norm() - params_.gravity);
         const bool gravityOnly = rawDeviation < params_.accelRecoveryGravityTolerance;
         const T e = std::max(std::abs(z.norm() - params_.gravity), rawDeviation);
@@ -368,7 +369,7 @@ class Ekf {
                    (gravityOnly && beyondHorizontalAcceleration(
                                        zRaw, quat::rotateBodyToEarth<T>(attitude(), zRaw)));
         };
-        const bool used = vectorUpdate(z, ref, r, params_.accelInnovationThreshold, gateOpen,
+        const bool used = vectorUpdate(z, ref, model, r, params_.accelInnovationThreshold, gateOpen,
                                        status_.accelInnovation, status_.accelInnovationWeight);
         state_.accelConsistent = used && status_.accelInnovationWeight >= T(1);
         if (used && status_.accelInnovationWeight >= T(0.5)) state_.accelListening = false;
@@ -691,17 +692,32 @@ class Ekf {
     // (dq = e_z * q dpsi / 2).
     static Vec4 verticalTurn(const Quat& q) { return Vec4(-q[3], -q[2], q[1], q[0]); }
 
-    // Integrates the strapdown frame over the time predicted since the last call.
+    // Integrates the strapdown frame over the time predicted since the last call (the rate is
+    // the gyro's less the bias estimate, or the rate state, which follows it).
     void advanceStrapdown(const Vec3& rate) {
         if (!(state_.strapdownDt > T(0))) return;
         const Quat d = quat::fromRotationVector<T>(Vec3(rate * state_.strapdownDt));
         state_.strapdown = quat::normalized<T>(quat::multiply(state_.strapdown, d));
+        state_.strapdownBiasDt += state_.strapdownDt;
+        state_.strapdownBias = state_.x.template segment<3>(ekf::kB);
         state_.strapdownDt = T(0);
     }
 
-    // The accelerometer low-pass filtered in the strapdown frame, back in body axes.
-    Vec3 filteredAccel(const Vec3& z) {
+    // The filtered reading's model beyond T(q) g: bias * b - offset, m/s^2, body axes.
+    struct AccelBiasModel {
+        quat::Mat3<T> bias{quat::Mat3<T>::Zero()};
+        Vec3 offset{Vec3::Zero()};
+    };
+
+    // The accelerometer low-pass filtered in the strapdown frame, back in body axes. The frame
+    // turns with the bias estimate, so a bias error e turns the held content G by dt G x (R e)
+    // each step (R: body to strapdown frame) and the output lags the attitude by about tau e x g:
+    // taken for a tilt, that lag pulls the bias estimate off (tumble at 286 Hz: 0.4 deg/s, README).
+    // `model` gets that dependence, d(output)/d(bias), followed through the filter, with the
+    // same terms for the estimates actually used as its offset.
+    Vec3 filteredAccel(const Vec3& z, AccelBiasModel& model) {
         T tau = params_.accelTimeConstant;
+        model = AccelBiasModel{};
         if (!(tau > T(0))) return z;
         const T biasVariance =
             state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().maxCoeff();
@@ -710,14 +726,39 @@ class Ekf {
         if (limit > T(0) && biasVariance > T(0) && T(9) * biasVariance * tau * tau > limit * limit)
             tau = limit / (T(3) * std::sqrt(biasVariance));
         const Vec3 inFrame = quat::rotateBodyToEarth<T>(state_.strapdown, z);
+        Eigen::Matrix<T, 3, 4>& terms = state_.accelFilterBiasTerms;
+        const quat::Mat3<T> R = quat::toRotationMatrix<T>(state_.strapdown);
         if (!state_.accelFilterStarted) {
             if (!(std::abs(z.norm() - params_.gravity) <= params_.accelRejectThreshold)) return z;
             state_.accelFiltered = inFrame;
             state_.accelFilterStarted = true;
+            terms.setZero();
         } else {
-            state_.accelFiltered += lowPassGain(tau) * (inFrame - state_.accelFiltered);
+            const T k = lowPassGain(tau);
+            const Vec3& G = state_.accelFiltered;
+            const T dt = state_.strapdownBiasDt;
+            const Vec3 used = R * state_.strapdownBias;
+            // Plain loops: Eigen's unrolled 3x3 products cost 1 KB of the STM32's flash.
+            for (int j = 0; j < 4; ++j) {
+                const Vec3 d = j < 3 ? Vec3(R.col(j)) : used;
+                const Vec3 turn = G.cross(d);
+                for (int i = 0; i < 3; ++i) terms(i, j) = (T(1) - k) * (terms(i, j) + dt * turn[i]);
+            }
+            state_.accelFiltered += k * (inFrame - state_.accelFiltered);
         }
-        return quat::rotateEarthToBody<T>(state_.strapdown, state_.accelFiltered);
+        state_.strapdownBiasDt = T(0);
+        const T coupling = params_.accelFilterBiasCoupling;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                T m = T(0), o = T(0);
+                for (int l = 0; l < 3; ++l) {
+                    m += R(l, i) * terms(l, j);
+                    if (j == 0) o += R(l, i) * terms(l, 3);
+                }
+                model.bias(i, j) = coupling * m;
+                if (j == 0) model.offset[i] = coupling * o;
+            }
+        return R.transpose() * state_.accelFiltered;
     }
 
     // Magnetometer as a heading measurement only: the field turned into the earth frame with
@@ -754,24 +795,40 @@ class Ekf {
         return true;
     }
 
-    // Sequential scalar updates of z = T(q) ref, linearised once at the prior state (equal to
-    // the batch update with a diagonal R).
+    // Sequential scalar updates of z = T(q) ref + B b - c (B, c: `model`), linearised once at
+    // the prior state (equal to the batch update with a diagonal R).
     template <typename GateOpen>
-    bool vectorUpdate(const Vec3& z, const Vec3& ref, T r, T softThreshold, GateOpen gateOpen,
-                      Vec3& innovationOut, T& weightOut) {
+    bool vectorUpdate(const Vec3& z, const Vec3& ref, const AccelBiasModel& model, T r,
+                      T softThreshold, GateOpen gateOpen, Vec3& innovationOut, T& weightOut) {
         const StateVector x0 = state_.x;
         const Quat q0 = x0.template segment<4>(ekf::kQ);
         const ekf::Mat34<T> h = ekf::paperEarthToBodyJacobian<T>(q0, ref);
-        const Vec3 y = z - ekf::earthToBody<T>(q0, ref);
+        const quat::Mat3<T>& hb = model.bias;
+        const Vec3 b0 = x0.template segment<3>(ekf::kB);
+        const Vec3 y = z - ekf::earthToBody<T>(q0, ref) - (hb * b0 - model.offset);
         innovationOut = y;
         weightOut = T(1);
         StateMatrix& P = state_.P;
-        // P H^T (only the quaternion columns of P meet H); its quaternion rows give H P H^T.
-        const Eigen::Matrix<T, ekf::kStateSize, 3> pht =
-            P.template leftCols<4>().lazyProduct(h.transpose());
+        // P H^T (the quaternion and bias columns of P meet H); its rows there give H P H^T.
+        // Plain loops: Eigen's unrolled products overflow the STM32's flash.
+        Eigen::Matrix<T, ekf::kStateSize, 3> pht;
+        for (int i = 0; i < ekf::kStateSize; ++i)
+            for (int m = 0; m < 3; ++m) {
+                T v = T(0);
+                for (int l = 0; l < 4; ++l) v += P(i, ekf::kQ + l) * h(m, l);
+                for (int l = 0; l < 3; ++l) v += P(i, ekf::kB + l) * hb(m, l);
+                pht(i, m) = v;
+            }
+        auto hDot = [&h, &hb](int m, const auto& v) {
+            T d = T(0);
+            for (int l = 0; l < 4; ++l) d += h(m, l) * v[ekf::kQ + l];
+            for (int l = 0; l < 3; ++l) d += hb(m, l) * v[ekf::kB + l];
+            return d;
+        };
         if (softThreshold > T(0) || params_.innovationGate > T(0)) {
-            const quat::Mat3<T> s =
-                h.lazyProduct(pht.template topRows<4>()) + r * quat::Mat3<T>::Identity();
+            quat::Mat3<T> s;
+            for (int m = 0; m < 3; ++m)
+                for (int n = 0; n < 3; ++n) s(m, n) = hDot(m, pht.col(n)) + (m == n ? r : T(0));
             const T d2 = ekf::mahalanobisSquared<T>(s, y);
             if (params_.innovationGate > T(0) && d2 > params_.innovationGate && !gateOpen())
                 return false;
@@ -782,12 +839,10 @@ class Ekf {
         }
         ekf::ScalarUpdateSequence<T, 3> updates;
         for (int i = 0; i < 3; ++i) {
-            const Vec4 hi = h.row(i).transpose();
-            const Vec4 dq = state_.x.template segment<4>(ekf::kQ) - q0;
-            const T innov = y[i] - hi.dot(dq);
+            const T innov = y[i] - hDot(i, StateVector(state_.x - x0));
             updates.add(
-                state_.x, StateVector(pht.col(i)),
-                [&hi](const auto& v) { return hi.dot(v.template head<4>()); }, r, innov);
+                state_.x, StateVector(pht.col(i)), [&hDot, i](const auto& v) { return hDot(i, v); },
+                r, innov);
         }
         updates.apply(P);
         renormalisePending_ = true;

@@ -42,11 +42,14 @@ struct EkfParams {
     // frame, s. Linear acceleration integrates to a bounded velocity change, so its average over
     // this window is small (dv / tau); gyro drift over the window is the price. 0 feeds the raw
     // accelerometer.
-    T accelTimeConstant{T(3)};
+    T accelTimeConstant{T(1)};
     // The window is shortened while the gyro bias is uncertain, so the strapdown frame's drift
     // over it (3 sigma of the bias times the window) stays below this angle, rad. Without it a
     // turn-on bias of a few deg/s tilts the filtered vector with the attitude and hides itself.
     T accelFilterDriftLimit{T(0.01)};
+    // The low-pass's lag from a gyro-bias error, modelled (Ekf::filteredAccel): 1 = in the
+    // accelerometer's model, 0 = left out (the lag is then taken for a tilt). Unitless.
+    T accelFilterBiasCoupling{T(1)};
 
     // --- Accelerometer de-weighting under linear acceleration ---
     // The accel variance is multiplied by 1 + (e / accelDeweightScale)^2, e = | |a| - g |, m/s^2

@@ -31,6 +31,12 @@ struct EkfState {
     quat::Vec3<T> accelFiltered{quat::Vec3<T>::Zero()};  // m/s^2, strapdown frame
     bool accelFilterStarted{false};
     T strapdownDt{0};  // s predicted but not yet integrated into the strapdown frame
+    // The low-pass's dependence on the gyro bias (Ekf::filteredAccel), strapdown frame: columns
+    // 0-2 d(filtered)/d(bias) (m/s^2 per rad/s), column 3 the same terms summed for the bias
+    // estimates the frame was actually turned with (m/s^2).
+    Eigen::Matrix<T, 3, 4> accelFilterBiasTerms{Eigen::Matrix<T, 3, 4>::Zero()};
+    T strapdownBiasDt{0};  // s the strapdown frame turned since the low-pass's last step
+    quat::Vec3<T> strapdownBias{quat::Vec3<T>::Zero()};  // rad/s, the bias it turned with
     // m/s, the accelerometer's disagreement as a velocity (see accelRecoveryVelocity)
     quat::Vec3<T> accelDisagreementVelocity{quat::Vec3<T>::Zero()};
     T accelRestDisagreementTime{0};  // s of it at rest (EkfParams::accelRecoveryRestS)

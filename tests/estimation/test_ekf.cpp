@@ -286,16 +286,18 @@ TEST(Ekf, AReferenceLearnedNextToIronIsLearnedAgainOnceTheBoardLeavesIt) {
     EXPECT_NE(configured.status().mag, SensorVerdict::Used);
 }
 
-// EkfParams::accelFilterDriftLimit. A gyro not zeroed at power-up (a turn-on bias of 4 deg/s on
-// the tilt axes; the ITG-3205's can reach 40) on a board that turns slowly and never rests: the
-// accelerometer's low-pass runs in a strapdown frame integrated from that gyro, so over a 3 s
+// EkfParams::accelFilterDriftLimit. A gyro not zeroed at power-up (a turn-on bias of 40 deg/s on
+// the tilt axes, the ITG-3205's limit) on a board that turns slowly and never rests: the
+// accelerometer's low-pass runs in a strapdown frame integrated from that gyro, so over its
 // window the frame turns with the attitude's own drift and the filtered vector agrees with the
-// wrong tilt. The window is shortened while the bias is uncertain.
+// wrong tilt. The window is shortened while the bias is uncertain. (With a 3 s window and no
+// bias coupling, 4 deg/s was enough: 13.8 deg without the limit. The coupling handles that one,
+// not a bias this far outside its linear model.)
 TEST(Ekf, AnUnzeroedGyroDoesNotTiltTheFilteredAccelerometerWithTheAttitude) {
     test::SyntheticConfig c;
     c.durationS = 60;
     c.bodyRate = [](double t) { return quat::Vec3<double>(0, 0, 0.2 * std::sin(0.3 * t)); };
-    c.gyroBias = quat::Vec3<double>(4.0, -4.0, 1.0) * units::kRadPerDeg;
+    c.gyroBias = quat::Vec3<double>(40.0, -40.0, 10.0) * units::kRadPerDeg;
     const auto run = test::makeSynthetic(c);
     struct Figures {
         double maxInclinationDeg = 0;  // from 2 s on (settling)
@@ -316,12 +318,12 @@ TEST(Ekf, AnUnzeroedGyroDoesNotTiltTheFilteredAccelerometerWithTheAttitude) {
     const Figures limited = runWith(EkfParams<double>{}.accelFilterDriftLimit);
     const Figures unlimited = runWith(0);
     std::printf(
-        "turn-on bias 4 deg/s, 60 s of slow turning: inclination max / RMS %.2f / %.2f deg, bias "
+        "turn-on bias 40 deg/s, 60 s of slow turning: inclination max / RMS %.2f / %.2f deg, bias "
         "error %.3f deg/s with the drift limit; %.2f / %.2f deg, %.3f deg/s without\n",
         limited.maxInclinationDeg, limited.rmsInclinationDeg, limited.biasErrorDegS,
         unlimited.maxInclinationDeg, unlimited.rmsInclinationDeg, unlimited.biasErrorDegS);
-    EXPECT_LT(limited.maxInclinationDeg, 1.0);  // the README's figures
-    EXPECT_GT(unlimited.maxInclinationDeg, 10.0);
+    EXPECT_LT(limited.maxInclinationDeg, 0.5);    // 0.08
+    EXPECT_GT(unlimited.maxInclinationDeg, 1.0);  // 1.74: the failure it prevents
 }
 
 // Shaken along north for 30 s while turning slowly. The readings come near g each time the
@@ -346,7 +348,7 @@ TEST(Ekf, ShakingStaysUnderFiveDegrees) {
                     hz, deg);
         return deg;
     };
-    const double readmeDeg[2][3] = {{3.5, 1.7, 1.8}, {1.5, 3.6, 1.5}};  // 1 and 2 Hz; 1, 2, 3 g
+    const double readmeDeg[2][3] = {{1.1, 1.8, 1.9}, {1.3, 1.6, 1.9}};  // 1 and 2 Hz; 1, 2, 3 g
     for (int f = 0; f < 2; ++f)
         for (int g = 0; g < 3; ++g) {
             const double deg = maxInclinationDeg(10.0 * (g + 1), f + 1.0);

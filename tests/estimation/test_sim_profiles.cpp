@@ -83,7 +83,7 @@ void checkProfile(sim::ProfileKind kind, double durationS, double maxBoundDeg, d
 // the rest) and drifts well under 1 deg per burst. 5 deg max leaves room for the partial trust
 // that is needed to recover; 1.5 deg RMS: most of the run is spent in or near bursts.
 TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, 1.7);
+    checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, 1.0);
 }
 
 // Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). 2 deg of
@@ -100,7 +100,7 @@ TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
 // up to the distortion (10-40 deg). 5 deg max allows the ramps' first second to leak in a little;
 // 1 deg RMS because most of the time the field is clean or clearly wrong.
 TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, 1.4);
+    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, 1.5);
 }
 
 // A level-ish, nearly still board on a support vibrating at 20-45 Hz and 0.5-2 g (zero mean),
@@ -110,7 +110,7 @@ TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
 TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
     // Was 5.5 deg on seed 2 (heading): the slow yaw swing of the taps section (1 deg/s) was
     // taken for rest and the zero-rate updates turned it into gyro bias (EkfParams::restMagTurn).
-    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0, 2.0);
+    checkProfile(sim::ProfileKind::Vibration, 60, 5.0, 1.0, 1.8);
 }
 
 // The drive loop now starts like a car pulling away (3 m/s^2 for 2 s: 17 deg of apparent tilt)
@@ -120,7 +120,52 @@ TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
 // corners.
 TEST(SimProfileAccuracy, DriveStaysWithinFiveDegrees) {
     // Before issue 12's fix: 5.1-5.4 deg max and 2.4 deg RMS.
-    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, 1.9);
+    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, 1.5);
+}
+
+// EkfParams::accelFilterBiasCoupling. The accelerometer's low-pass holds readings turned by the
+// strapdown frame, which turns with the bias estimate: a bias error makes the held readings lag
+// the attitude, and a filter that takes that lag for a tilt settles its bias where the lag and its
+// own drift cancel, not at the truth. Tumble at 286 Hz, seed 3, has a 3 deg/s bias to learn while
+// the board never rests. With the lag in the accelerometer's model: bias 0.023 deg/s off at the
+// end, inclination 0.08 deg RMS; left out: 0.059 deg/s and 0.24 deg (with session 14's 3 s window
+// the bias stayed 0.4 deg/s off, 0.76 deg).
+TEST(SimProfileAccuracy, TheAccelerometerLowPassDoesNotPullTheBiasOff) {
+    sim::SimConfig config;
+    config.durationS = 60;
+    config.rateHz = 286;
+    sim::Simulator simulator(sim::ProfileKind::Tumble, config, 3);
+    std::vector<ImuSample<double>> samples;
+    std::vector<estimation::AttitudeRecord> truth;
+    quat::Vec3<double> trueBias = quat::Vec3<double>::Zero();
+    sim::SimStep step;
+    while (simulator.next(step)) {
+        samples.push_back(step.imuMagCalibrated);
+        truth.push_back({step.truth.t, step.truth.attitude});
+        trueBias = step.gyroBiasRadS;
+    }
+    struct Result {
+        double biasErrorDegS, inclinationRmsDeg;
+    };
+    auto runWith = [&](double coupling) {
+        estimation::RunOptions options;
+        options.ekf.accelFilterBiasCoupling = coupling;
+        options.magneticReference = config.earthFieldNedUt;
+        const auto run = estimation::runFilter(samples, options);
+        const auto report = estimation::compareAttitudes(truth, run.records, kSettleS);
+        return Result{units::radToDeg((run.finalGyroBias - trueBias).cwiseAbs().maxCoeff()),
+                      units::radToDeg(report.inclination.rms)};
+    };
+    const Result modelled = runWith(EkfParams<double>{}.accelFilterBiasCoupling);
+    const Result left = runWith(0);
+    std::printf(
+        "tumble, 286 Hz, seed 3: bias error %.3f deg/s, inclination RMS %.2f deg with the lag "
+        "modelled; %.3f deg/s, %.2f deg without\n",
+        modelled.biasErrorDegS, modelled.inclinationRmsDeg, left.biasErrorDegS,
+        left.inclinationRmsDeg);
+    EXPECT_LT(modelled.biasErrorDegS, 0.04);
+    EXPECT_LT(modelled.inclinationRmsDeg, 0.12);
+    EXPECT_GT(left.inclinationRmsDeg, 0.18);  // the failure it prevents
 }
 
 }  // namespace
