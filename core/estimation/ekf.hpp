@@ -725,9 +725,9 @@ class Ekf {
         const T limit = params_.accelFilterDriftLimit;
         if (limit > T(0) && biasVariance > T(0) && T(9) * biasVariance * tau * tau > limit * limit)
             tau = limit / (T(3) * std::sqrt(biasVariance));
-        const Vec3 inFrame = quat::rotateBodyToEarth<T>(state_.strapdown, z);
-        Eigen::Matrix<T, 3, 4>& terms = state_.accelFilterBiasTerms;
         const quat::Mat3<T> R = quat::toRotationMatrix<T>(state_.strapdown);
+        const Vec3 inFrame = R * z;
+        Eigen::Matrix<T, 3, 4>& terms = state_.accelFilterBiasTerms;
         if (!state_.accelFilterStarted) {
             if (!(std::abs(z.norm() - params_.gravity) <= params_.accelRejectThreshold)) return z;
             state_.accelFiltered = inFrame;
@@ -810,15 +810,18 @@ class Ekf {
         weightOut = T(1);
         StateMatrix& P = state_.P;
         // P H^T (the quaternion and bias columns of P meet H); its rows there give H P H^T.
-        // Plain loops: Eigen's unrolled products overflow the STM32's flash.
+        // A column of P at a time (contiguous, vectorised on the host); Eigen's unrolled
+        // products overflow the STM32's flash.
         Eigen::Matrix<T, ekf::kStateSize, 3> pht;
-        for (int i = 0; i < ekf::kStateSize; ++i)
-            for (int m = 0; m < 3; ++m) {
-                T v = T(0);
-                for (int l = 0; l < 4; ++l) v += P(i, ekf::kQ + l) * h(m, l);
-                for (int l = 0; l < 3; ++l) v += P(i, ekf::kB + l) * hb(m, l);
-                pht(i, m) = v;
+        for (int m = 0; m < 3; ++m) {
+            StateVector v = P.col(ekf::kQ) * h(m, 0);
+            for (int l = 1; l < 7; ++l) {
+                const bool quaternion = l < 4;
+                v += P.col(quaternion ? ekf::kQ + l : ekf::kB + l - 4) *
+                     (quaternion ? h(m, l) : hb(m, l - 4));
             }
+            pht.col(m) = v;
+        }
         auto hDot = [&h, &hb](int m, const auto& v) {
             T d = T(0);
             for (int l = 0; l < 4; ++l) d += h(m, l) * v[ekf::kQ + l];
@@ -826,9 +829,9 @@ class Ekf {
             return d;
         };
         if (softThreshold > T(0) || params_.innovationGate > T(0)) {
-            quat::Mat3<T> s;
+            quat::Mat3<T> s;  // its lower triangle: all mahalanobisSquared reads
             for (int m = 0; m < 3; ++m)
-                for (int n = 0; n < 3; ++n) s(m, n) = hDot(m, pht.col(n)) + (m == n ? r : T(0));
+                for (int n = 0; n <= m; ++n) s(m, n) = hDot(m, pht.col(n)) + (m == n ? r : T(0));
             const T d2 = ekf::mahalanobisSquared<T>(s, y);
             if (params_.innovationGate > T(0) && d2 > params_.innovationGate && !gateOpen())
                 return false;
