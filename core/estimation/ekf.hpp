@@ -7,7 +7,8 @@
 // independent), each taking the rank-1 term (P h)(P h)^T / s off P, not the Joseph form (the
 // two agree for the optimal gain; ekf_covariance.hpp). The magnetometer is used for heading
 // only (one scalar update about the earth vertical); the accelerometer is low-passed in a
-// strapdown frame first (see EkfParams). Once per cycle, after every sensor, the quaternion is
+// strapdown frame first, and its model holds that low-pass's lag from a gyro-bias error
+// (strapdown_low_pass.hpp). Once per cycle, after every sensor, the quaternion is
 // renormalised and P projected through the normalisation Jacobian, so P never carries variance
 // along the (meaningless) norm direction (after each sensor instead: the same accuracy figures
 // on every data set, and 13 % more time). The covariance arithmetic uses P's symmetry
@@ -35,6 +36,7 @@ class Ekf {
     using Vec4 = Eigen::Matrix<T, 4, 1>;
     using StateVector = ekf::StateVector<T>;
     using StateMatrix = ekf::StateMatrix<T>;
+    using AccelBiasModel = ekf::AccelBiasModel<T>;
 
     explicit Ekf(const EkfParams<T>& params = EkfParams<T>{}) : params_(params) {}
 
@@ -157,9 +159,7 @@ class Ekf {
         const T sw = params_.initialRateSigma, sb = params_.initialBiasSigma;
         state_.P.template block<3, 3>(ekf::kW, ekf::kW).diagonal().setConstant(sw * sw);
         state_.P.template block<3, 3>(ekf::kB, ekf::kB).diagonal().setConstant(sb * sb);
-        state_.strapdown = qn;
-        state_.accelFilterStarted = false;
-        state_.strapdownDt = T(0);
+        state_.accelFilter.reset(qn);
         state_.gyroHeld = false;
         state_.accelHeld = false;
         state_.accelListening = true;
@@ -204,7 +204,7 @@ class Ekf {
             P(ekf::kW + i, ekf::kW + i) += qw;
             P(ekf::kB + i, ekf::kB + i) += qb;
         }
-        state_.strapdownDt += dt;
+        state_.accelFilter.addTime(dt);
         if (state_.magMismatching) state_.magMismatchTime += dt;
         return true;
     }
@@ -518,7 +518,7 @@ class Ekf {
         const Quat d = quat::fromRotationVector<T>(Vec3(missed * state_.lastDt));
         const Quat q = state_.x.template segment<4>(ekf::kQ);
         state_.x.template segment<4>(ekf::kQ) = quat::normalized<T>(quat::multiply(q, d));
-        state_.strapdown = quat::normalized<T>(quat::multiply(state_.strapdown, d));
+        state_.accelFilter.turnBy(d);
         for (int i = 0; i < 3; ++i) state_.P(ekf::kW + i, ekf::kW + i) += y[i] * y[i];
         return true;
     }
@@ -638,7 +638,7 @@ class Ekf {
         state_.accelListening = true;
         // The accelerometer's low-pass was held in a strapdown frame turned by the rates the
         // filter no longer believes: it starts again from the next reading.
-        state_.accelFilterStarted = false;
+        state_.accelFilter.restart();
         ++status_.counters.recoveries;
         // At rest the reading is gravity alone, and its direction is the tilt. Raising the
         // uncertainty alone cannot turn an attitude that is upside down: there the model's
@@ -692,29 +692,13 @@ class Ekf {
     // (dq = e_z * q dpsi / 2).
     static Vec4 verticalTurn(const Quat& q) { return Vec4(-q[3], -q[2], q[1], q[0]); }
 
-    // Integrates the strapdown frame over the time predicted since the last call (the rate is
-    // the gyro's less the bias estimate, or the rate state, which follows it).
+    // Turns the low-pass's strapdown frame through the time predicted since the last call.
     void advanceStrapdown(const Vec3& rate) {
-        if (!(state_.strapdownDt > T(0))) return;
-        const Quat d = quat::fromRotationVector<T>(Vec3(rate * state_.strapdownDt));
-        state_.strapdown = quat::normalized<T>(quat::multiply(state_.strapdown, d));
-        state_.strapdownBiasDt += state_.strapdownDt;
-        state_.strapdownBias = state_.x.template segment<3>(ekf::kB);
-        state_.strapdownDt = T(0);
+        state_.accelFilter.advance(rate, state_.x.template segment<3>(ekf::kB));
     }
 
-    // The filtered reading's model beyond T(q) g: bias * b - offset, m/s^2, body axes.
-    struct AccelBiasModel {
-        quat::Mat3<T> bias{quat::Mat3<T>::Zero()};
-        Vec3 offset{Vec3::Zero()};
-    };
-
-    // The accelerometer low-pass filtered in the strapdown frame, back in body axes. The frame
-    // turns with the bias estimate, so a bias error e turns the held content G by dt G x (R e)
-    // each step (R: body to strapdown frame) and the output lags the attitude by about tau e x g:
-    // taken for a tilt, that lag pulls the bias estimate off (tumble at 286 Hz: 0.4 deg/s, README).
-    // `model` gets that dependence, d(output)/d(bias), followed through the filter, with the
-    // same terms for the estimates actually used as its offset.
+    // The accelerometer low-pass filtered in the strapdown frame, back in body axes; `model` gets
+    // its dependence on the gyro bias (strapdown_low_pass.hpp).
     Vec3 filteredAccel(const Vec3& z, AccelBiasModel& model) {
         T tau = params_.accelTimeConstant;
         model = AccelBiasModel{};
@@ -725,40 +709,11 @@ class Ekf {
         const T limit = params_.accelFilterDriftLimit;
         if (limit > T(0) && biasVariance > T(0) && T(9) * biasVariance * tau * tau > limit * limit)
             tau = limit / (T(3) * std::sqrt(biasVariance));
-        const quat::Mat3<T> R = quat::toRotationMatrix<T>(state_.strapdown);
-        const Vec3 inFrame = R * z;
-        Eigen::Matrix<T, 3, 4>& terms = state_.accelFilterBiasTerms;
-        if (!state_.accelFilterStarted) {
-            if (!(std::abs(z.norm() - params_.gravity) <= params_.accelRejectThreshold)) return z;
-            state_.accelFiltered = inFrame;
-            state_.accelFilterStarted = true;
-            terms.setZero();
-        } else {
-            const T k = lowPassGain(tau);
-            const Vec3& G = state_.accelFiltered;
-            const T dt = state_.strapdownBiasDt;
-            const Vec3 used = R * state_.strapdownBias;
-            // Plain loops: Eigen's unrolled 3x3 products cost 1 KB of the STM32's flash.
-            for (int j = 0; j < 4; ++j) {
-                const Vec3 d = j < 3 ? Vec3(R.col(j)) : used;
-                const Vec3 turn = G.cross(d);
-                for (int i = 0; i < 3; ++i) terms(i, j) = (T(1) - k) * (terms(i, j) + dt * turn[i]);
-            }
-            state_.accelFiltered += k * (inFrame - state_.accelFiltered);
-        }
-        state_.strapdownBiasDt = T(0);
-        const T coupling = params_.accelFilterBiasCoupling;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                T m = T(0), o = T(0);
-                for (int l = 0; l < 3; ++l) {
-                    m += R(l, i) * terms(l, j);
-                    if (j == 0) o += R(l, i) * terms(l, 3);
-                }
-                model.bias(i, j) = coupling * m;
-                if (j == 0) model.offset[i] = coupling * o;
-            }
-        return R.transpose() * state_.accelFiltered;
+        ekf::StrapdownLowPass<T>& filter = state_.accelFilter;
+        if (!filter.started() &&
+            !(std::abs(z.norm() - params_.gravity) <= params_.accelRejectThreshold))
+            return z;
+        return filter.filter(z, lowPassGain(tau), params_.accelFilterBiasCoupling, model);
     }
 
     // Magnetometer as a heading measurement only: the field turned into the earth frame with

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "estimation/ekf_jacobians.hpp"
+#include "estimation/strapdown_low_pass.hpp"
 
 namespace imu {
 
@@ -24,19 +25,9 @@ struct EkfState {
     bool hasTime{false};
     T lastTime{0};  // s
     T lastDt{0};    // s, of the last prediction
-    // Gravity seen through the gyro alone: the accelerometer rotated into a strapdown frame
-    // (integrated from the bias-corrected gyro, never corrected) and low-pass filtered there,
-    // so linear acceleration, which integrates to a bounded velocity, averages out.
-    quat::Quat<T> strapdown{quat::identity<T>()};        // strapdown frame <- body
-    quat::Vec3<T> accelFiltered{quat::Vec3<T>::Zero()};  // m/s^2, strapdown frame
-    bool accelFilterStarted{false};
-    T strapdownDt{0};  // s predicted but not yet integrated into the strapdown frame
-    // The low-pass's dependence on the gyro bias (Ekf::filteredAccel), strapdown frame: columns
-    // 0-2 d(filtered)/d(bias) (m/s^2 per rad/s), column 3 the same terms summed for the bias
-    // estimates the frame was actually turned with (m/s^2).
-    Eigen::Matrix<T, 3, 4> accelFilterBiasTerms{Eigen::Matrix<T, 3, 4>::Zero()};
-    T strapdownBiasDt{0};  // s the strapdown frame turned since the low-pass's last step
-    quat::Vec3<T> strapdownBias{quat::Vec3<T>::Zero()};  // rad/s, the bias it turned with
+    // Gravity seen through the gyro alone: the accelerometer's low-pass (EkfParams::
+    // accelTimeConstant).
+    ekf::StrapdownLowPass<T> accelFilter;
     // m/s, the accelerometer's disagreement as a velocity (see accelRecoveryVelocity)
     quat::Vec3<T> accelDisagreementVelocity{quat::Vec3<T>::Zero()};
     T accelRestDisagreementTime{0};  // s of it at rest (EkfParams::accelRecoveryRestS)

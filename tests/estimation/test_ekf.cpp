@@ -416,7 +416,7 @@ TEST(Ekf, StateComparisonSeesTheTimersToo) {
     EXPECT_TRUE(differs([](EkfState<double>& t) { t.lastDt = 0.01; }));
     EXPECT_TRUE(differs([](EkfState<double>& t) { t.magOutlierTime = 0.5; }));
     EXPECT_TRUE(differs([](EkfState<double>& t) { t.restTime = 1.0; }));
-    EXPECT_TRUE(differs([](EkfState<double>& t) { t.strapdownDt = 0.02; }));
+    EXPECT_TRUE(differs([](EkfState<double>& t) { t.accelFilter.addTime(0.02); }));
     EXPECT_TRUE(differs([](EkfState<double>& t) { t.P(3, 7) = 1e-9; }));
     EXPECT_TRUE(differs([](EkfState<double>& t) { t.initChecksLeft = 2; }));
 }
