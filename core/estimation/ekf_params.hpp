@@ -41,11 +41,11 @@ struct EkfParams {
     // Time constant of the low-pass filter applied to the accelerometer in the gyro's strapdown
     // frame, s. Linear acceleration integrates to a bounded velocity change, so its average over
     // this window is small (dv / tau); gyro drift over the window is the price. 0 feeds the raw
-    // accelerometer.
+    // accelerometer. 1 s: the simulator wants less, the real recordings refuse less (README).
     T accelTimeConstant{T(1)};
     // The window is shortened while the gyro bias is uncertain, so the strapdown frame's drift
     // over it (3 sigma of the bias times the window) stays below this angle, rad. Without it a
-    // turn-on bias of a few deg/s tilts the filtered vector with the attitude and hides itself.
+    // turn-on bias of tens of deg/s tilts the filtered vector with the attitude and hides itself.
     T accelFilterDriftLimit{T(0.01)};
     // The low-pass's lag from a gyro-bias error, modelled (Ekf::filteredAccel): 1 = in the
     // accelerometer's model, 0 = left out (the lag is then taken for a tilt). Unitless.
