@@ -9,10 +9,10 @@
 // and its second (a 10 g reading that initialised the attitude upside down, 180 deg for good;
 // fixed by initialising from gravity alone and levelling at a recovery), its third (21 deg,
 // confident, gated at rest: the recovery at rest) and fourth (12.6 deg, where only the field can
-// tell a wrong tilt from an acceleration: EkfParams::accelRecoveryDipMargin) are seeds in
-// fuzz/corpus/ekf/; tests/firmware/test_attitude_recovery_fuzz.cpp replays every seed with the
-// same bound. ekf_garbage.hpp's extraSecondsTheReadingsCannotTell gives the filter longer for the
-// one error no reading at rest can tell from a steady acceleration.
+// tell a wrong tilt from an acceleration: EkfParams::accelRecoveryDipMargin) and the later ones
+// (README) are seeds in fuzz/corpus/ekf/; tests/firmware/test_attitude_recovery_fuzz.cpp replays
+// every seed with the same bound. ekf_garbage.hpp's extraSecondsTheReadingsCannotTell gives the
+// filter longer for the one error no reading at rest can tell from a steady acceleration.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

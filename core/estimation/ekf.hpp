@@ -371,8 +371,15 @@ class Ekf {
         };
         const bool used = vectorUpdate(z, ref, model, r, params_.accelInnovationThreshold, gateOpen,
                                        status_.accelInnovation, status_.accelInnovationWeight);
-        state_.accelConsistent = used && status_.accelInnovationWeight >= T(1);
-        if (used && status_.accelInnovationWeight >= T(0.5)) state_.accelListening = false;
+        // Agreement is judged by the angle as well as by d^2: while P is large (a wrong start
+        // converging) d^2 is small for any error, and a sample half way down from 108 deg,
+        // taken for agreement, closed the gate 12 deg off and averaged the field through that
+        // tilt (a fuzz finding).
+        const bool agrees = used && status_.accelInnovationWeight >= T(0.5) &&
+                            quat::angleBetweenVectors<T>(z, z - status_.accelInnovation) <
+                                params_.initAgreementAngle;
+        state_.accelConsistent = agrees && status_.accelInnovationWeight >= T(1);
+        if (agrees) state_.accelListening = false;
         trackAccelDisagreement(!used || status_.accelInnovationWeight < T(0.5),
                                gravityOnly && state_.restTime > T(0), zRaw);
         if (!used) {

@@ -158,7 +158,9 @@ struct EkfParams {
     // confirmed by a later one, accelerometer direction within initAgreementAngle, rad, and
     // field within magNormTolerance / magDipTolerance, each reading that disagrees initialises
     // again from itself; at most initCheckSamples readings are checked. A glitch at power-up
-    // then costs one sample, not the attitude. 0 samples disables.
+    // then costs one sample, not the attitude. 0 samples disables. The same angle decides when
+    // the accelerometer agrees with the attitude (the gate closes, the field may be averaged):
+    // d^2 alone passed a sample 10 deg off while a large correction was under way.
     T initAgreementAngle{T(0.087)};  // 5 deg
     int initCheckSamples{20};
 
