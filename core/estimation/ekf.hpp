@@ -226,6 +226,7 @@ class Ekf {
         if (accelValid) {
             accelUpdate(accel);
         } else {
+            state_.accelConsistent = false;
             status_.accel = SensorVerdict::NotPresent;
         }
         if (magValid) {
@@ -333,6 +334,10 @@ class Ekf {
     // low-pass filtered in the strapdown frame (EkfParams::accelTimeConstant); the filtered
     // vector is de-weighted smoothly as | |a| - g | grows and skipped above accelRejectThreshold.
     bool accelUpdate(const Vec3& zRaw) {
+        // Until this reading agrees (below): a refused one (linear acceleration, implausible)
+        // confirms nothing, and the field must not be averaged through a tilt that went wrong
+        // meanwhile (a fuzz finding: 12 refused readings averaged it 1.7 deg off).
+        state_.accelConsistent = false;
         if (!state_.initialised) return verdict(status_.accel, SensorVerdict::NotInitialised);
         if (!zRaw.allFinite()) {
             ++status_.counters.nonFinite;
@@ -579,10 +584,13 @@ class Ekf {
     bool biasContradictsRest() const {
         if (!(params_.restBiasMismatch > T(0))) return false;
         const Vec3 offset = state_.gyroRestFiltered - state_.x.template segment<3>(ekf::kB);
-        const T variance = state_.P(ekf::kB, ekf::kB) + state_.P(ekf::kB + 1, ekf::kB + 1) +
-                           state_.P(ekf::kB + 2, ekf::kB + 2);
-        const T d2 = offset.squaredNorm();
-        return d2 > params_.restBiasMismatch * params_.restBiasMismatch && d2 > T(36) * variance;
+        // Each axis against its own sigma: summed, the yaw axis's variance (large while the
+        // field is refused) hid a roll bias 13 sigmas off (a fuzz finding).
+        T normalised = T(0);
+        for (int i = 0; i < 3; ++i)
+            normalised += offset[i] * offset[i] / (state_.P(ekf::kB + i, ekf::kB + i) + T(1e-30));
+        return offset.squaredNorm() > params_.restBiasMismatch * params_.restBiasMismatch &&
+               normalised > T(36);
     }
 
     // EkfParams::accelRecoveryDipMargin: at rest, the field's angle to the vertical the

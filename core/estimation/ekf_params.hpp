@@ -191,9 +191,9 @@ struct EkfParams {
     T restRateLimit{T(0.1)};  // 5.7 deg/s
     T restRateNoise{T(0.002)};
     // At rest the gyro's low-pass is the bias. When the estimate is further from it than
-    // restBiasMismatch, rad/s, and than 6 of its own sigmas, the covariance was wrong, and so is
-    // the attitude that integrated that bias (a fuzz finding: garbage left the bias 0.02 rad/s
-    // off while claiming 0.0008, and the tilt 2.3 deg off after 10 s at rest): the filter
+    // restBiasMismatch, rad/s, and than 6 sigmas (each axis by its own), the covariance was wrong,
+    // and so is the attitude that integrated that bias (a fuzz finding: garbage left the bias 0.02
+    // rad/s off while claiming 0.0008, and the tilt 2.3 deg off after 10 s at rest): the filter
     // recovers as after accelRecoveryRestS. Tested only as rest is found: later in a rest period
     // the low-pass lags the start of a slow turn (the drive profile pulling into a bend at
     // 0.04 rad/s while still at rest recovered three times and ended 180 deg off). 0.01 rad/s (0.57

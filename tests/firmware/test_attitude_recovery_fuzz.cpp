@@ -5,7 +5,8 @@
 // off at rest; the fifth, recovery_stale_covariance_*; the sixth, confident_wrong_bias_*: a bias
 // 0.02 rad/s off and confident; the seventh, gated_tilt_9deg_learned_reference_*: a field
 // reference learned through a wrong tilt; the eighth, *_agreement_mid_convergence_*: the same,
-// through one sample taken for agreement half way down from 108 deg): after the garbage, 10 s of clean data at rest must
+// through one sample taken for agreement half way down from 108 deg; the *_session16 ones, README):
+// after the garbage, 10 s of clean data at rest must
 // bring the firmware's tilt within 2 deg (the fuzz target's invariant; longer only for an error
 // no reading at rest can tell from a steady acceleration, ekf_garbage.hpp), and 2 s within 2 deg
 // for the finding. The attitude stays finite and unit throughout.
