@@ -36,7 +36,8 @@ target_link_options(imu_mcu_flags INTERFACE
 # NO_DOUBLE: the image must link no soft double-precision routine (flash it cannot spare).
 function(imu_mcu_image target)
   cmake_parse_arguments(ARG "NO_DOUBLE" "LINKER_SCRIPT;FLASH;RAM;PART" "SOURCES" ${ARGN})
-  add_executable(${target} ${ARG_SOURCES} ${IMU_ROOT}/firmware/port/cortexm/runtime.cpp)
+  add_executable(${target} ${ARG_SOURCES} ${IMU_ROOT}/firmware/port/cortexm/runtime.cpp
+                           ${IMU_ROOT}/firmware/port/cortexm/libm_trig.cpp)
   set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS
     "${ARG_LINKER_SCRIPT};${IMU_ROOT}/firmware/port/cortexm/sections.ld")
   target_link_libraries(${target} PRIVATE imu_mcu_flags)

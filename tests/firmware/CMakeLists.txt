@@ -1,6 +1,6 @@
 imu_add_test(test_firmware
   SOURCES test_drivers.cpp test_nmea.cpp test_nmea_out_of_range.cpp test_param_storage.cpp
-    test_host_port.cpp test_nmea_captures.cpp test_attitude_recovery_fuzz.cpp
+    test_host_port.cpp test_nmea_captures.cpp test_attitude_recovery_fuzz.cpp test_float_trig.cpp
     test_cycle_skip.cpp
   LIBS imufirmware)
 # The EKF regression test replays the fuzz seeds (fuzz/corpus/ekf/) with the fuzz target's own
