@@ -103,7 +103,8 @@ void restFor(GarbageRun& run, double seconds, EachCycle&& eachCycle) {
 // acceleration. A tilt that lengthens |a| by less than EkfParams::accelRecoveryGravityTolerance
 // (under 14 deg), about an axis that moves the field's angle to the vertical by less than twice
 // accelRecoveryDipMargin (about magnetic north), reads exactly as gravity plus a steady
-// horizontal acceleration along magnetic east or west. The filter may then wait until that
+// horizontal acceleration along magnetic east or west (about any axis when the field reference
+// was learned from the data, garbage included). The filter may then wait until that
 // acceleration would have reached accelRecoveryVelocity, as a car pulling away does. Returns
 // those extra seconds for the filter's tilt now, 0 when the readings can tell.
 inline double extraSecondsTheReadingsCannotTell(const fw::app::AttitudeFilter& filter) {
@@ -111,11 +112,15 @@ inline double extraSecondsTheReadingsCannotTell(const fw::app::AttitudeFilter& f
     const double tilt = tiltDeg(filter.attitude()) * 3.141592653589793 / 180.0;
     const double g = p.gravity;
     if (!(tilt > 0) || g / std::cos(tilt) - g >= p.accelRecoveryGravityTolerance) return 0;
-    const quat::Vec3<float> field = restSample().mag, down(0, 0, 1);
-    const quat::Vec3<float> estimatedDown = quat::rotateEarthToBody(filter.attitude(), down);
-    const double dipShift = std::abs(quat::angleBetweenVectors<float>(field, estimatedDown) -
-                                     quat::angleBetweenVectors<float>(field, down));
-    if (dipShift >= 2 * p.accelRecoveryDipMargin) return 0;
+    // The field witnesses only against a reference the filter was given: one learned from the
+    // data may have been learned from the garbage itself, and then says nothing of the tilt.
+    if (filter.ekf().state().magReferenceExternal) {
+        const quat::Vec3<float> field = restSample().mag, down(0, 0, 1);
+        const quat::Vec3<float> estimatedDown = quat::rotateEarthToBody(filter.attitude(), down);
+        const double dipShift = std::abs(quat::angleBetweenVectors<float>(field, estimatedDown) -
+                                         quat::angleBetweenVectors<float>(field, down));
+        if (dipShift >= 2 * p.accelRecoveryDipMargin) return 0;
+    }
     // The disagreement integrated as velocity: gravity turned by the tilt, less gravity.
     return p.accelRecoveryVelocity / (2 * g * std::sin(tilt / 2)) + 1;
 }
