@@ -382,13 +382,12 @@ class Ekf {
         // tilt (a fuzz finding).
         const Vec3 expected = z - status_.accelInnovation;
         const bool agrees = used && status_.accelInnovationWeight >= T(0.5) &&
-                            quat::angleBetweenVectors<T>(z, expected) < params_.initAgreementAngle;
+                            quat::withinAngle<T>(z, expected, params_.initAgreementAngle);
         // The field is averaged only while the raw reading agrees too: after a jump the
         // low-pass still holds the old vertical (a fuzz finding: it agreed with an estimate 30
         // deg off, and the reference's dip was learned 2.6 deg off).
-        state_.accelConsistent =
-            agrees && status_.accelInnovationWeight >= T(1) &&
-            quat::angleBetweenVectors<T>(zRaw, expected) < params_.initAgreementAngle;
+        state_.accelConsistent = agrees && status_.accelInnovationWeight >= T(1) &&
+                                 quat::withinAngle<T>(zRaw, expected, params_.initAgreementAngle);
         if (agrees) state_.accelListening = false;
         trackAccelDisagreement(!used || status_.accelInnovationWeight < T(0.5),
                                gravityOnly && state_.restTime > T(0), zRaw);

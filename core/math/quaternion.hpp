@@ -118,6 +118,15 @@ T angleBetweenVectors(const Vec3<T>& a, const Vec3<T>& b) {
     return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+// angleBetweenVectors(a, b) < maxAngle for maxAngle under pi/2, without a square root or an
+// arctangent (a test in the firmware's 100 Hz loop, in soft floating point): |a x b| <
+// sin(maxAngle) |a| |b| on the same side.
+template <typename T>
+bool withinAngle(const Vec3<T>& a, const Vec3<T>& b, T maxAngle) {
+    const T s = std::sin(maxAngle);
+    return a.dot(b) > T(0) && a.cross(b).squaredNorm() < s * s * a.squaredNorm() * b.squaredNorm();
+}
+
 // Quaternion from a body-to-earth rotation matrix (Shepperd's method).
 template <typename T>
 Quat<T> fromRotationMatrix(const Mat3<T>& r) {

@@ -71,6 +71,23 @@ TEST(Quaternion, AngleBetweenVectorsExactNearZeroAndPi) {
     }
 }
 
+TEST(Quaternion, WithinAngleAgreesWithTheAngle) {
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int inside = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const V a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+        const double limit = 0.05 + 1.4 * (u(rng) + 1) / 2;  // 3 to 83 deg
+        const double angle = quat::angleBetweenVectors(a, b);
+        if (std::abs(angle - limit) < 1e-9) continue;
+        EXPECT_EQ(quat::withinAngle(a, b, limit), angle < limit) << angle << " " << limit;
+        inside += angle < limit;
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_FALSE(quat::withinAngle(V(0, 0, 1), V(0, 0, -1), 0.1));  // opposite: not within
+    EXPECT_FALSE(quat::withinAngle(V(0, 0, 0), V(0, 0, 1), 0.1));   // no direction
+}
+
 TEST(Frames, EnuFluOfLevelNorthIsYawNinety) {
     // Level, nose north in NED/FRD is level, nose north in ENU/FLU: a +90 deg ENU yaw.
     const Q enu = frames::nedFrdToEnuFlu(quat::identity<double>());

@@ -51,7 +51,11 @@ inline Reduced reduce(float x) {
 
 }  // namespace detail
 
+// pi/4: no reduction needed (most of the filter's arguments: half rotation steps).
+inline constexpr float kTrigKernelArgument = 0.785398163f;
+
 inline float sinFloat(float x) {
+    if (x <= kTrigKernelArgument && x >= -kTrigKernelArgument) return detail::sinKernel(x);
     if (x != x || x - x != 0.0f) return x - x;  // NaN or infinity: NaN
     const detail::Reduced d = detail::reduce(x);
     switch (d.quadrant) {
@@ -67,6 +71,7 @@ inline float sinFloat(float x) {
 }
 
 inline float cosFloat(float x) {
+    if (x <= kTrigKernelArgument && x >= -kTrigKernelArgument) return detail::cosKernel(x);
     if (x != x || x - x != 0.0f) return x - x;
     const detail::Reduced d = detail::reduce(x);
     switch (d.quadrant) {
