@@ -38,10 +38,13 @@ class Ekf {
     using StateMatrix = ekf::StateMatrix<T>;
     using AccelBiasModel = ekf::AccelBiasModel<T>;
 
-    explicit Ekf(const EkfParams<T>& params = EkfParams<T>{}) : params_(params) {}
+    explicit Ekf(const EkfParams<T>& params = EkfParams<T>{}) { setParams(params); }
 
     const EkfParams<T>& params() const { return params_; }
-    void setParams(const EkfParams<T>& params) { params_ = params; }
+    void setParams(const EkfParams<T>& params) {
+        params_ = params;
+        agreementSine_ = std::sin(params_.initAgreementAngle);
+    }
 
     // Forgets the attitude (the next step() initialises again); keeps an external magnetic
     // reference.
@@ -111,7 +114,7 @@ class Ekf {
         const int left = state_.initChecksLeft - 1;
         const Quat q = attitude();
         const Vec3 up = ekf::earthToBody<T>(q, Vec3(T(0), T(0), T(-1)));
-        bool agrees = quat::angleBetweenVectors<T>(accel, up) < params_.initAgreementAngle;
+        bool agrees = quat::withinAngleOfSine<T>(accel, up, agreementSine_);
         magOk =
             magOk && mag.allFinite() && !beyondRange(mag, params_.magRange) && mag.norm() > T(0);
         if (magOk && state_.hasMagReference) {
@@ -382,12 +385,12 @@ class Ekf {
         // tilt (a fuzz finding).
         const Vec3 expected = z - status_.accelInnovation;
         const bool agrees = used && status_.accelInnovationWeight >= T(0.5) &&
-                            quat::withinAngle<T>(z, expected, params_.initAgreementAngle);
+                            quat::withinAngleOfSine<T>(z, expected, agreementSine_);
         // The field is averaged only while the raw reading agrees too: after a jump the
         // low-pass still holds the old vertical (a fuzz finding: it agreed with an estimate 30
         // deg off, and the reference's dip was learned 2.6 deg off).
         state_.accelConsistent = agrees && status_.accelInnovationWeight >= T(1) &&
-                                 quat::withinAngle<T>(zRaw, expected, params_.initAgreementAngle);
+                                 quat::withinAngleOfSine<T>(zRaw, expected, agreementSine_);
         if (agrees) state_.accelListening = false;
         trackAccelDisagreement(!used || status_.accelInnovationWeight < T(0.5),
                                gravityOnly && state_.restTime > T(0), zRaw);
@@ -942,6 +945,7 @@ class Ekf {
     }
 
     EkfParams<T> params_;
+    T agreementSine_{0};  // sin(params_.initAgreementAngle), for quat::withinAngleOfSine
     EkfState<T> state_;
     EkfStatus<T> status_;
     ReferenceFigures referenceFigures_;

@@ -118,13 +118,18 @@ T angleBetweenVectors(const Vec3<T>& a, const Vec3<T>& b) {
     return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-// angleBetweenVectors(a, b) < maxAngle for maxAngle under pi/2, without a square root or an
-// arctangent (a test in the firmware's 100 Hz loop, in soft floating point): |a x b| <
-// sin(maxAngle) |a| |b| on the same side.
+// angleBetweenVectors(a, b) < maxAngle for maxAngle under pi/2, given as sinMaxAngle =
+// sin(maxAngle), without a square root or an arctangent (a test in the firmware's 100 Hz loop,
+// in soft floating point): |a x b| < sin(maxAngle) |a| |b| on the same side.
+template <typename T>
+bool withinAngleOfSine(const Vec3<T>& a, const Vec3<T>& b, T sinMaxAngle) {
+    return a.dot(b) > T(0) &&
+           a.cross(b).squaredNorm() < sinMaxAngle * sinMaxAngle * a.squaredNorm() * b.squaredNorm();
+}
+
 template <typename T>
 bool withinAngle(const Vec3<T>& a, const Vec3<T>& b, T maxAngle) {
-    const T s = std::sin(maxAngle);
-    return a.dot(b) > T(0) && a.cross(b).squaredNorm() < s * s * a.squaredNorm() * b.squaredNorm();
+    return withinAngleOfSine(a, b, std::sin(maxAngle));
 }
 
 // Quaternion from a body-to-earth rotation matrix (Shepperd's method).

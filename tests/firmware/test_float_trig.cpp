@@ -16,17 +16,18 @@ using imu::fw::cortexm::cosFloat;
 using imu::fw::cortexm::kTrigLargestArgument;
 using imu::fw::cortexm::sinFloat;
 
-// Largest |error| of sinFloat and cosFloat against std::sin / std::cos in double, for `samples`
-// uniform arguments in [-limit, limit].
+// The larger |error| of sinFloat(x) and cosFloat(x) against std::sin / std::cos in double.
+double errorAt(float x) {
+    return std::max(std::abs(double(sinFloat(x)) - std::sin(double(x))),
+                    std::abs(double(cosFloat(x)) - std::cos(double(x))));
+}
+
+// Largest errorAt over `samples` uniform arguments in [-limit, limit].
 double worstError(float limit, int samples, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> argument(-limit, limit);
     double worst = 0;
-    for (int i = 0; i < samples; ++i) {
-        const float x = argument(rng);
-        worst = std::max(worst, std::abs(double(sinFloat(x)) - std::sin(double(x))));
-        worst = std::max(worst, std::abs(double(cosFloat(x)) - std::cos(double(x))));
-    }
+    for (int i = 0; i < samples; ++i) worst = std::max(worst, errorAt(argument(rng)));
     return worst;
 }
 
@@ -38,10 +39,7 @@ TEST(FloatTrig, MatchesDoublePrecisionWhereTheFilterWorks) {
     }
     // Every float step near the quadrant edges, where the reduction picks k.
     double worst = 0;
-    for (float x = -7.0f; x <= 7.0f; x += 1e-4f) {
-        worst = std::max(worst, std::abs(double(sinFloat(x)) - std::sin(double(x))));
-        worst = std::max(worst, std::abs(double(cosFloat(x)) - std::cos(double(x))));
-    }
+    for (float x = -7.0f; x <= 7.0f; x += 1e-4f) worst = std::max(worst, errorAt(x));
     std::printf("sweep over [-7, 7] rad: worst error %.1e\n", worst);
     EXPECT_LE(worst, 1.5e-7);
 }

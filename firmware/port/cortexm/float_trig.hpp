@@ -49,6 +49,20 @@ inline Reduced reduce(float x) {
     return {r, static_cast<std::uint32_t>(k) & 3u};
 }
 
+// sin(r + q pi/2).
+inline float sinOfQuadrant(float r, std::uint32_t q) {
+    switch (q & 3u) {
+        case 0:
+            return sinKernel(r);
+        case 1:
+            return cosKernel(r);
+        case 2:
+            return -sinKernel(r);
+        default:
+            return -cosKernel(r);
+    }
+}
+
 }  // namespace detail
 
 // pi/4: no reduction needed (most of the filter's arguments: half rotation steps).
@@ -58,32 +72,14 @@ inline float sinFloat(float x) {
     if (x <= kTrigKernelArgument && x >= -kTrigKernelArgument) return detail::sinKernel(x);
     if (x != x || x - x != 0.0f) return x - x;  // NaN or infinity: NaN
     const detail::Reduced d = detail::reduce(x);
-    switch (d.quadrant) {
-        case 0:
-            return detail::sinKernel(d.r);
-        case 1:
-            return detail::cosKernel(d.r);
-        case 2:
-            return -detail::sinKernel(d.r);
-        default:
-            return -detail::cosKernel(d.r);
-    }
+    return detail::sinOfQuadrant(d.r, d.quadrant);
 }
 
 inline float cosFloat(float x) {
     if (x <= kTrigKernelArgument && x >= -kTrigKernelArgument) return detail::cosKernel(x);
     if (x != x || x - x != 0.0f) return x - x;
     const detail::Reduced d = detail::reduce(x);
-    switch (d.quadrant) {
-        case 0:
-            return detail::cosKernel(d.r);
-        case 1:
-            return -detail::sinKernel(d.r);
-        case 2:
-            return -detail::cosKernel(d.r);
-        default:
-            return detail::sinKernel(d.r);
-    }
+    return detail::sinOfQuadrant(d.r, d.quadrant + 1u);  // cos x = sin(x + pi/2)
 }
 
 }  // namespace imu::fw::cortexm
