@@ -38,7 +38,8 @@ class Ekf {
     using StateMatrix = ekf::StateMatrix<T>;
     using AccelBiasModel = ekf::AccelBiasModel<T>;
 
-    explicit Ekf(const EkfParams<T>& params = EkfParams<T>{}) { setParams(params); }
+    explicit Ekf(const EkfParams<T>& params = EkfParams<T>{})
+        : params_(params), agreementSine_(std::sin(params.initAgreementAngle)) {}
 
     const EkfParams<T>& params() const { return params_; }
     void setParams(const EkfParams<T>& params) {
