@@ -97,8 +97,14 @@ TEST_F(ReplayFixture, PauseStopsTheClockAndSeekJumps) {
     const auto next = file->lowerBound(file->startUs() + 12'500'000);
     EXPECT_GT(link.recordsDelivered(), delivered);
     EXPECT_GE(file->timeUs(next), file->startUs() + 12'500'000);
-    link.seek(-3);  // still playing: the clock may have moved on a little since the seek
-    EXPECT_NEAR(link.logTime(), 0.0, 0.05);
+    // Still playing: the clock moves on from 0 at 1x, by at most the wall time since the seek
+    // (bounded by that time, not by a fixed figure: a loaded machine can pause this thread).
+    const auto beforeSeek = Clock::now();
+    link.seek(-3);
+    const double afterSeek = link.logTime();
+    const double wallSinceSeek = std::chrono::duration<double>(Clock::now() - beforeSeek).count();
+    EXPECT_GE(afterSeek, 0.0);
+    EXPECT_LE(afterSeek, wallSinceSeek + 1e-3);
     link.seek(1e9);
     EXPECT_NEAR(link.logTime(), file->durationS(), 1e-5);
 }
