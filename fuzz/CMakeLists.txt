@@ -48,8 +48,8 @@ foreach(target ${one_source_targets})
 endforeach()
 
 # Known failures, run by scripts/fuzz only when named: set(IMU_FUZZ_KNOWN_FAILING TARGET...) with
-# the issue that tracks them, their inputs in known/TARGET/. None now: ekf_recovery's thirteen
-# findings (issue #15) are fixed and are seeds in corpus/ekf/.
+# the issue that tracks them, their inputs in known/TARGET/. None now: ekf_recovery's fourteen
+# findings (issue #15) meet the bound and are seeds in corpus/ekf/.
 set(IMU_FUZZ_KNOWN_FAILING)
 # The EKF's recovery after garbage: fuzz_ekf.cpp with the tilt bound after the clean data.
 add_executable(fuzz_ekf_recovery fuzz_ekf.cpp)

@@ -125,4 +125,30 @@ inline double extraSecondsTheReadingsCannotTell(const fw::app::AttitudeFilter& f
     return p.accelRecoveryVelocity / (2 * g * std::sin(tilt / 2)) + 1;
 }
 
+// The bound over a rest period. A tilt error can move at rest (heading updates through the
+// correlations garbage left in P turn it), from an axis the readings cannot tell to one they can;
+// the filter's rest witness then needs accelRecoveryRestS of readings that tell (a fuzz finding,
+// session 18: the field could tell the error from 9.2 s at rest on, the filter levelled at
+// 10.2 s). observe() after every cycle at rest; extraSeconds() is the time the filter may take
+// beyond restS, the seconds at rest so far: the velocity's for an error the readings cannot tell,
+// else what is left of accelRecoveryRestS (plus half a second) since they began to tell.
+class RecoveryBound {
+  public:
+    void observe(double restS, const fw::app::AttitudeFilter& filter) {
+        const bool tells = extraSecondsTheReadingsCannotTell(filter) == 0;
+        if (tells && !telling_) tellingSinceS_ = restS;
+        telling_ = tells;
+    }
+    double extraSeconds(double restS, const fw::app::AttitudeFilter& filter) const {
+        const double cannotTell = extraSecondsTheReadingsCannotTell(filter);
+        if (cannotTell > 0 || !telling_) return cannotTell;
+        const double witness = tellingSinceS_ + filter.ekf().params().accelRecoveryRestS + 0.5;
+        return std::max(0.0, witness - restS);
+    }
+
+  private:
+    double tellingSinceS_ = 0;
+    bool telling_ = false;
+};
+
 }  // namespace imu::fuzz

@@ -46,9 +46,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::feedGarbage(run, data, size, checkAttitude);
     // IMU_FUZZ_EKF_TRACE=SECONDS (running one input): print the tilt each second for longer.
     static const char* trace = std::getenv("IMU_FUZZ_EKF_TRACE");
+    fuzz::RecoveryBound bound;
     fuzz::restFor(run, trace ? std::atof(trace) : kRecoverySeconds,
-                  [](int i, const fw::app::AttitudeFilter& filter) {
+                  [&bound](int i, const fw::app::AttitudeFilter& filter) {
                       checkAttitude(filter);
+                      bound.observe((i + 1) / 100.0, filter);
                       if (trace && i % 100 == 99)
                           std::fprintf(stderr, "t %3d s tilt %.3f deg\n", (i + 1) / 100,
                                        fuzz::tiltDeg(filter.attitude()));
@@ -58,7 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #ifdef IMU_FUZZ_EKF_RECOVERY
     const double tilt = fuzz::tiltDeg(run.filter.attitude());
     if (!(tilt <= kTiltBoundDeg)) {
-        const double extra = fuzz::extraSecondsTheReadingsCannotTell(run.filter);
+        const double extra = bound.extraSeconds(kRecoverySeconds, run.filter);
         fuzz::restFor(run, extra, [](int, const auto& filter) { checkAttitude(filter); });
         const double after = fuzz::tiltDeg(run.filter.attitude());
         if (!(after <= kTiltBoundDeg)) {

@@ -5,11 +5,12 @@
 // off at rest; the fifth, recovery_stale_covariance_*; the sixth, confident_wrong_bias_*: a bias
 // 0.02 rad/s off and confident; the seventh, gated_tilt_9deg_learned_reference_*: a field
 // reference learned through a wrong tilt; the eighth, *_agreement_mid_convergence_*: the same,
-// through one sample taken for agreement half way down from 108 deg; the *_session16 ones, README):
-// after the garbage, 10 s of clean data at rest must
-// bring the firmware's tilt within 2 deg (the fuzz target's invariant; longer only for an error
-// no reading at rest can tell from a steady acceleration, ekf_garbage.hpp), and 2 s within 2 deg
-// for the finding. The attitude stays finite and unit throughout.
+// through one sample taken for agreement half way down from 108 deg; the *_session16 and
+// *_session18 ones, README): after the garbage, 10 s of clean data at rest must bring the
+// firmware's tilt within 2 deg (the fuzz target's invariant; longer only for an error no reading
+// at rest can tell from a steady acceleration, or one they began to tell late in the rest period:
+// RecoveryBound, ekf_garbage.hpp), and 2 s within 2 deg for the finding. The attitude
+// stays finite and unit throughout.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,8 +31,8 @@ std::vector<std::uint8_t> readBytes(const std::filesystem::path& path) {
 
 struct Recovery {
     double tiltAt2s = 0, tiltAt10s = 0;
-    // After the extra time for an error no reading at rest can tell from a steady acceleration
-    // (ekf_garbage.hpp), when the tilt is still over 2 deg at 10 s; else the tilt at 10 s.
+    // After the extra time RecoveryBound grants (ekf_garbage.hpp), when the tilt is still over
+    // 2 deg at 10 s; else the tilt at 10 s.
     double extraS = 0, tiltAtBound = 0;
     unsigned implausible = 0;
 };
@@ -45,14 +46,16 @@ Recovery replay(const std::filesystem::path& path) {
         ASSERT_NEAR(filter.attitude().norm(), 1.0f, 1e-3f);
     });
     Recovery r;
-    imu::fuzz::restFor(run, 10, [&r](int i, const auto& filter) {
+    imu::fuzz::RecoveryBound bound;
+    imu::fuzz::restFor(run, 10, [&r, &bound](int i, const auto& filter) {
         if (i == 199) r.tiltAt2s = imu::fuzz::tiltDeg(filter.attitude());
+        bound.observe((i + 1) / 100.0, filter);
     });
     EXPECT_TRUE(run.filter.attitude().allFinite()) << path;
     r.tiltAt10s = r.tiltAtBound = imu::fuzz::tiltDeg(run.filter.attitude());
     r.implausible = run.filter.ekf().status().counters.implausible;
     if (r.tiltAt10s > 2.0) {
-        r.extraS = imu::fuzz::extraSecondsTheReadingsCannotTell(run.filter);
+        r.extraS = bound.extraSeconds(10, run.filter);
         imu::fuzz::restFor(run, r.extraS, [](int, const auto&) {});
         r.tiltAtBound = imu::fuzz::tiltDeg(run.filter.attitude());
     }
