@@ -97,6 +97,7 @@ bool setParam(const std::string& spec) {
         {"accelRecoveryVelocity", &EkfParams<double>::accelRecoveryVelocity},
         {"magRecoveryS", &EkfParams<double>::magRecoveryS},
         {"magRelearnS", &EkfParams<double>::magRelearnS},
+        {"magTiltCoupling", &EkfParams<double>::magTiltCoupling},
         {"accelJumpLimit", &EkfParams<double>::accelJumpLimit},
         {"innovationGate", &EkfParams<double>::innovationGate},
         {"gyroRange", &EkfParams<double>::gyroRange},

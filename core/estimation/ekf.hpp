@@ -742,7 +742,8 @@ class Ekf {
     // Magnetometer as a heading measurement only: the field turned into the earth frame with
     // the current attitude, its horizontal direction against the reference's. The Jacobian is
     // the rotation about the earth vertical, so a disturbed field can turn the heading but
-    // never tilts the attitude directly.
+    // never tilts the attitude directly, nor through P while the accelerometer is not used
+    // (EkfParams::magTiltCoupling).
     bool headingUpdate(const Vec3& z) {
         const Quat q = state_.x.template segment<4>(ekf::kQ);
         const Vec3 m = quat::rotateBodyToEarth<T>(q, z);
@@ -766,9 +767,24 @@ class Ekf {
             r /= status_.magInnovationWeight;
             s = h.dot(pht.template head<4>()) + r;
         }
+        // EkfParams::magTiltCoupling: the gain's tilt part (the quaternion rows off the vertical
+        // turn u and off q) scaled by `coupling`, k = a / s with a = ph - d. Joseph form for that
+        // gain: P - k ph^T - ph k^T + s k k^T = P - a a^T / s - (a d^T + d a^T) / s.
+        const T coupling = status_.accel == SensorVerdict::Used ? T(1) : params_.magTiltCoupling;
+        const bool reduced = coupling != T(1);
+        StateVector a = pht;
+        Vec4 d = Vec4::Zero();
+        if (reduced) {
+            const Quat qn = quat::normalized<T>(q);
+            const Vec4 u = verticalTurn(qn);
+            const Vec4 pq = pht.template head<4>();
+            d = (T(1) - coupling) * (pq - u * u.dot(pq) - qn * qn.dot(pq));
+            a.template head<4>() -= d;
+        }
         ekf::ScalarUpdateSequence<T, 1> update;
-        update.add(state_.x, pht, s, y);
+        update.add(state_.x, a, s, y);
         update.apply(P);
+        if (reduced) ekf::subtractQuaternionRowsRankTwo(P, a, d, T(1) / s);
         renormalisePending_ = true;
         return true;
     }

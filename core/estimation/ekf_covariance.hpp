@@ -81,6 +81,18 @@ StateVector<T> covarianceTimesQuaternionRow(const StateMatrix<T>& P,
     return P.template leftCols<4>().lazyProduct(h);
 }
 
+// P -= (a d^T + d a^T) * scale for a vector d that is non-zero on the quaternion only.
+template <typename T>
+void subtractQuaternionRowsRankTwo(StateMatrix<T>& P, const StateVector<T>& a,
+                                   const Eigen::Matrix<T, 4, 1>& d, T scale) {
+    for (int j = 0; j < kStateSize; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const T t = a[j] * d[i] * scale;
+            P(i, j) -= t;
+            P(j, i) -= t;
+        }
+}
+
 // Scalar measurements applied one after the other (each seeing the covariance the previous
 // ones left), with one pass over P at the end. Measurement l with row h_l needs
 // P_{l-1} h_l = P h_l - sum_{m<l} k_m (p_m . h_l), where p_m = P_{m-1} h_m and k_m = p_m / s_m,

@@ -117,6 +117,14 @@ struct EkfParams {
     // off by more than twice that. A real acceleration leaves the estimate the one that matches.
     // Needs a fixed field reference (configured, or learned); 0 disables.
     T accelRecoveryDipMargin{T(0.0175)};
+    // The heading update's gain on the tilt, unitless (1 = the optimal gain, 0 = none), while
+    // the accelerometer is not used (this cycle's verdict not Used: gated, de-weighted out,
+    // held). The correlations in P then carry the heading correction into a tilt nothing
+    // checks: a confident filter with the accelerometer gated was tilted 2-3 deg over 6 s at
+    // rest by heading updates alone (a fuzz finding), and a field turned by iron would do the
+    // same under a sustained acceleration. With the accelerometer in use the full gain is kept
+    // (the tumble profile's roll is 0.16 deg instead of 0.15 without it).
+    T magTiltCoupling{T(0)};
     // When the heading update has been de-weighted (innovation test) for this long, s, the
     // heading uncertainty (only the rotation about the vertical) is raised to
     // initialAttitudeSigma, so a long-wrong heading turns to the field again. Disturbances

@@ -67,7 +67,24 @@ struct DenseFilter {
         P = IKH * P * IKH.transpose() + K * R * K.transpose();
     }
 
-    void step(double dt, const Vec3& gyro, const Vec3& accel, const Vec3& mag) {
+    // The scalar update with the gain's tilt part scaled by `coupling`
+    // (EkfParams::magTiltCoupling), Joseph form for that gain.
+    void headingUpdate(const Eigen::Matrix<double, 1, ekf::kStateSize>& H, double y, double r,
+                       double coupling) {
+        const double s = (H * P * H.transpose())(0, 0) + r;
+        StateVector K = P * H.transpose() / s;
+        const Quat u = x.segment<4>(0).normalized();
+        const Quat v(-u[3], -u[2], u[1], u[0]);  // the vertical turn
+        const Eigen::Matrix4d heading = v * v.transpose() + u * u.transpose();
+        const Eigen::Matrix4d tilt = Eigen::Matrix4d::Identity() - heading;
+        K.segment<4>(0) = heading * K.segment<4>(0) + coupling * tilt * K.segment<4>(0);
+        x += K * y;
+        const StateMatrix IKH = StateMatrix::Identity() - K * H;
+        P = IKH * P * IKH.transpose() + K * r * K.transpose();
+    }
+
+    void step(double dt, const Vec3& gyro, const Vec3& accel, const Vec3& mag,
+              bool accelValid = true) {
         // Prediction.
         const StateMatrix phi = ekf::transitionMatrix(x, dt);
         x = ekf::processModel(x, dt);
@@ -84,15 +101,7 @@ struct DenseFilter {
                   p.gyroNoise * p.gyroNoise);
 
         // Accelerometer, de-weighted by | |a| - g | and by the soft innovation threshold.
-        const double e = std::abs(accel.norm() - p.gravity) / p.accelDeweightScale;
-        double r = p.accelNoise * p.accelNoise * (1 + e * e);
-        const Vec3 ref(0, 0, -p.gravity);
-        const Eigen::Matrix<double, 3, ekf::kStateSize> Ha = ekf::vectorJacobian(x, ref);
-        const Vec3 ya = accel - ekf::accelModel(x, p.gravity);
-        const Eigen::Matrix3d S = Ha * P * Ha.transpose() + r * Eigen::Matrix3d::Identity();
-        const double d2 = ya.dot(S.inverse() * ya);
-        if (d2 > p.accelInnovationThreshold) r *= d2 / p.accelInnovationThreshold;
-        update<3>(Ha, ya, r);
+        if (accelValid) accelUpdate(accel);
 
         // Magnetometer as heading: the horizontal field direction against the reference's.
         const Quat q = x.segment<4>(0);
@@ -106,8 +115,20 @@ struct DenseFilter {
         const double s = (Hm * P * Hm.transpose())(0, 0) + rm;
         const double soft = p.magInnovationThreshold / 3;
         if (ym * ym / s > soft) rm /= soft * s / (ym * ym);
-        update<1>(Hm, Eigen::Matrix<double, 1, 1>(ym), rm);
+        headingUpdate(Hm, ym, rm, accelValid ? 1.0 : p.magTiltCoupling);
         normalise();  // once per cycle, after every sensor
+    }
+
+    void accelUpdate(const Vec3& accel) {
+        const double e = std::abs(accel.norm() - p.gravity) / p.accelDeweightScale;
+        double r = p.accelNoise * p.accelNoise * (1 + e * e);
+        const Vec3 ref(0, 0, -p.gravity);
+        const Eigen::Matrix<double, 3, ekf::kStateSize> Ha = ekf::vectorJacobian(x, ref);
+        const Vec3 ya = accel - ekf::accelModel(x, p.gravity);
+        const Eigen::Matrix3d S = Ha * P * Ha.transpose() + r * Eigen::Matrix3d::Identity();
+        const double d2 = ya.dot(S.inverse() * ya);
+        if (d2 > p.accelInnovationThreshold) r *= d2 / p.accelInnovationThreshold;
+        update<3>(Ha, ya, r);
     }
 };
 
@@ -165,32 +186,56 @@ ImuSample<double> sampleAt(double t, const Case& c) {
     return s;
 }
 
-TEST(EkfStructured, OneStepEqualsDenseReferenceOnRandomStates) {
+struct Worst {
+    double x = 0, P = 0;  // largest state difference; largest P difference relative to |P|
+};
+
+// One step of both filters from 300 random states (every third at 286 Hz), all sensors used
+// but the accelerometer when accelValid is false.
+Worst oneStepOnRandomStates(unsigned seed, bool accelValid) {
     const Vec3 magRef(38.77, -1.18, 24.15);
-    std::mt19937 rng(12);
-    double worstX = 0, worstP = 0;
+    std::mt19937 rng(seed);
+    Worst w;
     for (int trial = 0; trial < 300; ++trial) {
         const Case c = randomCase(rng, magRef);
         const double dt = trial % 3 == 0 ? 0.0035 : 0.01;  // 286 Hz and 100 Hz
         Ekf<double> ekf = filterAt(c, magRef, 1.0);
-        ekf.step(sampleAt(1.0 + dt, c));
-        ASSERT_EQ(ekf.status().gyro, SensorVerdict::Used);
-        ASSERT_EQ(ekf.status().accel, SensorVerdict::Used);
-        ASSERT_EQ(ekf.status().mag, SensorVerdict::Used);
+        ImuSample<double> s = sampleAt(1.0 + dt, c);
+        s.accelValid = accelValid;
+        ekf.step(s);
+        EXPECT_EQ(ekf.status().gyro, SensorVerdict::Used);
+        EXPECT_EQ(ekf.status().accel, accelValid ? SensorVerdict::Used : SensorVerdict::NotPresent);
+        EXPECT_EQ(ekf.status().mag, SensorVerdict::Used);
 
         DenseFilter ref{referenceParams(), c.x, c.P, magRef};
-        ref.step(dt, c.gyro, c.accel, c.mag);
-        worstX = std::max(worstX, (ekf.state().x - ref.x).cwiseAbs().maxCoeff());
-        worstP = std::max(
-            worstP, (ekf.state().P - ref.P).cwiseAbs().maxCoeff() / ref.P.cwiseAbs().maxCoeff());
+        ref.step(dt, c.gyro, c.accel, c.mag, accelValid);
+        w.x = std::max(w.x, (ekf.state().x - ref.x).cwiseAbs().maxCoeff());
+        w.P = std::max(w.P,
+                       (ekf.state().P - ref.P).cwiseAbs().maxCoeff() / ref.P.cwiseAbs().maxCoeff());
         // The structured P is exactly symmetric (one triangle, mirrored).
-        ASSERT_EQ(ekf.state().P, ekf.state().P.transpose());
+        EXPECT_EQ(ekf.state().P, ekf.state().P.transpose());
     }
-    std::printf("structured vs dense step: state %.2e, covariance %.2e (relative)\n", worstX,
-                worstP);
+    return w;
+}
+
+TEST(EkfStructured, OneStepEqualsDenseReferenceOnRandomStates) {
+    const Worst w = oneStepOnRandomStates(12, true);
+    std::printf("structured vs dense step: state %.2e, covariance %.2e (relative)\n", w.x, w.P);
     // The README: within 3e-15 on the state, 2e-12 relative on P (rounding only).
-    EXPECT_LT(worstX, 3e-15);
-    EXPECT_LT(worstP, 2e-12);
+    EXPECT_LT(w.x, 3e-15);
+    EXPECT_LT(w.P, 2e-12);
+}
+
+// With the accelerometer out the heading update's gain loses its tilt part
+// (EkfParams::magTiltCoupling) and P follows the Joseph form for that gain.
+TEST(EkfStructured, StepWithTheAccelerometerOutEqualsDenseReference) {
+    const Worst w = oneStepOnRandomStates(21, false);
+    std::printf(
+        "structured vs dense step, accelerometer out: state %.2e, covariance %.2e "
+        "(relative)\n",
+        w.x, w.P);
+    EXPECT_LT(w.x, 3e-15);
+    EXPECT_LT(w.P, 2e-12);
 }
 
 TEST(EkfStructured, TumblingRunEqualsDenseReference) {
