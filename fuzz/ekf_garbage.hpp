@@ -18,6 +18,8 @@
 
 namespace imu::fuzz {
 
+inline constexpr std::uint64_t kCycleUs = 10000;  // the firmware's 100 Hz cycle
+inline constexpr double kCycleS = double(kCycleUs) * 1e-6;
 inline constexpr std::size_t kMaxGarbageCycles = 500;  // 5 s at 100 Hz
 inline constexpr std::size_t kGarbageRecord = 1 + 9 * 4;
 
@@ -64,7 +66,7 @@ void feedGarbage(GarbageRun& run, const std::uint8_t* data, std::size_t size, Ch
         s.gyro = quat::Vec3<float>(v[0], v[1], v[2]);
         s.accel = quat::Vec3<float>(v[3], v[4], v[5]);
         s.mag = quat::Vec3<float>(v[6], v[7], v[8]);
-        run.nowUs += 10000 * (1 + (flags >> 4));
+        run.nowUs += kCycleUs * (1 + (flags >> 4));
         run.filter.update(s, run.nowUs);
         check(run.filter);
     }
@@ -91,8 +93,8 @@ inline double tiltDeg(const quat::Quat<float>& q) {
 template <typename EachCycle>
 void restFor(GarbageRun& run, double seconds, EachCycle&& eachCycle) {
     const fw::app::BodySample rest = restSample();
-    for (int i = 0, n = int(seconds * 100); i < n; ++i) {
-        run.nowUs += 10000;
+    for (int i = 0, n = int(seconds / kCycleS); i < n; ++i) {
+        run.nowUs += kCycleUs;
         run.filter.update(rest, run.nowUs);
         eachCycle(i, run.filter);
     }
@@ -129,24 +131,26 @@ inline double extraSecondsTheReadingsCannotTell(const fw::app::AttitudeFilter& f
 // correlations garbage left in P turn it), from an axis the readings cannot tell to one they can;
 // the filter's rest witness then needs accelRecoveryRestS of readings that tell (a fuzz finding,
 // session 18: the field could tell the error from 9.2 s at rest on, the filter levelled at
-// 10.2 s). observe() after every cycle at rest; extraSeconds() is the time the filter may take
-// beyond restS, the seconds at rest so far: the velocity's for an error the readings cannot tell,
-// else what is left of accelRecoveryRestS (plus half a second) since they began to tell.
+// 10.2 s). observe() after every cycle at rest (restFor's); extraSeconds() is the time the filter
+// may take beyond the rest observed so far: the velocity's for an error the readings cannot
+// tell, else what is left of accelRecoveryRestS (plus half a second) since they began to tell.
 class RecoveryBound {
   public:
-    void observe(double restS, const fw::app::AttitudeFilter& filter) {
+    void observe(const fw::app::AttitudeFilter& filter) {
+        restS_ += kCycleS;
         const bool tells = extraSecondsTheReadingsCannotTell(filter) == 0;
-        if (tells && !telling_) tellingSinceS_ = restS;
+        if (tells && !telling_) tellingSinceS_ = restS_;
         telling_ = tells;
     }
-    double extraSeconds(double restS, const fw::app::AttitudeFilter& filter) const {
+    double extraSeconds(const fw::app::AttitudeFilter& filter) const {
         const double cannotTell = extraSecondsTheReadingsCannotTell(filter);
         if (cannotTell > 0 || !telling_) return cannotTell;
         const double witness = tellingSinceS_ + filter.ekf().params().accelRecoveryRestS + 0.5;
-        return std::max(0.0, witness - restS);
+        return std::max(0.0, witness - restS_);
     }
 
   private:
+    double restS_ = 0;  // observed at rest so far
     double tellingSinceS_ = 0;
     bool telling_ = false;
 };

@@ -27,8 +27,10 @@ using namespace imu;
 namespace {
 
 #ifdef IMU_FUZZ_EKF_RECOVERY
+constexpr bool kRecoveryTarget = true;
 constexpr double kRecoverySeconds = 10;
 #else
+constexpr bool kRecoveryTarget = false;
 constexpr double kRecoverySeconds = 0.5;  // enough to see clean data handled; keeps it fast
 #endif
 constexpr double kTiltBoundDeg = 2;
@@ -50,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::restFor(run, trace ? std::atof(trace) : kRecoverySeconds,
                   [&bound](int i, const fw::app::AttitudeFilter& filter) {
                       checkAttitude(filter);
-                      bound.observe((i + 1) / 100.0, filter);
+                      if (kRecoveryTarget) bound.observe(filter);
                       if (trace && i % 100 == 99)
                           std::fprintf(stderr, "t %3d s tilt %.3f deg\n", (i + 1) / 100,
                                        fuzz::tiltDeg(filter.attitude()));
@@ -60,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #ifdef IMU_FUZZ_EKF_RECOVERY
     const double tilt = fuzz::tiltDeg(run.filter.attitude());
     if (!(tilt <= kTiltBoundDeg)) {
-        const double extra = bound.extraSeconds(kRecoverySeconds, run.filter);
+        const double extra = bound.extraSeconds(run.filter);
         fuzz::restFor(run, extra, [](int, const auto& filter) { checkAttitude(filter); });
         const double after = fuzz::tiltDeg(run.filter.attitude());
         if (!(after <= kTiltBoundDeg)) {

@@ -49,13 +49,13 @@ Recovery replay(const std::filesystem::path& path) {
     imu::fuzz::RecoveryBound bound;
     imu::fuzz::restFor(run, 10, [&r, &bound](int i, const auto& filter) {
         if (i == 199) r.tiltAt2s = imu::fuzz::tiltDeg(filter.attitude());
-        bound.observe((i + 1) / 100.0, filter);
+        bound.observe(filter);
     });
     EXPECT_TRUE(run.filter.attitude().allFinite()) << path;
     r.tiltAt10s = r.tiltAtBound = imu::fuzz::tiltDeg(run.filter.attitude());
     r.implausible = run.filter.ekf().status().counters.implausible;
     if (r.tiltAt10s > 2.0) {
-        r.extraS = bound.extraSeconds(10, run.filter);
+        r.extraS = bound.extraSeconds(run.filter);
         imu::fuzz::restFor(run, r.extraS, [](int, const auto&) {});
         r.tiltAtBound = imu::fuzz::tiltDeg(run.filter.attitude());
     }
