@@ -13,6 +13,7 @@
 
 #include "estimation/accuracy.hpp"
 #include "estimation/filter_runner.hpp"
+#include "estimation/reference_frames.hpp"
 #include "io/imu_csv.hpp"
 #include "math/frames.hpp"
 #include "math/units.hpp"
@@ -59,6 +60,10 @@ bool loadTrial(const fs::path& csv, Trial& out) {
 
 struct Score {
     double total = 0, heading = 0, inclination = 0, inclinationMax = 0;
+    // Diagnostic: the inclination RMS against the reference corrected by the mounting and world
+    // tilt fitted to this filter's estimate (reference_frames.hpp).
+    double inclinationFramesFitted = 0;
+    quat::Vec3<double> mountingDeg = quat::Vec3<double>::Zero();  // M as a rotation vector, FLU
 };
 
 // --set NAME=VALUE: one EkfParams field, for trying a tuning on the whole set.
@@ -126,6 +131,7 @@ struct EkfDiagnostics {
     EkfCounters counters;
     bench::ReferenceFloor rest, alignedRest;
     Score aligned;  // the score against the aligned reference
+    Score frames;   // the filter's score with its fitted frames
 };
 
 Score score(const Trial& trial, estimation::FilterKind kind, EkfDiagnostics* diagnostics) {
@@ -140,6 +146,10 @@ Score score(const Trial& trial, estimation::FilterKind kind, EkfDiagnostics* dia
         return Score{units::radToDeg(rep.total.rms), units::radToDeg(rep.heading.rms),
                      units::radToDeg(rep.inclination.rms), units::radToDeg(rep.inclination.max)};
     };
+    const estimation::ReferenceFrames frames =
+        estimation::fitReferenceFrames(estimation::pairWithTruth(trial.truth, run.records, 0.0));
+    const double fitted =
+        scoreAgainst(estimation::correctedReference(trial.truth, frames)).inclination;
     if (diagnostics) {
         const auto floor = [&](const std::vector<estimation::AttitudeRecord>& truth,
                                bench::StillThresholds still) {
@@ -150,7 +160,10 @@ Score score(const Trial& trial, estimation::FilterKind kind, EkfDiagnostics* dia
         diagnostics->alignedRest = floor(trial.alignedTruth, bench::kAtRest);
         diagnostics->aligned = scoreAgainst(trial.alignedTruth);
     }
-    return scoreAgainst(trial.truth);
+    Score s = scoreAgainst(trial.truth);
+    s.inclinationFramesFitted = fitted;
+    s.mountingDeg = quat::toRotationVector(frames.mounting) / units::kRadPerDeg;
+    return s;
 }
 
 int usage() {
@@ -224,7 +237,7 @@ int main(int argc, char** argv) {
     for (auto k : kinds) std::printf(" | %-34s", estimation::filterName(k));
     std::printf(
         " | ekf recoveries, rest s | at rest: n, accel, ekf | aligned by: deg, rest accel, ekf "
-        "incl\n");
+        "incl | frames fitted: ekf incl, mounting x y z deg\n");
     std::vector<Score> sums(kinds.size());
     std::vector<double> worstIncl(kinds.size(), 0.0);
     EkfDiagnostics mean;
@@ -240,12 +253,16 @@ int main(int argc, char** argv) {
             sums[i].total += s.total;
             sums[i].heading += s.heading;
             sums[i].inclination += s.inclination;
+            sums[i].inclinationFramesFitted += s.inclinationFramesFitted;
+            if (ekf) d.frames = s;
             worstIncl[i] = std::max(worstIncl[i], s.inclination);
         }
-        std::printf(" | %u, %.1f | %zu, %.2f, %.2f | %.2f, %.2f, %.2f\n", d.counters.recoveries,
-                    d.counters.restUpdates / 100.0, d.rest.samples, d.rest.accelRmsDeg,
-                    d.rest.estimateRmsDeg, t.alignment.angleDeg, d.alignedRest.accelRmsDeg,
-                    d.aligned.inclination);
+        std::printf(" | %u, %.1f | %zu, %.2f, %.2f | %.2f, %.2f, %.2f | %.2f, %5.2f %5.2f %5.2f\n",
+                    d.counters.recoveries, d.counters.restUpdates / 100.0, d.rest.samples,
+                    d.rest.accelRmsDeg, d.rest.estimateRmsDeg, t.alignment.angleDeg,
+                    d.alignedRest.accelRmsDeg, d.aligned.inclination,
+                    d.frames.inclinationFramesFitted, d.frames.mountingDeg[0],
+                    d.frames.mountingDeg[1], d.frames.mountingDeg[2]);
         mean.rest.accelRmsDeg += d.rest.accelRmsDeg;
         mean.rest.estimateRmsDeg += d.rest.estimateRmsDeg;
         mean.alignedRest.accelRmsDeg += d.alignedRest.accelRmsDeg;
@@ -275,5 +292,13 @@ int main(int argc, char** argv) {
         "reference_floor.hpp). The\naccelerometer then disagrees with it by %.2f deg at rest, and "
         "the EKF's mean inclination RMSE\nover the whole run would be %.2f deg.\n",
         alignmentSum / n, mean.alignedRest.accelRmsDeg / n, mean.aligned.inclination / n);
+    std::printf(
+        "\nDiagnostic, not the score: the reference corrected by a fixed mounting (body axes) and "
+        "world tilt\nfitted per trial to each filter's own estimate (reference_frames.hpp), mean "
+        "inclination RMSE:");
+    for (std::size_t i = 0; i < kinds.size(); ++i)
+        std::printf("%s %s %.2f deg", i ? "," : "", estimation::filterName(kinds[i]),
+                    sums[i].inclinationFramesFitted / n);
+    std::printf(".\n");
     return 0;
 }

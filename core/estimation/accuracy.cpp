@@ -46,17 +46,10 @@ struct Accumulator {
 
 }  // namespace
 
-namespace {
-
-// Truth interpolated at each scored estimate's time, paired with the estimate.
-struct ScoredPair {
-    quat::Quat<double> truth;
-    quat::Quat<double> estimate;
-};
-
-std::vector<ScoredPair> pairUp(const std::vector<AttitudeRecord>& truth,
-                               const std::vector<AttitudeRecord>& estimate, double settleS) {
-    std::vector<ScoredPair> pairs;
+std::vector<AttitudePair> pairWithTruth(const std::vector<AttitudeRecord>& truth,
+                                        const std::vector<AttitudeRecord>& estimate,
+                                        double settleS) {
+    std::vector<AttitudePair> pairs;
     if (truth.empty() || estimate.empty()) return pairs;
     pairs.reserve(estimate.size());
     const double start = estimate.front().t + settleS;
@@ -76,8 +69,10 @@ std::vector<ScoredPair> pairUp(const std::vector<AttitudeRecord>& truth,
     return pairs;
 }
 
+namespace {
+
 // e = q_est * inv(q_true), scalar part made non-negative.
-quat::Quat<double> errorQuaternion(const ScoredPair& p) {
+quat::Quat<double> errorQuaternion(const AttitudePair& p) {
     quat::Quat<double> e = quat::multiply(p.estimate, quat::conjugate(p.truth));
     if (e[0] < 0) e = -e;
     return e;
@@ -92,7 +87,7 @@ double inclination(const quat::Quat<double>& e) {
 }
 
 // Circular mean of the heading error over the run.
-double meanHeadingOffset(const std::vector<ScoredPair>& pairs) {
+double meanHeadingOffset(const std::vector<AttitudePair>& pairs) {
     double s = 0, c = 0;
     for (const auto& p : pairs) {
         const double h = signedHeading(errorQuaternion(p));
@@ -108,7 +103,7 @@ AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
                                 const std::vector<AttitudeRecord>& estimate, double settleS,
                                 HeadingReference heading) {
     AccuracyReport report;
-    std::vector<ScoredPair> pairs = pairUp(truth, estimate, settleS);
+    std::vector<AttitudePair> pairs = pairWithTruth(truth, estimate, settleS);
     if (heading == HeadingReference::Free) {
         report.headingOffset = meanHeadingOffset(pairs);
         const double h = report.headingOffset / 2;

@@ -35,6 +35,17 @@ enum class HeadingReference {
                // over the scored run is removed from the truth before every error is computed
 };
 
+// The truth interpolated at an estimate's time, beside the estimate.
+struct AttitudePair {
+    quat::Quat<double> truth;
+    quat::Quat<double> estimate;
+};
+
+// One pair per estimate inside the truth's time span, from (first estimate time + settleS) on.
+std::vector<AttitudePair> pairWithTruth(const std::vector<AttitudeRecord>& truth,
+                                        const std::vector<AttitudeRecord>& estimate,
+                                        double settleS);
+
 // settleS: estimates earlier than (first estimate time + settleS) are not scored.
 AccuracyReport compareAttitudes(const std::vector<AttitudeRecord>& truth,
                                 const std::vector<AttitudeRecord>& estimate, double settleS,
