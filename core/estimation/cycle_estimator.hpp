@@ -101,8 +101,7 @@ class CycleEstimator {
         lastUs_ = nowUs;
         hasTime_ = true;
         const std::uint32_t relearnsBefore = ekf_.status().counters.referenceRelearns;
-        ekf_.predict(dt);
-        ekf_.correct(s.gyro, s.gyroOk, s.accel, s.accelOk, s.mag, s.magOk);
+        ekf_.cycle(dt, s.gyro, s.gyroOk, s.accel, s.accelOk, s.mag, s.magOk);
         if (!ekf_.state().x.allFinite()) {
             ++counters_.divergences;
             restart();

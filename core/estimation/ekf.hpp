@@ -177,39 +177,12 @@ class Ekf {
     // Propagates the state dt seconds (k4, k5, k8). Negative or non-finite dt: counted, nothing
     // done, false. dt above maxDt: counted and clamped.
     bool predict(T dt) {
-        if (!state_.initialised) return false;
-        if (!std::isfinite(dt) || dt < T(0)) {
-            ++status_.counters.badTime;
-            return false;
+        const T used = beginPrediction(dt);
+        if (used < T(0)) return false;
+        if (used > T(0)) {
+            propagateAttitude(used);
+            addRateAndBiasNoise(used);
         }
-        if (dt == T(0)) return true;
-        if (dt > params_.maxDt) {
-            ++status_.counters.longDt;
-            dt = params_.maxDt;
-        }
-        ++status_.counters.predictions;
-        state_.lastDt = dt;
-        StateVector& x = state_.x;
-        StateMatrix& P = state_.P;
-        const Quat q = x.template segment<4>(ekf::kQ);
-        const ekf::RotationStep<T> step = ekf::rotationStep<T>(x.template segment<3>(ekf::kW), dt);
-        const ekf::TransitionBlocks<T> phi = ekf::transitionBlocks(q, step);
-
-        x.template segment<4>(ekf::kQ) = phi.dqdq * q;
-
-        ekf::propagateCovariance(P, phi.dqdq, phi.dqdw);
-
-        const Quat qn = x.template segment<4>(ekf::kQ);
-        const T qa = params_.attitudeRandomWalk * params_.attitudeRandomWalk * dt / T(4);
-        ekf::addTangentNoise(P, qn, qa);
-        const T qw = params_.rateRandomWalk * params_.rateRandomWalk * dt;
-        const T qb = params_.biasRandomWalk * params_.biasRandomWalk * dt;
-        for (int i = 0; i < 3; ++i) {
-            P(ekf::kW + i, ekf::kW + i) += qw;
-            P(ekf::kB + i, ekf::kB + i) += qb;
-        }
-        state_.accelFilter.addTime(dt);
-        if (state_.magMismatching) state_.magMismatchTime += dt;
         return true;
     }
 
@@ -227,19 +200,25 @@ class Ekf {
         } else {
             status_.gyro = SensorVerdict::NotPresent;
         }
-        if (accelValid) {
-            accelUpdate(accel);
-        } else {
-            state_.accelConsistent = false;
-            status_.accel = SensorVerdict::NotPresent;
+        correctAfterGyro(accel, accelValid, mag, magValid);
+    }
+
+    // One whole cycle dt seconds after the last (0: no time step). With a valid gyro reading
+    // the rate is updated before the attitude is propagated with it: the reading stands for the
+    // interval that ends with it. Propagated with the rate before it (predict() then correct()),
+    // the attitude lags one sample: 2.3 deg at 4 rad/s and 100 Hz.
+    void cycle(T dt, const Vec3& gyro, bool gyroValid, const Vec3& accel, bool accelValid,
+               const Vec3& mag, bool magValid) {
+        if (!gyroValid) {
+            predict(dt);
+            correct(gyro, gyroValid, accel, accelValid, mag, magValid);
+            return;
         }
-        if (magValid) {
-            magUpdate(mag);
-        } else {
-            status_.mag = SensorVerdict::NotPresent;
-        }
-        restUpdate();
-        renormalise();
+        const T used = beginPrediction(dt);
+        if (used > T(0)) addRateAndBiasNoise(used);
+        gyroUpdate(gyro);
+        if (used > T(0)) propagateAttitude(used);
+        correctAfterGyro(accel, accelValid, mag, magValid);
     }
 
     // One sample: initialises on the first usable one, then predicts by the time stamp
@@ -265,21 +244,21 @@ class Ekf {
             return;
         }
         const StateVector before = state_.x;
+        T dt = T(0);
         if (!std::isfinite(s.t)) {
             ++status_.counters.badTime;
         } else if (!state_.hasTime) {
             state_.lastTime = s.t;
             state_.hasTime = true;
         } else {
-            const T dt = s.t - state_.lastTime;
+            dt = s.t - state_.lastTime;
             state_.lastTime = s.t;
             if (dt < T(0)) {
                 ++status_.counters.negativeDt;
-            } else {
-                predict(dt);
+                dt = T(0);
             }
         }
-        correct(s.gyro, s.gyroValid, s.accel, s.accelValid, s.mag, s.magValid);
+        cycle(dt, s.gyro, s.gyroValid, s.accel, s.accelValid, s.mag, s.magValid);
         if (!ekf::stateFinite(state_.x, state_.P)) {
             // Numerical failure: back to the last good attitude and bias, initial uncertainty.
             const Quat q = before.template segment<4>(ekf::kQ);
@@ -300,6 +279,69 @@ class Ekf {
     const EkfStatus<T>& status() const { return status_; }
 
   private:
+    // predict()'s bookkeeping: the dt to propagate by (clamped to maxDt), 0 for none, -1 for a
+    // bad one (counted).
+    T beginPrediction(T dt) {
+        if (!state_.initialised) return T(-1);
+        if (!std::isfinite(dt) || dt < T(0)) {
+            ++status_.counters.badTime;
+            return T(-1);
+        }
+        if (dt == T(0)) return T(0);
+        if (dt > params_.maxDt) {
+            ++status_.counters.longDt;
+            dt = params_.maxDt;
+        }
+        ++status_.counters.predictions;
+        state_.lastDt = dt;
+        state_.accelFilter.addTime(dt);
+        if (state_.magMismatching) state_.magMismatchTime += dt;
+        return dt;
+    }
+
+    // The quaternion turned by the estimated rate over dt, P through the transition, and the
+    // attitude's process noise.
+    void propagateAttitude(T dt) {
+        StateVector& x = state_.x;
+        StateMatrix& P = state_.P;
+        const Quat q = x.template segment<4>(ekf::kQ);
+        const ekf::RotationStep<T> step = ekf::rotationStep<T>(x.template segment<3>(ekf::kW), dt);
+        const ekf::TransitionBlocks<T> phi = ekf::transitionBlocks(q, step);
+        x.template segment<4>(ekf::kQ) = phi.dqdq * q;
+        ekf::propagateCovariance(P, phi.dqdq, phi.dqdw);
+        const Quat qn = x.template segment<4>(ekf::kQ);
+        const T qa = params_.attitudeRandomWalk * params_.attitudeRandomWalk * dt / T(4);
+        ekf::addTangentNoise(P, qn, qa);
+    }
+
+    // The rate's and the bias's random walks over dt.
+    void addRateAndBiasNoise(T dt) {
+        const T qw = params_.rateRandomWalk * params_.rateRandomWalk * dt;
+        const T qb = params_.biasRandomWalk * params_.biasRandomWalk * dt;
+        for (int i = 0; i < 3; ++i) {
+            state_.P(ekf::kW + i, ekf::kW + i) += qw;
+            state_.P(ekf::kB + i, ekf::kB + i) += qb;
+        }
+    }
+
+    // correct() after the gyro: the accelerometer, the magnetometer, the rest update, and the one
+    // renormalisation.
+    void correctAfterGyro(const Vec3& accel, bool accelValid, const Vec3& mag, bool magValid) {
+        if (accelValid) {
+            accelUpdate(accel);
+        } else {
+            state_.accelConsistent = false;
+            status_.accel = SensorVerdict::NotPresent;
+        }
+        if (magValid) {
+            magUpdate(mag);
+        } else {
+            status_.mag = SensorVerdict::NotPresent;
+        }
+        restUpdate();
+        renormalise();
+    }
+
     // Gyroscope, rad/s, body FRD: z = w + b.
     bool gyroUpdate(const Vec3& z) {
         if (!state_.initialised) return verdict(status_.gyro, SensorVerdict::NotInitialised);

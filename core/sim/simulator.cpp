@@ -40,7 +40,18 @@ bool Simulator::next(SimStep& step) {
     const double t = static_cast<double>(index_) * dt;
     step.index = index_;
     step.truth = trajectory_->at(t);
-    step.counts = sensor_.sample(step.truth, dt);
+    // The gyro reads the mean rate over the interval that ends with the sample: the ITG-3205's
+    // 42 Hz low-pass (the firmware's DLPF setting) delays its rate by 4.8 ms, half a 100 Hz
+    // sample, and integrating IMUs report that mean exactly. The instantaneous rate (this
+    // simulator until session 19) let a filter that lagged the attitude by one sample score well.
+    TruthState sensed = step.truth;
+    if (index_ > 0) {
+        quat::Quat<double> turn =
+            quat::multiply(quat::conjugate(trajectory_->at(t - dt).attitude), step.truth.attitude);
+        if (turn[0] < 0) turn = -turn;  // the short way round
+        sensed.bodyRate = quat::toRotationVector<double>(turn) / dt;
+    }
+    step.counts = sensor_.sample(sensed, dt);
     step.imu = Gy85Model::toSi(t, step.counts);
     step.imuMagCalibrated = step.imu;
     if (step.imu.magValid) step.imuMagCalibrated.mag = sensor_.removeIron(step.imu.mag);

@@ -2,7 +2,7 @@ imu_add_test(test_estimation
   SOURCES test_ekf_jacobians.cpp test_ekf.cpp test_ekf_structured.cpp test_baselines.cpp
           test_accuracy_table.cpp test_ekf_glitch.cpp test_ekf_wrong_start.cpp
           test_strapdown_low_pass.cpp test_ekf_heading_tilt.cpp
-          test_reference_frames.cpp
+          test_reference_frames.cpp test_ekf_gyro_timing.cpp
   LIBS imucore)
 target_include_directories(test_estimation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 # The simulator's hard profiles through the EKF (bounds on the max error; some fail until the

@@ -58,7 +58,8 @@ inline SyntheticRun makeSynthetic(const SyntheticConfig& c) {
         }
         ImuSample<double> s;
         s.t = t;
-        s.gyro = c.bodyRate(t) + c.gyroBias + noise(c.gyroNoise);
+        // The mean rate over the interval ending at t, as a real gyro reads it (simulator.cpp).
+        s.gyro = c.bodyRate(k > 0 ? t - dt / 2 : t) + c.gyroBias + noise(c.gyroNoise);
         const quat::Vec3<double> specificForceNed =
             c.linearAccel(t) - quat::Vec3<double>(0, 0, kGravity<double>);
         s.accel = quat::rotateEarthToBody(q, specificForceNed) + noise(c.accelNoise);

@@ -85,20 +85,20 @@ struct DenseFilter {
 
     void step(double dt, const Vec3& gyro, const Vec3& accel, const Vec3& mag,
               bool accelValid = true) {
-        // Prediction.
+        // The rate's and bias's random walks, then the gyro (z = w + b), then the attitude
+        // turned by the updated rate (Ekf::cycle: the reading is the rate over the interval).
+        StateMatrix Q = StateMatrix::Zero();
+        Q.block<3, 3>(4, 4).diagonal().setConstant(p.rateRandomWalk * p.rateRandomWalk * dt);
+        Q.block<3, 3>(7, 7).diagonal().setConstant(p.biasRandomWalk * p.biasRandomWalk * dt);
+        P += Q;
+        update<3>(ekf::gyroJacobian<double>(), Vec3(gyro - ekf::gyroModel(x)),
+                  p.gyroNoise * p.gyroNoise);
         const StateMatrix phi = ekf::transitionMatrix(x, dt);
         x = ekf::processModel(x, dt);
         const Quat qn = x.segment<4>(0);
-        StateMatrix Q = StateMatrix::Zero();
-        Q.block<4, 4>(0, 0) = p.attitudeRandomWalk * p.attitudeRandomWalk * dt / 4 *
-                              (Eigen::Matrix4d::Identity() - qn * qn.transpose());
-        Q.block<3, 3>(4, 4).diagonal().setConstant(p.rateRandomWalk * p.rateRandomWalk * dt);
-        Q.block<3, 3>(7, 7).diagonal().setConstant(p.biasRandomWalk * p.biasRandomWalk * dt);
-        P = phi * P * phi.transpose() + Q;
-
-        // Gyro: z = w + b.
-        update<3>(ekf::gyroJacobian<double>(), Vec3(gyro - ekf::gyroModel(x)),
-                  p.gyroNoise * p.gyroNoise);
+        P = phi * P * phi.transpose();
+        P.block<4, 4>(0, 0) += p.attitudeRandomWalk * p.attitudeRandomWalk * dt / 4 *
+                               (Eigen::Matrix4d::Identity() - qn * qn.transpose());
 
         // Accelerometer, de-weighted by | |a| - g | and by the soft innovation threshold.
         if (accelValid) accelUpdate(accel);

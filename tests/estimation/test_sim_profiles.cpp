@@ -8,9 +8,10 @@
 // pass with the EKF of the day (which fails some of them: see the printed figures). Do not widen
 // them to make a filter pass.
 //
-// Common to every bound: the 100 Hz gyro samples are point samples of the true rate, and a filter
-// that integrates one sample over the whole step is off by up to |w| dt / 2 while the rate changes
-// (2 deg at 7 rad/s) even with a perfect gyro; the rest of each bound is what the motion's
+// Common to every bound: each gyro sample is the mean rate over the interval that ends with it,
+// as the ITG-3205 behind its 42 Hz low-pass and integrating IMUs report it (simulator.cpp). A
+// filter that turns the attitude by the rate before it lags one sample (2.3 deg at 4 rad/s, 4 deg
+// at 7 rad/s; the EKF did until session 19, Ekf::cycle); the bounds are what the motion's
 // accelerometer or magnetometer trouble may cost.
 #include <gtest/gtest.h>
 
@@ -86,12 +87,13 @@ TEST(SimProfileAccuracy, TranslationStaysWithinFiveDegrees) {
     checkProfile(sim::ProfileKind::Translation, 60, 5.0, 1.5, 1.0);
 }
 
-// Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). 2 deg of
-// the 5 deg max is the step integration at 7 rad/s (see above), the rest for the lever-arm
-// acceleration during strokes of a third of a second; 1.5 deg RMS because half of the run is
-// fast motion. Two cycles (60 s) so the second starts with whatever the first left.
+// Swings and twists to 7 rad/s with 200-275 rad/s^2 stops, 0.1 m lever arm (up to 3 g). The
+// 5 deg max is for the lever-arm acceleration during strokes of a third of a second; 1.5 deg RMS
+// because half of the run is fast motion. Two cycles (60 s) so the second starts with whatever
+// the first left. 2.2 deg max while the EKF lagged a sample and the simulator's gyro read the
+// instantaneous rate (session 18).
 TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5, 2.2);
+    checkProfile(sim::ProfileKind::FastRotation, 60, 5.0, 1.5, 0.3);
 }
 
 // Gentle rotations (below 15 deg/s) while the field is distorted by 20-60 % and 10-40 deg for
@@ -100,7 +102,7 @@ TEST(SimProfileAccuracy, FastRotationStaysWithinFiveDegrees) {
 // up to the distortion (10-40 deg). 5 deg max allows the ramps' first second to leak in a little;
 // 1 deg RMS because most of the time the field is clean or clearly wrong.
 TEST(SimProfileAccuracy, MagDisturbanceStaysWithinFiveDegrees) {
-    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, 1.5);
+    checkProfile(sim::ProfileKind::MagDisturbance, 60, 5.0, 1.0, 1.4);
 }
 
 // A level-ish, nearly still board on a support vibrating at 20-45 Hz and 0.5-2 g (zero mean),
@@ -120,16 +122,17 @@ TEST(SimProfileAccuracy, VibrationStaysWithinFiveDegrees) {
 // corners.
 TEST(SimProfileAccuracy, DriveStaysWithinFiveDegrees) {
     // Before issue 12's fix: 5.1-5.4 deg max and 2.4 deg RMS.
-    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, 1.5);
+    checkProfile(sim::ProfileKind::Drive, 120, 5.0, 1.5, 1.4);
 }
 
 // EkfParams::accelFilterBiasCoupling. The accelerometer's low-pass holds readings turned by the
 // strapdown frame, which turns with the bias estimate: a bias error makes the held readings lag
 // the attitude, and a filter that takes that lag for a tilt settles its bias where the lag and its
 // own drift cancel, not at the truth. Tumble at 286 Hz, seed 3, has a 3 deg/s bias to learn while
-// the board never rests. With the lag in the accelerometer's model: bias 0.023 deg/s off at the
-// end, inclination 0.08 deg RMS; left out: 0.059 deg/s and 0.24 deg (with session 14's 3 s window
-// the bias stayed 0.4 deg/s off, 0.76 deg).
+// the board never rests. With the lag in the accelerometer's model: bias 0.016 deg/s off at the
+// end, inclination 0.05 deg RMS; left out: 0.059 deg/s and 0.21 deg (0.023 / 0.08 and 0.059 /
+// 0.24 before session 19's gyro timing; with session 14's 3 s window the bias stayed 0.4 deg/s
+// off, 0.76 deg).
 TEST(SimProfileAccuracy, TheAccelerometerLowPassDoesNotPullTheBiasOff) {
     sim::SimConfig config;
     config.durationS = 60;

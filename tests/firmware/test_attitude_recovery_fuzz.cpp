@@ -9,7 +9,8 @@
 // *_session18 ones, README): after the garbage, 10 s of clean data at rest must bring the
 // firmware's tilt within 2 deg (the fuzz target's invariant; longer only for an error no reading
 // at rest can tell from a steady acceleration, or one they began to tell late in the rest period:
-// RecoveryBound, ekf_garbage.hpp), and 2 s within 2 deg for the issue's finding. The attitude
+// RecoveryBound, ekf_garbage.hpp), and 3 s within 2 deg for the issue's finding (2 s before
+// session 19). The attitude
 // stays finite and unit throughout.
 #include <gtest/gtest.h>
 
@@ -30,7 +31,7 @@ std::vector<std::uint8_t> readBytes(const std::filesystem::path& path) {
 }
 
 struct Recovery {
-    double tiltAt2s = 0, tiltAt10s = 0;
+    double tiltAt2s = 0, tiltAt3s = 0, tiltAt10s = 0;
     // After the extra time RecoveryBound grants (ekf_garbage.hpp), when the tilt is still over
     // 2 deg at 10 s; else the tilt at 10 s.
     double extraS = 0, tiltAtBound = 0;
@@ -49,6 +50,7 @@ Recovery replay(const std::filesystem::path& path) {
     imu::fuzz::RecoveryBound bound;
     imu::fuzz::restFor(run, 10, [&r, &bound](int i, const auto& filter) {
         if (i == 199) r.tiltAt2s = imu::fuzz::tiltDeg(filter.attitude());
+        if (i == 299) r.tiltAt3s = imu::fuzz::tiltDeg(filter.attitude());
         bound.observe(filter);
     });
     EXPECT_TRUE(run.filter.attitude().allFinite()) << path;
@@ -73,8 +75,12 @@ TEST(AttitudeRecoveryFuzz, SeedsRecoverTiltWithin2DegAtRest) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         const Recovery r = replay(entry.path());
         EXPECT_LE(r.tiltAtBound, 2.0) << entry.path();
+        // The issue's finding: 36.8 deg for 5 s. Since session 19's gyro timing its garbage ends
+        // 108 deg off; the readings bring that to 10.5 deg in 0.5 s, where a horizontal
+        // acceleration could explain the rest and the gate closes, and the recovery at rest
+        // levels it at 2.75 s (restTimeS 1.5 + accelRecoveryRestS 1 after rest began).
         if (entry.path().filename().string().find("issue15") != std::string::npos) {
-            EXPECT_LE(r.tiltAt2s, 2.0) << entry.path();
+            EXPECT_LE(r.tiltAt3s, 2.0) << entry.path();
         }
         ++inputs;
     }
